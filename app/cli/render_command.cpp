@@ -1,0 +1,155 @@
+#include "cli/render_command.h"
+
+#include "cli/exit_codes.h"
+#include "cli/report_json.h"
+#include "core/mesh_loading.h"
+#include "core/params.h"
+#include "core/picking.h"
+#include "platform/headless_context.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+
+std::optional<glm::ivec2> parse_size(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    const auto w = parse_int(text.substr(0, x)), h = parse_int(text.substr(x + 1));
+    if (!w || !h) return std::nullopt;
+    const glm::ivec2 size{*w, *h};
+    if (size.x < 1 || size.y < 1 || size.x > kMaxImageSide || size.y > kMaxImageSide) return std::nullopt;
+    return size;
+}
+
+static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
+    const auto comma = text.find(',');
+    if (comma == std::string::npos) return std::nullopt;
+    const auto x = parse_int(text.substr(0, comma)), y = parse_int(text.substr(comma + 1));
+    if (!x || !y) return std::nullopt;
+    return glm::ivec2{*x, *y};
+}
+
+static void apply_state_file(LabState& state, const fs::path& path, std::vector<std::string>& errors) {
+    std::ifstream in(path);
+    if (!in) {
+        errors.push_back("--state " + path.string() + ": cannot open the file");
+        return;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    for (auto& e : apply_state_text(state, text.str(), path.string())) errors.push_back(std::move(e));
+}
+
+RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
+    RenderOptions o;
+    std::vector<std::string> assignments;
+    std::vector<fs::path> state_files;
+    std::optional<std::string> pick_text;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const auto value = [&]() -> std::optional<std::string> {
+            if (i + 1 < args.size()) return args[++i];
+            errors.push_back(arg + " needs a value");
+            return std::nullopt;
+        };
+        if (arg == "--plain") {
+            o.plain = true;
+        } else if (arg == "--set") {
+            if (auto v = value()) assignments.push_back(*v);
+        } else if (arg == "--state") {
+            if (auto v = value()) state_files.emplace_back(*v);
+        } else if (arg == "--size") {
+            if (auto v = value()) {
+                if (auto size = parse_size(*v)) o.size = *size;
+                else errors.push_back("--size '" + *v + "' is not accepted: expected WxH, each side from 1 to " +
+                                      std::to_string(kMaxImageSide) + " (for example 800x600)");
+            }
+        } else if (arg == "--pick") {
+            pick_text = value();
+        } else if (arg == "--report") {
+            if (auto v = value()) o.report = *v;
+        } else if (arg == "--out") {
+            if (auto v = value()) o.out = *v;
+        } else if (arg == "--shaders") {
+            if (auto v = value()) o.shaders = *v;
+        } else {
+            errors.push_back("unknown option '" + arg + "' for render (see shadelab --help)");
+        }
+    }
+    // State files first, then --set in order, so the command line has the last word.
+    for (const auto& file : state_files) apply_state_file(o.state, file, errors);
+    for (const auto& assignment : assignments)
+        if (auto error = apply_assignment(o.state, assignment)) errors.push_back("--set " + *error);
+    for (auto& e : validate(o.state)) errors.push_back(std::move(e));
+
+    if (pick_text) {
+        const auto pixel = parse_pixel(*pick_text);
+        if (!pixel || pixel->x < 0 || pixel->y < 0 || pixel->x >= o.size.x || pixel->y >= o.size.y)
+            errors.push_back("--pick '" + *pick_text + "' is not accepted: expected X,Y with 0 <= X < " +
+                             std::to_string(o.size.x) + " and 0 <= Y < " + std::to_string(o.size.y) +
+                             " (column, row from the top-left)");
+        else o.pick = pixel;
+    }
+    if (!o.report.empty() && !pick_text) errors.push_back("--report needs --pick X,Y (the pixel to report on)");
+    if (o.out.empty()) errors.push_back("render needs --out FILE.png");
+    else if (o.out.extension() != ".png") errors.push_back("--out '" + o.out.string() + "' must end in .png");
+    return o;
+}
+
+int render_to_files(const RenderOptions& o) {
+    const ObjLoadResult mesh = load_state_mesh(o.state);
+    if (!mesh.mesh) {
+        for (const auto& e : mesh.errors) std::cerr << "shadelab: " << e << "\n";
+        return kExitBadInput;
+    }
+    const LightingFrame frame = make_lighting_frame(o.state, float(o.size.x) / float(o.size.y));
+    for (const auto& w : frame.warnings) std::cerr << "shadelab: warning: " << w << "\n";
+
+    std::string error;
+    auto context = HeadlessContext::create(o.size, error);
+    if (!context) {
+        std::cerr << "shadelab: " << error << "\n";
+        return kExitFailure;
+    }
+    try {
+        Renderer renderer(find_shader_directory(o.shaders));
+        renderer.set_mesh(*mesh.mesh);
+        renderer.draw_surface(o.state, o.size);
+        const Image image = Renderer::read_pixels(o.size);
+
+        if (o.pick && !o.report.empty()) {
+            const Readout readout = make_readout(o.state, *mesh.mesh, o.size, *o.pick);
+            const auto pixel_color = readout.hit ? std::optional(image.color(o.pick->x, o.pick->y)) : std::nullopt;
+            if (auto e = write_text_file(o.report, report_json(o.state, readout, pixel_color, frame.warnings))) {
+                std::cerr << "shadelab: " << *e << "\n";
+                return kExitBadInput;
+            }
+        }
+        if (auto e = write_png(o.out, image)) {
+            std::cerr << "shadelab: " << *e << "\n";
+            return kExitBadInput;
+        }
+    } catch (const ShaderError& e) {
+        std::cerr << "shadelab: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+int run_render_command(const std::vector<std::string>& args) {
+    std::vector<std::string> errors;
+    const RenderOptions options = parse_render_options(args, errors);
+    if (!errors.empty()) {
+        for (const auto& e : errors) std::cerr << "shadelab render: " << e << "\n";
+        return kExitBadInput;
+    }
+    return render_to_files(options);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,66 @@
+// The lab state: every parameter a user, a lesson, the command line or a test can set.
+// The table of parameters (names, types, ranges, defaults, meanings) lives in params.h;
+// this struct only holds the values.
+#pragma once
+#include <glm/glm.hpp>
+#include <string>
+
+namespace shadelab {
+
+enum class Shading { Flat, Gouraud, Phong };
+enum class Lighting { Phong, BlinnPhong };
+enum class Viewer { Infinite, Local };
+enum class Space { Object, World, Eye, Clip };
+enum class NormalTransform { InverseTranspose, Model, Cofactor };
+enum class LightAttach { World, Object, Camera };
+
+struct Light {
+    glm::vec3 position{2.0f, 2.5f, 3.0f};   // in the frame given by attach
+    LightAttach attach = LightAttach::World;
+    glm::vec3 color{1.0f, 1.0f, 1.0f};
+    bool operator==(const Light&) const = default;
+};
+
+struct Material {
+    glm::vec3 color{0.85f, 0.35f, 0.25f};
+    float ka = 0.1f;
+    float kd = 0.7f;
+    float ks = 0.5f;
+    bool operator==(const Material&) const = default;
+};
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov = 45.0f;   // vertical, degrees
+    float near = 0.1f;
+    float far = 100.0f;
+    bool operator==(const Camera&) const = default;
+};
+
+struct LabState {
+    Shading shading = Shading::Phong;
+    Lighting lighting = Lighting::Phong;
+    float exponent = 32.0f;          // alpha, Phong
+    float blinn_exponent = 128.0f;   // alpha', Blinn-Phong (about 4 alpha for the same highlight)
+    Viewer viewer = Viewer::Local;
+    Space space = Space::Eye;
+    NormalTransform normal_transform = NormalTransform::InverseTranspose;
+
+    glm::vec3 scale{1.0f, 1.0f, 1.0f};
+    glm::vec3 rotate{0.0f, 0.0f, 0.0f};      // degrees about x, then y, then z
+    glm::vec3 translate{0.0f, 0.0f, 0.0f};
+
+    std::string mesh = "sphere";             // a built-in name or a path to an .obj file
+    int tessellation = 64;
+
+    Light light;
+    Material material;
+    Camera camera;
+    glm::vec3 background{0.12f, 0.13f, 0.15f};
+
+    bool operator==(const LabState&) const = default;
+};
+
+}  // namespace shadelab

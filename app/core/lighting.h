@@ -1,0 +1,38 @@
+// The one lighting equation of ShadeLab (DESIGN.md), on the CPU. shaders/lighting.glsl is the
+// same code in GLSL, term by term; tests/render/test_agreement.cpp proves they agree per pixel.
+//
+//   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  each channel clamped to [0,1]
+//   S = max(0, r.v)^alpha  (Phong, r = 2(n.l)n - l)   or   max(0, n.h)^alpha'  (Blinn-Phong)
+#pragma once
+#include "core/lab_state.h"
+
+namespace shadelab {
+
+struct LightingInputs {
+    Lighting model = Lighting::Phong;
+    float exponent = 32.0f;                // alpha for Phong, alpha' for Blinn-Phong
+    bool normalize_halfway = true;         // false: the classic mistake h = (l + v) / 2
+    glm::vec3 material_color{1.0f};
+    glm::vec3 light_color{1.0f};
+    float ka = 0.1f, kd = 0.7f, ks = 0.5f;
+};
+
+LightingInputs lighting_inputs(const LabState& state);
+
+struct LightingTerms {
+    glm::vec3 r{0.0f};                     // reflection of l about n
+    glm::vec3 h{0.0f};                     // halfway vector
+    float n_dot_l = 0.0f, r_dot_v = 0.0f, n_dot_h = 0.0f;
+    float specular_factor = 0.0f;          // S
+    glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
+    glm::vec3 color{0.0f};                 // clamp(ambient + diffuse + specular, 0, 1)
+};
+
+// n, l, v: unit vectors pointing away from the surface (a zero vector stands for "undefined"
+// and lights nothing but the ambient term, so no NaN can come out).
+LightingTerms evaluate_lighting(const LightingInputs& in, glm::vec3 n, glm::vec3 l, glm::vec3 v);
+
+// Unit vector, or (0,0,0) for a vector too short to have a direction.
+glm::vec3 safe_normalize(glm::vec3 v);
+
+}  // namespace shadelab

@@ -1,0 +1,290 @@
+// The parameter table and the text form of every value.
+#include "core/params.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace shadelab {
+
+// --- text helpers -------------------------------------------------------------------------------
+
+std::string_view trim(std::string_view text) {
+    const auto first = text.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) return {};
+    const auto last = text.find_last_not_of(" \t\r\n");
+    return text.substr(first, last - first + 1);
+}
+
+std::string format_float(float value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);   // shortest exact form
+    return std::string(buffer, result.ptr);
+}
+
+std::optional<float> parse_float(std::string_view text) {
+    text = trim(text);
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    float value = 0.0f;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size() ||
+        !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+std::optional<int> parse_int(std::string_view text) {
+    text = trim(text);
+    int value = 0;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size())
+        return std::nullopt;
+    return value;
+}
+
+static std::optional<glm::vec3> parse_vec3(std::string_view text) {
+    glm::vec3 v{};
+    for (int i = 0; i < 3; ++i) {
+        const auto comma = text.find(',');
+        if ((i < 2) != (comma != std::string_view::npos)) return std::nullopt;
+        const auto value = parse_float(text.substr(0, comma));
+        if (!value) return std::nullopt;
+        v[i] = *value;
+        text = i < 2 ? text.substr(comma + 1) : std::string_view{};
+    }
+    return v;
+}
+
+static std::string format_range(float min, float max) {
+    return "[" + format_float(min) + ", " + format_float(max) + "]";
+}
+
+// --- Param --------------------------------------------------------------------------------------
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+
+std::string Param::format(const LabState& state) const {
+    auto& s = const_cast<LabState&>(state);   // accessors are shared by get and set; this only reads
+    return std::visit(
+        Overloaded{
+            [&](const ChoiceAccess& a) { return choices.at(static_cast<std::size_t>(a.get(state))); },
+            [&](const FloatAccess& a) { return format_float(a(s)); },
+            [&](const IntAccess& a) { return std::to_string(a(s)); },
+            [&](const Vec3Access& a) {
+                const glm::vec3 v = a(s);
+                return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
+            },
+            [&](const TextAccess& a) { return a(s); },
+        },
+        access);
+}
+
+std::string Param::type_name() const {
+    switch (type) {
+        case ParamType::Choice: return "choice";
+        case ParamType::Float: return "number";
+        case ParamType::Int: return "integer";
+        case ParamType::Vec3: return "x,y,z";
+        case ParamType::Color: return "r,g,b";
+        case ParamType::Text: return "text";
+    }
+    return "";
+}
+
+std::string Param::accepted() const {
+    switch (type) {
+        case ParamType::Choice: {
+            std::string list;
+            for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+            return "one of " + list;
+        }
+        case ParamType::Float: return "a number in " + format_range(min, max);
+        case ParamType::Int:
+            return "an integer in [" + std::to_string(int(min)) + ", " + std::to_string(int(max)) + "]";
+        case ParamType::Vec3: return "three numbers x,y,z, each in " + format_range(min, max);
+        case ParamType::Color: return "three numbers r,g,b, each in " + format_range(min, max);
+        case ParamType::Text: return "sphere, torus, cube, plane, teapot or a path to an .obj file";
+    }
+    return "";
+}
+
+std::optional<std::string> Param::parse(LabState& state, std::string_view text) const {
+    text = trim(text);
+    const std::string rejected = "'" + std::string(text) + "' is not accepted: expected " + accepted();
+    const auto in_range = [&](float v) { return v >= min && v <= max; };
+    return std::visit(
+        Overloaded{
+            [&](const ChoiceAccess& a) -> std::optional<std::string> {
+                for (std::size_t i = 0; i < choices.size(); ++i)
+                    if (choices[i] == text) {
+                        a.set(state, int(i));
+                        return std::nullopt;
+                    }
+                return rejected;
+            },
+            [&](const FloatAccess& a) -> std::optional<std::string> {
+                const auto v = parse_float(text);
+                if (!v || !in_range(*v)) return rejected;
+                a(state) = *v;
+                return std::nullopt;
+            },
+            [&](const IntAccess& a) -> std::optional<std::string> {
+                const auto v = parse_int(text);
+                if (!v || !in_range(float(*v))) return rejected;
+                a(state) = *v;
+                return std::nullopt;
+            },
+            [&](const Vec3Access& a) -> std::optional<std::string> {
+                const auto v = parse_vec3(text);
+                if (!v || !in_range(v->x) || !in_range(v->y) || !in_range(v->z)) return rejected;
+                a(state) = *v;
+                return std::nullopt;
+            },
+            [&](const TextAccess& a) -> std::optional<std::string> {
+                if (text.empty()) return rejected;
+                a(state) = std::string(text);
+                return std::nullopt;
+            },
+        },
+        access);
+}
+
+// --- the table ----------------------------------------------------------------------------------
+
+template <class Enum, class Field>
+static Param choice(std::string name, std::string meaning, std::vector<std::string> words, Field field) {
+    ChoiceAccess access{
+        [field](const LabState& s) { return int(field(const_cast<LabState&>(s))); },
+        [field](LabState& s, int i) { field(s) = Enum(i); },
+    };
+    return Param{std::move(name), ParamType::Choice, std::move(meaning), std::move(words), 0, 0, access};
+}
+
+static Param number(std::string name, std::string meaning, float min, float max, FloatAccess field) {
+    return Param{std::move(name), ParamType::Float, std::move(meaning), {}, min, max, std::move(field)};
+}
+
+static Param vec3(std::string name, std::string meaning, float min, float max, Vec3Access field,
+                  ParamType type = ParamType::Vec3) {
+    return Param{std::move(name), type, std::move(meaning), {}, min, max, std::move(field)};
+}
+
+static Param color(std::string name, std::string meaning, Vec3Access field) {
+    return vec3(std::move(name), std::move(meaning), 0.0f, 1.0f, std::move(field), ParamType::Color);
+}
+
+static std::vector<Param> make_params() {
+    using S = LabState;
+    return {
+        choice<Shading>("shading", "where lighting is evaluated: once per triangle, per vertex, or per pixel",
+                        {"flat", "gouraud", "phong"}, [](S& s) -> Shading& { return s.shading; }),
+        choice<Lighting>("lighting", "specular model: Phong (r.v)^alpha or Blinn-Phong (n.h)^alpha'",
+                         {"phong", "blinn-phong"}, [](S& s) -> Lighting& { return s.lighting; }),
+        number("exponent", "Phong shininess alpha in (r.v)^alpha", 1, 2048,
+               [](S& s) -> float& { return s.exponent; }),
+        number("blinn_exponent", "Blinn-Phong shininess alpha' in (n.h)^alpha' (about 4 alpha matches Phong)",
+               1, 8192, [](S& s) -> float& { return s.blinn_exponent; }),
+        choice<Viewer>("viewer", "infinite: one v = -look for the frame; local: v = (e - p)/|e - p|",
+                       {"infinite", "local"}, [](S& s) -> Viewer& { return s.viewer; }),
+        choice<Space>("space", "coordinate system the lighting is computed in",
+                      {"object", "world", "eye", "clip"}, [](S& s) -> Space& { return s.space; }),
+        choice<NormalTransform>("normal_transform",
+                                "how normals are transformed: inverse-transpose (correct), model (the classic bug), cofactor",
+                                {"inverse-transpose", "model", "cofactor"},
+                                [](S& s) -> NormalTransform& { return s.normal_transform; }),
+        vec3("scale", "model scale S along x,y,z (zero and negative allowed)", -10, 10,
+             [](S& s) -> glm::vec3& { return s.scale; }),
+        vec3("rotate", "model rotation R in degrees about x, then y, then z", -360, 360,
+             [](S& s) -> glm::vec3& { return s.rotate; }),
+        vec3("translate", "model translation T (M = T R S)", -10, 10,
+             [](S& s) -> glm::vec3& { return s.translate; }),
+        Param{"mesh", ParamType::Text, "the surface: a built-in shape or an .obj file", {}, 0, 0,
+              TextAccess([](S& s) -> std::string& { return s.mesh; })},
+        Param{"tessellation", ParamType::Int, "how finely built-in shapes are divided", {}, 3, 512,
+              IntAccess([](S& s) -> int& { return s.tessellation; })},
+        vec3("light.position", "light position in the frame it is attached to", -100, 100,
+             [](S& s) -> glm::vec3& { return s.light.position; }),
+        choice<LightAttach>("light.attach",
+                            "where the light lives: world (street light), object (headlight), camera (flashlight)",
+                            {"world", "object", "camera"}, [](S& s) -> LightAttach& { return s.light.attach; }),
+        color("light.color", "light colour Lc (linear RGB)", [](S& s) -> glm::vec3& { return s.light.color; }),
+        color("material.color", "material colour C (linear RGB)",
+              [](S& s) -> glm::vec3& { return s.material.color; }),
+        number("material.ka", "ambient coefficient ka", 0, 1, [](S& s) -> float& { return s.material.ka; }),
+        number("material.kd", "diffuse coefficient kd", 0, 1, [](S& s) -> float& { return s.material.kd; }),
+        number("material.ks", "specular coefficient ks", 0, 1, [](S& s) -> float& { return s.material.ks; }),
+        vec3("camera.eye", "camera position e in world coordinates", -100, 100,
+             [](S& s) -> glm::vec3& { return s.camera.eye; }),
+        vec3("camera.target", "point the camera looks at", -100, 100,
+             [](S& s) -> glm::vec3& { return s.camera.target; }),
+        vec3("camera.up", "camera up direction", -1, 1, [](S& s) -> glm::vec3& { return s.camera.up; }),
+        number("camera.fov", "vertical field of view in degrees", 5, 170,
+               [](S& s) -> float& { return s.camera.fov; }),
+        number("camera.near", "near clipping distance", 0.001f, 100, [](S& s) -> float& { return s.camera.near; }),
+        number("camera.far", "far clipping distance", 0.01f, 10000, [](S& s) -> float& { return s.camera.far; }),
+        color("background", "background colour (linear RGB)", [](S& s) -> glm::vec3& { return s.background; }),
+    };
+}
+
+const std::vector<Param>& params() {
+    static const std::vector<Param> table = make_params();
+    return table;
+}
+
+const Param* find_param(std::string_view name) {
+    for (const auto& p : params())
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+// --- assignments and state files ----------------------------------------------------------------
+
+std::optional<std::string> apply_assignment(LabState& state, std::string_view assignment) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string_view::npos)
+        return "'" + std::string(assignment) + "' is not KEY=VALUE (see `shadelab params` for the keys)";
+    const std::string key(trim(assignment.substr(0, equals)));
+    const Param* param = find_param(key);
+    if (!param) return "unknown key '" + key + "' (see `shadelab params` for the accepted keys)";
+    if (auto error = param->parse(state, assignment.substr(equals + 1))) return key + ": " + *error;
+    return std::nullopt;
+}
+
+std::vector<std::string> validate(const LabState& state) {
+    std::vector<std::string> errors;
+    const Camera& c = state.camera;
+    if (!(c.near < c.far))
+        errors.push_back("camera.near (" + format_float(c.near) + ") must be less than camera.far (" +
+                         format_float(c.far) + ")");
+    const glm::vec3 look = c.target - c.eye;
+    if (glm::length(look) < 1e-6f)
+        errors.push_back("camera.eye and camera.target must differ");
+    else if (glm::length(glm::cross(glm::normalize(look), c.up)) < 1e-4f)
+        errors.push_back("camera.up must not be zero or parallel to the view direction (camera.target - camera.eye)");
+    return errors;
+}
+
+std::vector<std::string> apply_state_text(LabState& state, std::string_view text, const std::string& file_name) {
+    std::vector<std::string> errors;
+    int line_number = 0;
+    std::istringstream lines{std::string(text)};
+    for (std::string line; std::getline(lines, line);) {
+        ++line_number;
+        const auto content = trim(std::string_view(line).substr(0, line.find('#')));
+        if (content.empty()) continue;
+        if (auto error = apply_assignment(state, content))
+            errors.push_back(file_name + ":" + std::to_string(line_number) + ": " + *error);
+    }
+    return errors;
+}
+
+std::string format_state(const LabState& state) {
+    std::string text;
+    for (const auto& p : params()) text += p.name + "=" + p.format(state) + "\n";
+    return text;
+}
+
+}  // namespace shadelab

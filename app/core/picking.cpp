@@ -1,0 +1,75 @@
+#include "core/picking.h"
+
+#include "core/transforms.h"
+
+#include <limits>
+
+namespace shadelab {
+
+static float aspect_of(glm::ivec2 size) { return float(size.x) / float(size.y); }
+
+Ray pixel_ray(const Camera& camera, glm::ivec2 image_size, glm::vec2 pixel) {
+    const glm::vec2 ndc{(pixel.x + 0.5f) / float(image_size.x) * 2.0f - 1.0f,
+                        1.0f - (pixel.y + 0.5f) / float(image_size.y) * 2.0f};
+    const glm::mat4 world_from_clip =
+        glm::inverse(projection_matrix(camera, aspect_of(image_size)) * view_matrix(camera));
+    const glm::vec4 far = world_from_clip * glm::vec4(ndc, 1.0f, 1.0f);
+    return Ray{camera.eye, glm::normalize(glm::vec3(far) / far.w - camera.eye)};
+}
+
+// Moller-Trumbore, both sides; returns (distance, u, v) with barycentrics (1-u-v, u, v).
+static std::optional<glm::vec3> intersect(const Ray& ray, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 ab = b - a, ac = c - a;
+    const glm::vec3 p = glm::cross(ray.direction, ac);
+    const float det = glm::dot(ab, p);
+    if (std::abs(det) < 1e-12f) return std::nullopt;   // parallel or degenerate (e.g. zero scale)
+    const glm::vec3 s = ray.origin - a;
+    const float u = glm::dot(s, p) / det;
+    if (u < 0.0f || u > 1.0f) return std::nullopt;
+    const glm::vec3 q = glm::cross(s, ab);
+    const float v = glm::dot(ray.direction, q) / det;
+    if (v < 0.0f || u + v > 1.0f) return std::nullopt;
+    const float t = glm::dot(ac, q) / det;
+    if (t <= 0.0f) return std::nullopt;
+    return glm::vec3(t, u, v);
+}
+
+std::optional<PickHit> pick(const Mesh& mesh, const glm::mat4& model, const Ray& ray) {
+    std::vector<glm::vec3> world(mesh.positions.size());
+    for (std::size_t i = 0; i < world.size(); ++i) world[i] = model * glm::vec4(mesh.positions[i], 1.0f);
+
+    std::optional<PickHit> best;
+    float nearest = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3 t = mesh.triangles[i];
+        const auto hit = intersect(ray, world[t.x], world[t.y], world[t.z]);
+        if (!hit || hit->x >= nearest) continue;
+        nearest = hit->x;
+        best = PickHit{i, {1.0f - hit->y - hit->z, hit->y, hit->z}, hit->x, {}, ray.origin + hit->x * ray.direction};
+    }
+    if (best) best->object_position = surface_point(mesh, best->triangle, best->barycentric);
+    return best;
+}
+
+Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, const PickHit& hit) {
+    const LightingFrame frame = make_lighting_frame(state, aspect_of(image_size));
+    Readout r;
+    r.hit = true;
+    r.at = hit;
+    r.at.world_position = model_matrix(state) * glm::vec4(hit.object_position, 1.0f);
+    r.space = frame.space;
+    r.sample = shade_surface(state, frame, mesh, hit.triangle, hit.barycentric);
+    r.faces_away_from_light = r.sample.terms.n_dot_l <= 0.0f;
+    r.faces_away_from_viewer = glm::dot(r.sample.n, r.sample.v) <= 0.0f;
+    return r;
+}
+
+Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel) {
+    const auto hit = pick(mesh, model_matrix(state), pixel_ray(state.camera, image_size, glm::vec2(pixel)));
+    Readout r;
+    if (hit) r = make_readout(state, mesh, image_size, *hit);
+    r.pixel = pixel;
+    return r;
+}
+
+}  // namespace shadelab

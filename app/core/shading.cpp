@@ -1,0 +1,61 @@
+#include "core/shading.h"
+
+namespace shadelab {
+
+glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 b) {
+    const glm::uvec3 t = mesh.triangles[triangle];
+    return b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z];
+}
+
+glm::vec3 light_vector(const LightingFrame& frame, glm::vec3 position) {
+    return safe_normalize(frame.light - position);
+}
+
+glm::vec3 view_vector(const LightingFrame& frame, glm::vec3 position) {
+    return frame.local_viewer ? safe_normalize(frame.eye - position) : frame.view_dir;
+}
+
+static SurfaceSample light_at(const LightingInputs& in, const LightingFrame& frame, glm::vec3 position,
+                              glm::vec3 normal) {
+    SurfaceSample s;
+    s.position = position;
+    s.n = safe_normalize(normal);
+    s.l = light_vector(frame, position);
+    s.v = view_vector(frame, position);
+    s.terms = evaluate_lighting(in, s.n, s.l, s.v);
+    s.color = s.terms.color;
+    return s;
+}
+
+SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh,
+                            std::size_t triangle, glm::vec3 barycentric) {
+    const LightingInputs in = lighting_inputs(state);
+    const glm::uvec3 corners = mesh.triangles[triangle];
+    glm::vec3 position_at[3], normal_at[3];
+    for (int i = 0; i < 3; ++i) {
+        position_at[i] = to_space(frame, mesh.positions[corners[i]]);
+        normal_at[i] = frame.normal_to_space * mesh.normals[corners[i]];   // not normalised: interpolated as is
+    }
+    const auto interpolate = [&](const glm::vec3 (&values)[3]) {
+        return barycentric.x * values[0] + barycentric.y * values[1] + barycentric.z * values[2];
+    };
+
+    switch (state.shading) {
+        case Shading::Flat: {
+            // As the vertex shader does it: the object-space centroid, taken into the space.
+            const glm::vec3 centroid = surface_point(mesh, triangle, glm::vec3(1.0f / 3.0f));
+            return light_at(in, frame, to_space(frame, centroid), frame.normal_to_space * mesh.face_normal(triangle));
+        }
+        case Shading::Gouraud: {
+            glm::vec3 color_at[3];
+            for (int i = 0; i < 3; ++i) color_at[i] = light_at(in, frame, position_at[i], normal_at[i]).color;
+            SurfaceSample s = light_at(in, frame, interpolate(position_at), interpolate(normal_at));
+            s.color = interpolate(color_at);
+            return s;
+        }
+        case Shading::Phong: break;
+    }
+    return light_at(in, frame, interpolate(position_at), interpolate(normal_at));
+}
+
+}  // namespace shadelab

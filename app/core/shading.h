@@ -1,0 +1,31 @@
+// The CPU reference of the three shading models at a point of a triangle, computed the way the
+// shaders do it: the vertex stage maps each corner into the lighting space, the rasteriser
+// interpolates with the (perspective-correct) barycentrics, the fragment stage lights.
+//   flat:    one colour per triangle: lit at its centroid with its face normal
+//   gouraud: lit at each corner with the vertex normal, colours clamped, then interpolated
+//   phong:   position and normal interpolated, normal renormalised, lit at the point
+#pragma once
+#include "core/lighting.h"
+#include "core/mesh.h"
+#include "core/spaces.h"
+
+namespace shadelab {
+
+struct SurfaceSample {
+    glm::vec3 position{0.0f};   // in the lighting space, where the vectors below were evaluated
+    glm::vec3 n{0.0f}, l{0.0f}, v{0.0f};
+    LightingTerms terms;        // the lighting equation at that point with n, l, v
+    glm::vec3 color{0.0f};      // what the shading model draws there (for Gouraud: interpolated)
+};
+
+SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh,
+                            std::size_t triangle, glm::vec3 barycentric);
+
+// The point of a triangle at barycentric coordinates, in object coordinates.
+glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 barycentric);
+
+// The light and view vectors at a point of the space (v from the frame's viewer model).
+glm::vec3 light_vector(const LightingFrame& frame, glm::vec3 position);
+glm::vec3 view_vector(const LightingFrame& frame, glm::vec3 position);
+
+}  // namespace shadelab

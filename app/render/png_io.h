@@ -1,0 +1,19 @@
+// PNG files. Writing goes to a temporary file beside the target and is renamed into place, so a
+// failed or interrupted write never leaves a half-written PNG.
+#pragma once
+#include "core/image.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace shadelab {
+
+// Returns an error message, or nothing on success.
+std::optional<std::string> write_png(const std::filesystem::path& path, const Image& image);
+std::optional<Image> read_png(const std::filesystem::path& path);
+
+// Writes text the same way (temporary file, then rename).
+std::optional<std::string> write_text_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace shadelab

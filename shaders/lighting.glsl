@@ -1,0 +1,63 @@
+// The lighting equation of DESIGN.md, term by term the same as app/core/lighting.cpp, and the
+// lighting space of app/core/spaces.h. Included by surface.vert and surface.frag.
+//
+//   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  clamped to [0,1]
+//   S = max(0, r.v)^alpha (Phong, r = 2(n.l)n - l)   or   max(0, n.h)^alpha' (Blinn-Phong)
+
+const int SHADING_FLAT = 0;        // the enums of app/core/lab_state.h
+const int SHADING_GOURAUD = 1;
+const int SHADING_PHONG = 2;
+const int LIGHTING_PHONG = 0;
+const int LIGHTING_BLINN_PHONG = 1;
+
+uniform int u_lighting_model;
+uniform float u_exponent;            // alpha or alpha', whichever the model uses
+uniform bool u_normalize_halfway;    // false: the classic mistake h = (l + v) / 2
+uniform vec3 u_material_color;
+uniform vec3 u_light_color;
+uniform float u_ka;
+uniform float u_kd;
+uniform float u_ks;
+
+uniform mat4 u_point_to_space;       // object coordinates -> lighting space
+uniform bool u_divide_by_w;          // clip space: p / w
+uniform mat3 u_normal_to_space;      // inverse-transpose, model or cofactor
+uniform bool u_local_viewer;
+uniform vec3 u_eye;                  // in the lighting space
+uniform vec3 u_view_dir;             // v of the infinite viewer
+uniform vec3 u_light;                // light position in the lighting space
+
+vec3 safe_normalize(vec3 v) {
+    float len = length(v);
+    return len > 1e-12 ? v / len : vec3(0.0);
+}
+
+vec3 to_space(vec3 object_point) {
+    vec4 p = u_point_to_space * vec4(object_point, 1.0);
+    if (!u_divide_by_w) return p.xyz;
+    float w = abs(p.w) < 1e-6 ? (p.w < 0.0 ? -1e-6 : 1e-6) : p.w;
+    return p.xyz / w;
+}
+
+vec3 light_vector(vec3 p) { return safe_normalize(u_light - p); }
+
+vec3 view_vector(vec3 p) { return u_local_viewer ? safe_normalize(u_eye - p) : u_view_dir; }
+
+vec3 lighting(vec3 n, vec3 l, vec3 v) {
+    float n_dot_l = dot(n, l);
+    vec3 r = 2.0 * n_dot_l * n - l;
+    vec3 h = u_normalize_halfway ? safe_normalize(l + v) : 0.5 * (l + v);
+    float base = u_lighting_model == LIGHTING_PHONG ? dot(r, v) : dot(n, h);
+    float specular_factor = pow(max(0.0, base), u_exponent);
+
+    vec3 lit = u_material_color * u_light_color;
+    vec3 ambient = u_ka * lit;
+    vec3 diffuse = u_kd * max(0.0, n_dot_l) * lit;
+    vec3 specular = n_dot_l > 0.0 ? u_ks * specular_factor * u_light_color : vec3(0.0);
+    return clamp(ambient + diffuse + specular, 0.0, 1.0);
+}
+
+// Lights a point of the space with a (not necessarily unit) normal.
+vec3 light_point(vec3 p, vec3 normal) {
+    return lighting(safe_normalize(normal), light_vector(p), view_vector(p));
+}

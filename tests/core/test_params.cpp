@@ -1,0 +1,110 @@
+#include "core/params.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+TEST(Params, EveryNameIsUniqueAndFindable) {
+    for (const Param& p : params()) {
+        EXPECT_EQ(find_param(p.name), &p) << p.name;
+        EXPECT_FALSE(p.meaning.empty()) << p.name;
+    }
+    EXPECT_EQ(find_param("no.such.key"), nullptr);
+}
+
+TEST(Params, TheIssueKeysExist) {
+    for (const char* key : {"shading", "lighting", "exponent", "blinn_exponent", "viewer", "space", "normal_transform",
+                            "scale", "rotate", "translate", "mesh", "tessellation", "light.position", "light.attach",
+                            "light.color", "material.color", "material.ka", "material.kd", "material.ks",
+                            "camera.eye", "camera.target", "camera.up", "camera.fov", "camera.near", "camera.far",
+                            "background"})
+        EXPECT_NE(find_param(key), nullptr) << key;
+}
+
+TEST(Params, SetsEachType) {
+    LabState s;
+    EXPECT_FALSE(apply_assignment(s, "shading=flat"));
+    EXPECT_EQ(s.shading, Shading::Flat);
+    EXPECT_FALSE(apply_assignment(s, "lighting = blinn-phong"));
+    EXPECT_EQ(s.lighting, Lighting::BlinnPhong);
+    EXPECT_FALSE(apply_assignment(s, "exponent=12.5"));
+    EXPECT_EQ(s.exponent, 12.5f);
+    EXPECT_FALSE(apply_assignment(s, "tessellation=7"));
+    EXPECT_EQ(s.tessellation, 7);
+    EXPECT_FALSE(apply_assignment(s, "scale=1,0,-2"));
+    EXPECT_EQ(s.scale, glm::vec3(1, 0, -2));
+    EXPECT_FALSE(apply_assignment(s, "light.attach=camera"));
+    EXPECT_EQ(s.light.attach, LightAttach::Camera);
+    EXPECT_FALSE(apply_assignment(s, "mesh=teapot"));
+    EXPECT_EQ(s.mesh, "teapot");
+}
+
+TEST(Params, RejectsWithAMessageNamingKeyAndAcceptedValues) {
+    LabState s;
+    const LabState before = s;
+    EXPECT_EQ(apply_assignment(s, "shading=gourad").value(),
+              "shading: 'gourad' is not accepted: expected one of flat, gouraud, phong");
+    EXPECT_EQ(apply_assignment(s, "exponent=0").value(),
+              "exponent: '0' is not accepted: expected a number in [1, 2048]");
+    EXPECT_EQ(apply_assignment(s, "material.ks=nan").value(),
+              "material.ks: 'nan' is not accepted: expected a number in [0, 1]");
+    EXPECT_EQ(apply_assignment(s, "scale=1,2").value(),
+              "scale: '1,2' is not accepted: expected three numbers x,y,z, each in [-10, 10]");
+    EXPECT_EQ(apply_assignment(s, "tessellation=2.5").value(),
+              "tessellation: '2.5' is not accepted: expected an integer in [3, 512]");
+    EXPECT_EQ(apply_assignment(s, "colour=1").value(),
+              "unknown key 'colour' (see `shadelab params` for the accepted keys)");
+    EXPECT_EQ(apply_assignment(s, "shading").value(),
+              "'shading' is not KEY=VALUE (see `shadelab params` for the keys)");
+    EXPECT_TRUE(apply_assignment(s, "scale=1,2,3,4"));
+    EXPECT_TRUE(apply_assignment(s, "scale=1,,3"));
+    EXPECT_TRUE(apply_assignment(s, "light.color=1,1,2"));
+    EXPECT_EQ(s, before) << "a rejected value must leave the state untouched";
+}
+
+TEST(Params, FormatRoundTripsExactly) {
+    LabState s;
+    s.exponent = 1.0f / 3.0f * 100.0f;
+    s.scale = {0.1f, -7.123456789f, 0.0f};
+    s.camera.fov = 33.3f;
+    s.shading = Shading::Gouraud;
+    s.mesh = "models/bunny.obj";
+    s.light.attach = LightAttach::Object;
+    LabState read_back;
+    EXPECT_TRUE(apply_state_text(read_back, format_state(s), "state").empty());
+    EXPECT_EQ(read_back, s);
+}
+
+TEST(Params, StateTextReportsFileAndLine) {
+    LabState s;
+    const auto errors = apply_state_text(s, "# a comment\n\nshading=flat  # trailing\nspace=screen\nfoo=1\n", "my.state");
+    ASSERT_EQ(errors.size(), 2u);
+    EXPECT_EQ(errors[0], "my.state:4: space: 'screen' is not accepted: expected one of object, world, eye, clip");
+    EXPECT_EQ(errors[1], "my.state:5: unknown key 'foo' (see `shadelab params` for the accepted keys)");
+    EXPECT_EQ(s.shading, Shading::Flat);
+}
+
+TEST(Params, ValidateCatchesRelationsBetweenParameters) {
+    LabState s;
+    EXPECT_TRUE(validate(s).empty());
+    s.camera.near = 10;
+    s.camera.far = 5;
+    s.camera.target = s.camera.eye;
+    const auto errors = validate(s);
+    ASSERT_EQ(errors.size(), 2u);
+    EXPECT_NE(errors[0].find("camera.near"), std::string::npos);
+    EXPECT_NE(errors[1].find("camera.eye and camera.target"), std::string::npos);
+    LabState t;
+    t.camera.up = {0, 0, 1};   // parallel to the default view direction
+    EXPECT_EQ(validate(t).size(), 1u);
+}
+
+TEST(Params, FloatTextIsShortestExact) {
+    EXPECT_EQ(format_float(0.1f), "0.1");
+    EXPECT_EQ(format_float(2.0f), "2");
+    EXPECT_EQ(parse_float(format_float(1.0f / 7.0f)).value(), 1.0f / 7.0f);
+    EXPECT_FALSE(parse_float("1e999"));
+    EXPECT_FALSE(parse_float("inf"));
+    EXPECT_FALSE(parse_float("1.0x"));
+    EXPECT_EQ(parse_float(" +2.5 ").value(), 2.5f);
+}

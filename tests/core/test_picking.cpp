@@ -1,0 +1,58 @@
+#include "core/picking.h"
+
+#include "core/transforms.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+TEST(Picking, CentreRayHitsTheFrontOfTheSphere) {
+    const LabState s;
+    const Mesh sphere = make_sphere(64);
+    const Readout r = make_readout(s, sphere, {801, 601}, glm::ivec2{400, 300});
+    ASSERT_TRUE(r.hit);
+    EXPECT_NEAR(r.at.world_position.z, 1.0f, 2e-3f);
+    EXPECT_NEAR(r.at.world_position.x, 0.0f, 1e-2f);
+    EXPECT_NEAR(r.at.distance, 2.0f, 2e-3f);
+    EXPECT_NEAR(r.at.barycentric.x + r.at.barycentric.y + r.at.barycentric.z, 1.0f, 1e-5f);
+    EXPECT_FALSE(r.faces_away_from_viewer);
+}
+
+TEST(Picking, CornerPixelMisses) {
+    const Readout r = make_readout(LabState{}, make_sphere(16), {800, 600}, glm::ivec2{0, 0});
+    EXPECT_FALSE(r.hit);
+}
+
+TEST(Picking, RowsCountFromTheTop) {
+    const LabState s;
+    const Ray up = pixel_ray(s.camera, {800, 600}, {400, 100});
+    EXPECT_GT(up.direction.y, 0.0f);
+}
+
+TEST(Picking, HitPointLiesOnTheTransformedSurface) {
+    LabState s;
+    s.scale = {1.5f, 0.5f, 1.0f};
+    s.rotate = {0, 30, 20};
+    const Mesh sphere = make_sphere(128);
+    const glm::mat4 model = model_matrix(s);
+    for (glm::ivec2 pixel : {glm::ivec2{400, 300}, glm::ivec2{500, 280}, glm::ivec2{330, 320}}) {
+        const Readout r = make_readout(s, sphere, {800, 600}, pixel);
+        ASSERT_TRUE(r.hit) << pixel.x;
+        EXPECT_NEAR(glm::length(r.at.object_position), 1.0f, 1e-3f);   // on the unit sphere, in object space
+        const glm::vec3 world = model * glm::vec4(r.at.object_position, 1.0f);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(world[i], r.at.world_position[i], 1e-4f);
+        // and on the ray through the pixel
+        const Ray ray = pixel_ray(s.camera, {800, 600}, glm::vec2(pixel));
+        const glm::vec3 along = ray.origin + r.at.distance * ray.direction;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(along[i], world[i], 1e-4f);
+    }
+}
+
+TEST(Picking, ReadoutSaysWhenThePointFacesAwayFromTheLight) {
+    LabState s;
+    s.light.position = {0, 0, -5};   // behind the sphere
+    const Readout r = make_readout(s, make_sphere(32), {800, 600}, glm::ivec2{400, 300});
+    ASSERT_TRUE(r.hit);
+    EXPECT_TRUE(r.faces_away_from_light);
+    EXPECT_EQ(r.sample.terms.specular, glm::vec3(0.0f));
+}
