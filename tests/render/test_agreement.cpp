@@ -1,0 +1,114 @@
+// The GPU and the CPU reference agree pixel by pixel: for every shading x lighting x viewer x
+// space (and normal transform), the colour the shaders wrote at a pixel equals the colour
+// core/shading computes at the surface point the ray through that pixel hits.
+//
+// Tolerance: 2/255 per channel for all three shading models. Both sides evaluate the same
+// formulas in single precision; the 8-bit quantisation alone accounts for 0.5/255. Pixels whose
+// centre lies within a small margin of a triangle edge are skipped: there the ray cast and the
+// rasteriser may pick different triangles, which for flat shading means a different colour.
+#include "core/mesh.h"
+#include "core/params.h"
+#include "core/picking.h"
+#include "core/transforms.h"
+#include "headless_gl.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+namespace {
+
+constexpr glm::ivec2 kSize{160, 120};
+constexpr float kTolerance = 2.0f / 255.0f;
+constexpr float kEdgeMargin = 0.02f;   // in barycentric units
+constexpr int kStride = 3;             // test every third pixel in each direction
+
+struct Combination {
+    Shading shading;
+    Lighting lighting;
+    Viewer viewer;
+    Space space;
+    NormalTransform normal_transform;
+};
+
+std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
+    const LabState s = [&] {
+        LabState t;
+        t.shading = info.param.shading;
+        t.lighting = info.param.lighting;
+        t.viewer = info.param.viewer;
+        t.space = info.param.space;
+        t.normal_transform = info.param.normal_transform;
+        return t;
+    }();
+    std::string name;
+    for (const char* key : {"shading", "lighting", "viewer", "space", "normal_transform"})
+        name += (name.empty() ? "" : "_") + find_param(key)->format(s);
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+std::vector<Combination> all_combinations() {
+    std::vector<Combination> all;
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Lighting li : {Lighting::Phong, Lighting::BlinnPhong})
+            for (Viewer vi : {Viewer::Infinite, Viewer::Local})
+                for (Space sp : {Space::Object, Space::World, Space::Eye, Space::Clip})
+                    for (NormalTransform nt : {NormalTransform::InverseTranspose, NormalTransform::Model,
+                                               NormalTransform::Cofactor})
+                        all.push_back({sh, li, vi, sp, nt});
+    return all;
+}
+
+}  // namespace
+
+class Agreement : public ::testing::TestWithParam<Combination> {};
+
+TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
+    LabState s;
+    s.shading = GetParam().shading;
+    s.lighting = GetParam().lighting;
+    s.viewer = GetParam().viewer;
+    s.space = GetParam().space;
+    s.normal_transform = GetParam().normal_transform;
+    s.exponent = 24;
+    s.blinn_exponent = 96;
+    s.tessellation = 16;   // coarse, so the three shading models really differ
+    s.scale = {1.2f, 0.8f, 1.0f};
+    s.rotate = {20, 35, 0};
+    s.camera.eye = {0.4f, 0.3f, 3.2f};
+
+    const Mesh mesh = make_sphere(s.tessellation);
+    auto& gl = test::headless_gl(kSize);
+    ASSERT_TRUE(gl.renderer);
+    gl.renderer->set_mesh(mesh);
+    gl.renderer->draw_surface(s, kSize);
+    const Image image = Renderer::read_pixels(kSize);
+
+    const glm::mat4 model = model_matrix(s);
+    int compared = 0, worst_x = 0, worst_y = 0;
+    float worst = 0.0f;
+    for (int y = 0; y < kSize.y; y += kStride)
+        for (int x = 0; x < kSize.x; x += kStride) {
+            const auto hit = pick(mesh, model, pixel_ray(s.camera, kSize, glm::vec2(x, y)));
+            if (!hit) continue;
+            const glm::vec3 b = hit->barycentric;
+            if (std::min({b.x, b.y, b.z}) < kEdgeMargin) continue;
+            const glm::vec3 cpu = make_readout(s, mesh, kSize, *hit).sample.color;
+            const glm::vec3 gpu = image.color(x, y);
+            const glm::vec3 delta = glm::abs(cpu - gpu);
+            const float largest = std::max({delta.x, delta.y, delta.z});
+            if (largest > worst) {
+                worst = largest;
+                worst_x = x;
+                worst_y = y;
+            }
+            ++compared;
+        }
+    EXPECT_GT(compared, 300) << "too few pixels compared for the test to mean anything";
+    EXPECT_LE(worst, kTolerance) << "worst pixel (" << worst_x << "," << worst_y << ") differs by " << worst * 255.0f
+                                 << "/255";
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCombination, Agreement, ::testing::ValuesIn(all_combinations()), name_of);
