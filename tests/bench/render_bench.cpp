@@ -1,0 +1,174 @@
+// ShadeLab benchmarks (Google Benchmark). Everything is software-rendered: OSMesa, Mesa llvmpipe.
+//
+//   frame/SHADING/WxH/tess:N/draw       one warm headless frame of the default state (only the
+//                                       shading, size and sphere tessellation changed):
+//                                       Renderer::draw_surface, then glFinish.
+//   frame/SHADING/WxH/tess:N/draw+read  the same, then Renderer::read_pixels instead of glFinish:
+//                                       the whole frame-to-image cost.
+//       One OSMesa context serves every size (HeadlessContext::resize keeps it, with its shaders
+//       and mesh); each mesh is uploaded once, outside the timed loop, and one untimed frame
+//       first warms llvmpipe's shader JIT. Median of 5 repetitions, wall-clock time (the CPU
+//       column counts only the calling thread; llvmpipe rasterises on threads of its own).
+//   cold_render                         one whole `shadelab render --out X.png` process, spawned
+//                                       (posix_spawn, no shell) and waited for; its exit status
+//                                       must be 0. Median of 10 runs.
+//   cold_render/plain                   the same with --plain (the lit surface only, no lab frame).
+//
+// Run: ./lab bench   (Release; Google Benchmark's flags pass through, e.g. --benchmark_filter=cold)
+// It reports times and asserts none.
+#include "core/lab_state.h"
+#include "core/mesh.h"
+#include "platform/headless_context.h"
+#include "render/gl.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"   // ShaderError
+
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <spawn.h>
+#include <string>
+#include <utility>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+using namespace shadelab;
+
+// The one context and renderer the frame benchmarks share, made on first use. The renderer is
+// declared after the context, so it is destroyed first, while its context still exists.
+struct Lab {
+    std::unique_ptr<HeadlessContext> context;
+    std::unique_ptr<Renderer> renderer;
+    int tessellation = -1;   // of the uploaded sphere
+};
+
+Lab* shared_lab(std::string& error) {
+    static Lab lab;
+    static std::string setup_error;
+    if (!lab.renderer && setup_error.empty()) {
+        lab.context = HeadlessContext::create({800, 600}, setup_error);
+        if (lab.context) {
+            try {
+                // The shaders the built shadelab uses (copied beside it), as cold_render does.
+                const auto shaders = std::filesystem::path(SHADELAB_EXE).parent_path() / "shaders";
+                lab.renderer = std::make_unique<Renderer>(shaders);
+            } catch (const ShaderError& e) {
+                setup_error = e.what();
+            }
+        }
+    }
+    error = setup_error;
+    return lab.renderer ? &lab : nullptr;
+}
+
+enum class Frame { Draw, DrawAndRead };
+
+void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shading, Frame what) {
+    std::string error;
+    Lab* lab = shared_lab(error);
+    if (!lab) return st.SkipWithError(error.c_str());
+    if (lab->context->size() != size && !lab->context->resize(size))
+        return st.SkipWithError("cannot resize the OSMesa buffer");
+    if (lab->tessellation != tessellation) {
+        lab->renderer->set_mesh(make_sphere(tessellation));
+        lab->tessellation = tessellation;
+    }
+    LabState state;
+    state.shading = shading;
+    state.tessellation = tessellation;
+
+    // Untimed warm-up frame, which also checks that the sphere is there (centre != corner).
+    lab->renderer->draw_surface(state, size);
+    const Image first = Renderer::read_pixels(size);
+    if (glGetError() != GL_NO_ERROR) return st.SkipWithError("OpenGL error in the warm-up frame");
+    if (std::memcmp(first.at(size.x / 2, size.y / 2), first.at(0, 0), 4) == 0)
+        return st.SkipWithError("the warm-up frame shows no sphere at the centre");
+
+    for (auto _ : st) {
+        lab->renderer->draw_surface(state, size);
+        if (what == Frame::Draw) glFinish();
+        else benchmark::DoNotOptimize(Renderer::read_pixels(size));
+    }
+}
+
+void cold_render(benchmark::State& st, std::vector<std::string> options) {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::temp_directory_path() / ("shadelab-bench-" + std::to_string(getpid()) + ".png");
+    std::vector<std::string> args = {SHADELAB_EXE, "render", "--out", out.string()};
+    args.insert(args.end(), options.begin(), options.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    for (auto _ : st) {
+        pid_t pid = 0;
+        if (posix_spawn(&pid, SHADELAB_EXE, nullptr, nullptr, argv.data(), environ) != 0) {
+            st.SkipWithError("cannot start " SHADELAB_EXE);
+            break;
+        }
+        int status = 0;
+        if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            st.SkipWithError("shadelab render did not exit with status 0");
+            break;
+        }
+    }
+    std::error_code ignored;
+    fs::remove(out, ignored);
+}
+
+const char* name(Shading s) {
+    switch (s) {
+        case Shading::Flat: return "flat";
+        case Shading::Gouraud: return "gouraud";
+        case Shading::Phong: return "phong";
+    }
+    return "?";
+}
+
+void add_frame(Shading shading, glm::ivec2 size, int tessellation) {
+    for (Frame what : {Frame::Draw, Frame::DrawAndRead}) {
+        const std::string label = std::string("frame/") + name(shading) + "/" + std::to_string(size.x) + "x" +
+                                  std::to_string(size.y) + "/tess:" + std::to_string(tessellation) +
+                                  (what == Frame::Draw ? "/draw" : "/draw+read");
+        benchmark::RegisterBenchmark(label.c_str(), frame, size, tessellation, shading, what)
+            ->Repetitions(5)
+            ->ReportAggregatesOnly(true)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // In this order, so that each tessellation is uploaded once.
+    for (int tessellation : {32, 256}) {
+        add_frame(Shading::Phong, {800, 600}, tessellation);
+        add_frame(Shading::Phong, {1920, 1080}, tessellation);
+    }
+    add_frame(Shading::Flat, {1920, 1080}, 256);
+    add_frame(Shading::Gouraud, {1920, 1080}, 256);
+    const std::pair<const char*, std::vector<std::string>> cold_variants[] = {{"cold_render", {}},
+                                                                              {"cold_render/plain", {"--plain"}}};
+    for (const auto& [label, options] : cold_variants) {
+        benchmark::RegisterBenchmark(label, cold_render, options)
+            ->Iterations(1)
+            ->Repetitions(10)
+            ->ReportAggregatesOnly(true)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
