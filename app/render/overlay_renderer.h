@@ -1,0 +1,58 @@
+// The 3D overlays over the lit surface, in world coordinates: solid arrows (the n, l, v, r, h
+// gizmos) with an x-ray of their hidden parts, thin lines (normal hedgehogs), and the light's marker.
+#pragma once
+#include "core/mesh.h"
+#include "render/shader_program.h"
+
+#include <vector>
+
+namespace shadelab {
+
+struct Arrow {
+    glm::vec3 origin;      // where the arrow starts (a point on the surface)
+    glm::vec3 direction;   // need not be unit; zero -> not drawn
+    float length;          // world units, along normalize(direction)
+    glm::vec3 color;       // linear RGB
+};
+
+struct LineSegment {
+    glm::vec3 a, b;
+    glm::vec3 color;   // linear RGB
+};
+
+// Each draw call leaves the GL state it found (depth, culling, blending, program, bindings).
+class OverlayRenderer {
+public:
+    explicit OverlayRenderer(const std::filesystem::path& shader_directory);   // throws ShaderError
+    ~OverlayRenderer();
+    OverlayRenderer(const OverlayRenderer&) = delete;
+    OverlayRenderer& operator=(const OverlayRenderer&) = delete;
+
+    // Solid arrows lit by a fixed headlight; their parts behind the scene show at 35% brightness.
+    void draw_arrows(const std::vector<Arrow>& arrows, const glm::mat4& view_projection, glm::vec3 eye);
+    // GL_LINES, depth-tested, one colour per segment.
+    void draw_lines(const std::vector<LineSegment>& lines, const glm::mat4& view_projection);
+    // An emissive sphere with a faint halo ring facing the camera.
+    void draw_marker(glm::vec3 position, float radius, glm::vec3 color, const glm::mat4& view_projection,
+                     glm::vec3 eye);
+
+private:
+    struct Shape {   // a static triangle list, position and normal per corner
+        GLuint vertex_array = 0;
+        GLuint buffer = 0;
+        GLsizei triangles = 0;
+    };
+    static Shape upload(const Mesh& mesh);
+    static void release(Shape& shape);
+    // Draws triangles [first, first + count) of shape with u_model = model.
+    void draw(const Shape& shape, const glm::mat4& model, GLsizei first, GLsizei count);
+
+    ShaderProgram solids_;   // overlay.vert/.frag
+    ShaderProgram lines_;    // lines.vert/.frag
+    Shape arrow_, sphere_, halo_;
+    GLsizei arrow_shaft_triangles_ = 0;   // the shaft comes first in arrow_, then the head
+    GLuint line_vertex_array_ = 0, line_buffer_ = 0;
+    GLsizeiptr line_capacity_ = 0;   // bytes allocated in line_buffer_
+};
+
+}  // namespace shadelab
