@@ -24,7 +24,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_subdirectory(third_party)
 
 # Warnings for our own code only.
-set(SHADELAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-restrict: GCC 12 reports false positives for std::string concatenation at -O3 (GCC bug 105329).
+set(SHADELAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
 if(SHADELAB_WERROR)
   list(APPEND SHADELAB_WARNINGS -Werror)
 endif()

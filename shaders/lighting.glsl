@@ -4,9 +4,9 @@
 //   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  clamped to [0,1]
 //   S = max(0, r.v)^alpha (Phong, r = 2(n.l)n - l)   or   max(0, n.h)^alpha' (Blinn-Phong)
 
-const int SHADING_FLAT = 0;        // the enums of app/core/lab_state.h
-const int SHADING_GOURAUD = 1;
-const int SHADING_PHONG = 2;
+#define SHADING_FLAT 0             // the enums of app/core/lab_state.h
+#define SHADING_GOURAUD 1
+#define SHADING_PHONG 2
 const int LIGHTING_PHONG = 0;
 const int LIGHTING_BLINN_PHONG = 1;
 

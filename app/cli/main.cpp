@@ -2,6 +2,8 @@
 #include "cli/exit_codes.h"
 #include "cli/params_command.h"
 #include "cli/render_command.h"
+#include "core/params.h"
+#include "platform/window.h"
 #include "shadelab/version.h"
 
 #include <cstdlib>
@@ -14,9 +16,10 @@ namespace {
 constexpr const char* kUsage = R"(ShadeLab - an interactive lab for local lighting and shading models
 
 Usage:
-  shadelab                          open the lab in a window (headless: render the default state)
+  shadelab [--set KEY=VALUE]... [--state FILE] [window options]
+                                    open the lab in a window (no display: render the default state)
   shadelab render [--set KEY=VALUE]... [--state FILE] [--size WxH] [--plain]
-                  [--pick X,Y] [--report FILE.json] [--shaders DIR] --out FILE.png
+                  [--pick X,Y] [--report FILE.json] [--ui] [--shaders DIR] --out FILE.png
   shadelab params                   list every state parameter, its values and meaning
   shadelab --help | --version
 
@@ -25,22 +28,24 @@ render:
   --state FILE      a file of KEY=VALUE lines ('#' starts a comment)
   --size WxH        image size, default 800x600, at most 8192 on a side
   --plain           only the lit surface over the background, no overlays
+  --ui              also draw the panel and readout, exactly as the window shows them
   --pick X,Y        pick the pixel at column X, row Y (origin top-left)
   --report FILE     write the readout at the pick as JSON (needs --pick)
   --shaders DIR     load the GLSL files from DIR (also: SHADELAB_SHADERS)
   --out FILE.png    where to write the image
 
+window (Ctrl+Q quits, F1 shows the keys):
+  --size WxH             window size, default 1440x900
+  --benchmark-frames N   render N frames without vsync, print the frames per second, exit
+  --screenshot FILE.png  save the window's first settled frame and exit
+  --save-state FILE      write the lab state (KEY=VALUE lines) there on exit
+
 Exit status: 0 success, 1 failure (no OpenGL context, shader error), 2 bad input.
 )";
 
-int open_lab() {
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((display && *display) || (wayland && *wayland)) {
-        std::cerr << "shadelab: the interactive window is not built yet; rendering headless instead\n";
-    } else {
-        std::cout << "shadelab: no display found (DISPLAY is not set): rendering the default state headless\n";
-    }
+// Without a display, the default state is rendered headless and its path printed.
+int render_default_state() {
+    std::cout << "shadelab: no display (DISPLAY is not set): rendering the default state headless instead\n";
     const char* cache = std::getenv("XDG_CACHE_HOME");
     const char* home = std::getenv("HOME");
     const std::filesystem::path folder = cache && *cache ? std::filesystem::path(cache) / "shadelab"
@@ -55,11 +60,49 @@ int open_lab() {
     return status;
 }
 
+// shadelab [--set KEY=VALUE]... [--state FILE] [--size WxH] [--benchmark-frames N] [--screenshot FILE]
+//          [--save-state FILE]
+int open_lab(const std::vector<std::string>& args) {
+    shadelab::WindowOptions window;
+    std::vector<std::string> state_args, errors;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const bool has_value = i + 1 < args.size();
+        if (args[i] == "--benchmark-frames" && has_value) {
+            const auto n = shadelab::parse_int(args[++i]);
+            if (!n || *n < 1) errors.push_back("--benchmark-frames '" + args[i] + "' is not accepted: expected a positive integer");
+            else window.benchmark_frames = *n;
+        } else if (args[i] == "--size" && has_value) {
+            const auto size = shadelab::parse_size(args[++i]);
+            if (!size) errors.push_back("--size '" + args[i] + "' is not accepted: expected WxH (for example 1280x720)");
+            else window.size = *size;
+        } else if (args[i] == "--screenshot" && has_value) {
+            window.screenshot = args[++i];
+        } else if (args[i] == "--save-state" && has_value) {
+            window.save_state = args[++i];
+        } else if ((args[i] == "--set" || args[i] == "--state" || args[i] == "--shaders") && has_value) {
+            state_args.push_back(args[i]);
+            state_args.push_back(args[++i]);
+        } else {
+            errors.push_back("unknown option '" + args[i] + "' (see shadelab --help)");
+        }
+    }
+    state_args.insert(state_args.end(), {"--out", "unused.png"});
+    const shadelab::RenderOptions options = shadelab::parse_render_options(state_args, errors);
+    if (!errors.empty()) {
+        for (const auto& e : errors) std::cerr << "shadelab: " << e << "\n";
+        return shadelab::kExitBadInput;
+    }
+    if (!shadelab::display_available()) return render_default_state();
+    window.shaders = options.shaders;
+    return shadelab::run_window(options.state, window);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty()) return open_lab();
+    if (args.empty() || (args[0].rfind("--", 0) == 0 && args[0] != "--help" && args[0] != "--version"))
+        return open_lab(args);
     const std::string& command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command == "--help" || command == "-h" || command == "help") {

@@ -6,6 +6,7 @@
 #include "core/params.h"
 #include "core/picking.h"
 #include "platform/headless_context.h"
+#include "platform/headless_lab.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
@@ -60,6 +61,8 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
         };
         if (arg == "--plain") {
             o.plain = true;
+        } else if (arg == "--ui") {
+            o.ui = true;
         } else if (arg == "--set") {
             if (auto v = value()) assignments.push_back(*v);
         } else if (arg == "--state") {
@@ -97,10 +100,64 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
         else o.pick = pixel;
     }
     if (!o.report.empty() && !pick_text) errors.push_back("--report needs --pick X,Y (the pixel to report on)");
+    if (o.plain && o.ui) errors.push_back("--plain and --ui exclude each other (--plain draws only the lit surface)");
     if (o.out.empty()) errors.push_back("render needs --out FILE.png");
     else if (o.out.extension() != ".png") errors.push_back("--out '" + o.out.string() + "' must end in .png");
     return o;
 }
+
+namespace {
+
+struct Rendered {
+    Image image;
+    Readout readout;                      // at the pick, if there is one
+    std::optional<glm::vec3> pixel_color; // the lit surface's pixel there, before any overlay
+};
+
+// Whether anything is drawn over the surface: a pick's gizmos, hedgehogs, the heatmap's colour
+// bar, the lobe plot or the panel need the lab's ImGui frame; the rest the renderer alone draws.
+bool needs_lab_frame(const RenderOptions& o) {
+    const Overlays& show = o.state.show;
+    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split || show.lobe_plot);
+}
+
+// The lit surface only: the renderer alone, the readout over the whole image. Without overlays
+// the lab frame draws these same pixels; this path just starts faster.
+Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& error) {
+    auto context = HeadlessContext::create(o.size, error);
+    if (!context) return {};
+    Renderer renderer(find_shader_directory(o.shaders));
+    renderer.set_mesh(mesh);
+    renderer.draw_surface(o.state, o.size);
+    Rendered r{Renderer::read_pixels(o.size), {}, {}};
+    if (o.pick) {
+        r.readout = make_readout(o.state, mesh, o.size, *o.pick);
+        if (r.readout.hit) r.pixel_color = r.image.color(o.pick->x, o.pick->y);
+    }
+    return r;
+}
+
+// The lab's own frame, as the window draws it (with the panel if --ui).
+Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error) {
+    auto lab = HeadlessLab::create(o.size, find_shader_directory(o.shaders), error);
+    if (!lab) return {};
+    lab->view().ui.show_panel = o.ui;
+    lab->view().use_mesh(o.state, mesh);
+    LabState state = o.state;
+    lab->frame(state);   // lays out the view, so the pick knows where the 3D view is
+    const bool hit = o.pick && lab->view().pick_pixel(state, glm::vec2(*o.pick));
+    // The panel's auto-sized parts need ImGui's layout to settle; the 3D view alone does not.
+    Rendered r{o.ui ? lab->settled_frame(state) : lab->frame(state), {}, {}};
+    if (o.pick) {
+        r.readout = lab->view().info().readout;
+        r.readout.hit = hit && r.readout.hit;
+        r.readout.pixel = *o.pick;
+        if (r.readout.hit) r.pixel_color = lab->view().info().gpu_color;
+    }
+    return r;
+}
+
+}  // namespace
 
 int render_to_files(const RenderOptions& o) {
     const ObjLoadResult mesh = load_state_mesh(o.state);
@@ -112,32 +169,29 @@ int render_to_files(const RenderOptions& o) {
     for (const auto& w : frame.warnings) std::cerr << "shadelab: warning: " << w << "\n";
 
     std::string error;
-    auto context = HeadlessContext::create(o.size, error);
-    if (!context) {
-        std::cerr << "shadelab: " << error << "\n";
-        return kExitFailure;
-    }
+    Rendered rendered;
     try {
-        Renderer renderer(find_shader_directory(o.shaders));
-        renderer.set_mesh(*mesh.mesh);
-        renderer.draw_surface(o.state, o.size);
-        const Image image = Renderer::read_pixels(o.size);
-
-        if (o.pick && !o.report.empty()) {
-            const Readout readout = make_readout(o.state, *mesh.mesh, o.size, *o.pick);
-            const auto pixel_color = readout.hit ? std::optional(image.color(o.pick->x, o.pick->y)) : std::nullopt;
-            if (auto e = write_text_file(o.report, report_json(o.state, readout, pixel_color, frame.warnings))) {
-                std::cerr << "shadelab: " << *e << "\n";
-                return kExitBadInput;
-            }
-        }
-        if (auto e = write_png(o.out, image)) {
-            std::cerr << "shadelab: " << *e << "\n";
-            return kExitBadInput;
-        }
+        rendered = needs_lab_frame(o) ? render_lab(o, *mesh.mesh, error) : render_surface(o, *mesh.mesh, error);
     } catch (const ShaderError& e) {
         std::cerr << "shadelab: " << e.what() << "\n";
         return kExitFailure;
+    }
+    if (!error.empty()) {
+        std::cerr << "shadelab: " << error << "\n";
+        return kExitFailure;
+    }
+    // The PNG first; if the report then fails, the PNG goes too: a failed command leaves nothing.
+    if (auto e = write_png(o.out, rendered.image)) {
+        std::cerr << "shadelab: " << *e << "\n";
+        return kExitBadInput;
+    }
+    if (o.pick && !o.report.empty()) {
+        if (auto e = write_text_file(o.report, report_json(o.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
+            std::error_code ignored;
+            fs::remove(o.out, ignored);
+            std::cerr << "shadelab: " << *e << "\n";
+            return kExitBadInput;
+        }
     }
     return kExitOk;
 }

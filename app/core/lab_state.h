@@ -39,11 +39,38 @@ struct Camera {
     bool operator==(const Camera&) const = default;
 };
 
+// What is drawn over the lit surface (none of it with `render --plain`).
+struct Overlays {
+    bool gizmos = true;            // n, l, v, r, h arrows at the pick, with labels and legend
+    bool normals = false;          // hedgehog of the normals in use (and the correct ones if they differ)
+    bool view_vectors = false;     // hedgehog of v: parallel (infinite viewer) or converging (local)
+    bool heatmap = false;          // per pixel, the angle between the normal in use and the correct one
+    bool split = false;            // left: correct normal transform, right: the chosen one
+    float split_position = 0.5f;   // where the divider is, 0 (left edge) .. 1 (right edge)
+    bool lobe_plot = false;        // specular factor against angle, Phong and Blinn-Phong
+    bool operator==(const Overlays&) const = default;
+};
+
+// The classic mistakes, each a switch that shows what goes wrong.
+struct Mistakes {
+    bool unnormalized_halfway = false;   // h = (l + v) / 2 instead of normalised
+    bool no_renormalize = false;         // interpolated normal used without renormalising
+    bool operator==(const Mistakes&) const = default;
+};
+
+// A picked point, kept in object coordinates so it stays glued to the surface.
+struct Pick {
+    bool active = false;
+    glm::vec3 position{0.0f};
+    bool operator==(const Pick&) const = default;
+};
+
 struct LabState {
     Shading shading = Shading::Phong;
     Lighting lighting = Lighting::Phong;
     float exponent = 32.0f;          // alpha, Phong
     float blinn_exponent = 128.0f;   // alpha', Blinn-Phong (about 4 alpha for the same highlight)
+    bool blinn_match = false;        // keep alpha' = 4 alpha (blinn_exponent is then ignored)
     Viewer viewer = Viewer::Local;
     Space space = Space::Eye;
     NormalTransform normal_transform = NormalTransform::InverseTranspose;
@@ -59,6 +86,10 @@ struct LabState {
     Material material;
     Camera camera;
     glm::vec3 background{0.12f, 0.13f, 0.15f};
+
+    Pick pick;
+    Overlays show;
+    Mistakes mistake;
 
     bool operator==(const LabState&) const = default;
 };

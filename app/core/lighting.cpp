@@ -9,10 +9,15 @@ glm::vec3 safe_normalize(glm::vec3 v) {
     return length > 1e-12f ? v / length : glm::vec3(0.0f);
 }
 
+float blinn_exponent(const LabState& state) {
+    return state.blinn_match ? 4.0f * state.exponent : state.blinn_exponent;
+}
+
 LightingInputs lighting_inputs(const LabState& state) {
     LightingInputs in;
     in.model = state.lighting;
-    in.exponent = state.lighting == Lighting::Phong ? state.exponent : state.blinn_exponent;
+    in.exponent = state.lighting == Lighting::Phong ? state.exponent : blinn_exponent(state);
+    in.normalize_halfway = !state.mistake.unnormalized_halfway;
     in.material_color = state.material.color;
     in.light_color = state.light.color;
     in.ka = state.material.ka;

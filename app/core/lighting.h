@@ -19,6 +19,9 @@ struct LightingInputs {
 
 LightingInputs lighting_inputs(const LabState& state);
 
+// alpha' in use: 4 alpha when blinn_match is on, else blinn_exponent.
+float blinn_exponent(const LabState& state);
+
 struct LightingTerms {
     glm::vec3 r{0.0f};                     // reflection of l about n
     glm::vec3 h{0.0f};                     // halfway vector

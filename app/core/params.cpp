@@ -71,6 +71,7 @@ std::string Param::format(const LabState& state) const {
     return std::visit(
         Overloaded{
             [&](const ChoiceAccess& a) { return choices.at(static_cast<std::size_t>(a.get(state))); },
+            [&](const BoolAccess& a) { return std::string(a(s) ? "on" : "off"); },
             [&](const FloatAccess& a) { return format_float(a(s)); },
             [&](const IntAccess& a) { return std::to_string(a(s)); },
             [&](const Vec3Access& a) {
@@ -85,6 +86,7 @@ std::string Param::format(const LabState& state) const {
 std::string Param::type_name() const {
     switch (type) {
         case ParamType::Choice: return "choice";
+        case ParamType::Bool: return "on/off";
         case ParamType::Float: return "number";
         case ParamType::Int: return "integer";
         case ParamType::Vec3: return "x,y,z";
@@ -101,6 +103,7 @@ std::string Param::accepted() const {
             for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
             return "one of " + list;
         }
+        case ParamType::Bool: return "on or off (also true/false, yes/no, 1/0)";
         case ParamType::Float: return "a number in " + format_range(min, max);
         case ParamType::Int:
             return "an integer in [" + std::to_string(int(min)) + ", " + std::to_string(int(max)) + "]";
@@ -123,6 +126,13 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
                         a.set(state, int(i));
                         return std::nullopt;
                     }
+                return rejected;
+            },
+            [&](const BoolAccess& a) -> std::optional<std::string> {
+                for (const char* word : {"on", "true", "yes", "1"})
+                    if (text == word) return a(state) = true, std::nullopt;
+                for (const char* word : {"off", "false", "no", "0"})
+                    if (text == word) return a(state) = false, std::nullopt;
                 return rejected;
             },
             [&](const FloatAccess& a) -> std::optional<std::string> {
@@ -167,6 +177,10 @@ static Param number(std::string name, std::string meaning, float min, float max,
     return Param{std::move(name), ParamType::Float, std::move(meaning), {}, min, max, std::move(field)};
 }
 
+static Param flag(std::string name, std::string meaning, BoolAccess field) {
+    return Param{std::move(name), ParamType::Bool, std::move(meaning), {}, 0, 1, std::move(field)};
+}
+
 static Param vec3(std::string name, std::string meaning, float min, float max, Vec3Access field,
                   ParamType type = ParamType::Vec3) {
     return Param{std::move(name), type, std::move(meaning), {}, min, max, std::move(field)};
@@ -187,6 +201,8 @@ static std::vector<Param> make_params() {
                [](S& s) -> float& { return s.exponent; }),
         number("blinn_exponent", "Blinn-Phong shininess alpha' in (n.h)^alpha' (about 4 alpha matches Phong)",
                1, 8192, [](S& s) -> float& { return s.blinn_exponent; }),
+        flag("blinn_match", "keep alpha' = 4 alpha, so Blinn-Phong's highlight matches Phong's size",
+             [](S& s) -> bool& { return s.blinn_match; }),
         choice<Viewer>("viewer", "infinite: one v = -look for the frame; local: v = (e - p)/|e - p|",
                        {"infinite", "local"}, [](S& s) -> Viewer& { return s.viewer; }),
         choice<Space>("space", "coordinate system the lighting is computed in",
@@ -226,6 +242,27 @@ static std::vector<Param> make_params() {
         number("camera.near", "near clipping distance", 0.001f, 100, [](S& s) -> float& { return s.camera.near; }),
         number("camera.far", "far clipping distance", 0.01f, 10000, [](S& s) -> float& { return s.camera.far; }),
         color("background", "background colour (linear RGB)", [](S& s) -> glm::vec3& { return s.background; }),
+        flag("pick.active", "whether a point is picked", [](S& s) -> bool& { return s.pick.active; }),
+        vec3("pick.position", "the picked point in object coordinates (glued to the surface)", -1000, 1000,
+             [](S& s) -> glm::vec3& { return s.pick.position; }),
+        flag("show.gizmos", "draw n, l, v, r, h as labelled arrows at the pick",
+             [](S& s) -> bool& { return s.show.gizmos; }),
+        flag("show.normals", "normal hedgehog: the normals in use (and the correct ones where they differ)",
+             [](S& s) -> bool& { return s.show.normals; }),
+        flag("show.view_vectors", "hedgehog of v: parallel for the infinite viewer, converging for the local one",
+             [](S& s) -> bool& { return s.show.view_vectors; }),
+        flag("show.heatmap", "colour each pixel by the angle between the normal in use and the correct one",
+             [](S& s) -> bool& { return s.show.heatmap; }),
+        flag("show.split", "split view: correct normal transform on the left, the chosen one on the right",
+             [](S& s) -> bool& { return s.show.split; }),
+        number("show.split_position", "where the split view's divider is, 0 = left edge, 1 = right edge", 0, 1,
+               [](S& s) -> float& { return s.show.split_position; }),
+        flag("show.lobe_plot", "plot the specular factor against angle for Phong and Blinn-Phong",
+             [](S& s) -> bool& { return s.show.lobe_plot; }),
+        flag("mistake.unnormalized_halfway", "classic mistake: h = (l + v)/2, not normalised",
+             [](S& s) -> bool& { return s.mistake.unnormalized_halfway; }),
+        flag("mistake.no_renormalize", "classic mistake: the interpolated normal is not renormalised per pixel",
+             [](S& s) -> bool& { return s.mistake.no_renormalize; }),
     };
 }
 

@@ -13,17 +13,18 @@
 
 namespace shadelab {
 
-enum class ParamType { Choice, Float, Int, Vec3, Color, Text };
+enum class ParamType { Choice, Bool, Float, Int, Vec3, Color, Text };
 
 struct ChoiceAccess {
     std::function<int(const LabState&)> get;
     std::function<void(LabState&, int)> set;
 };
+using BoolAccess = std::function<bool&(LabState&)>;
 using FloatAccess = std::function<float&(LabState&)>;
 using IntAccess = std::function<int&(LabState&)>;
 using Vec3Access = std::function<glm::vec3&(LabState&)>;   // Vec3 and Color
 using TextAccess = std::function<std::string&(LabState&)>;
-using ParamAccess = std::variant<ChoiceAccess, FloatAccess, IntAccess, Vec3Access, TextAccess>;
+using ParamAccess = std::variant<ChoiceAccess, BoolAccess, FloatAccess, IntAccess, Vec3Access, TextAccess>;
 
 struct Param {
     std::string name;

@@ -51,6 +51,53 @@ std::optional<PickHit> pick(const Mesh& mesh, const glm::mat4& model, const Ray&
     return best;
 }
 
+// Barycentrics of the point of triangle abc closest to p (Ericson, Real-Time Collision Detection 5.1.5).
+static glm::vec3 closest_on_triangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+    const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+    const glm::vec3 bp = p - b;
+    const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+    const float vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        const float v = d1 / (d1 - d3);
+        return {1 - v, v, 0};
+    }
+    const glm::vec3 cp = p - c;
+    const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+    const float vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        const float w = d2 / (d2 - d6);
+        return {1 - w, 0, w};
+    }
+    const float va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return {0, 1 - w, w};
+    }
+    const float denominator = va + vb + vc;
+    if (denominator == 0.0f) return {1, 0, 0};   // degenerate triangle
+    const float v = vb / denominator, w = vc / denominator;
+    return {1 - v - w, v, w};
+}
+
+std::optional<PickHit> closest_surface_point(const Mesh& mesh, glm::vec3 object_point) {
+    std::optional<PickHit> best;
+    float nearest = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const glm::uvec3 t = mesh.triangles[i];
+        const glm::vec3 b = closest_on_triangle(object_point, mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+        const glm::vec3 p = surface_point(mesh, i, b);
+        const float d = glm::distance(p, object_point);
+        if (d >= nearest) continue;
+        nearest = d;
+        best = PickHit{i, b, 0.0f, p, p};
+    }
+    return best;
+}
+
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, const PickHit& hit) {
     const LightingFrame frame = make_lighting_frame(state, aspect_of(image_size));
     Readout r;

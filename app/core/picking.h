@@ -27,6 +27,11 @@ struct PickHit {
 // The nearest triangle of mesh (placed in the world by model) hit by the ray, either side.
 std::optional<PickHit> pick(const Mesh& mesh, const glm::mat4& model, const Ray& ray);
 
+// The point of the mesh nearest to object_point (object coordinates), as a hit on its triangle;
+// nullopt for a mesh without triangles. This keeps a pick glued to the surface when the mesh or
+// its tessellation changes.
+std::optional<PickHit> closest_surface_point(const Mesh& mesh, glm::vec3 object_point);
+
 struct Readout {
     bool hit = false;
     glm::ivec2 pixel{0};

@@ -16,10 +16,10 @@ glm::vec3 view_vector(const LightingFrame& frame, glm::vec3 position) {
 }
 
 static SurfaceSample light_at(const LightingInputs& in, const LightingFrame& frame, glm::vec3 position,
-                              glm::vec3 normal) {
+                              glm::vec3 normal, bool renormalize = true) {
     SurfaceSample s;
     s.position = position;
-    s.n = safe_normalize(normal);
+    s.n = renormalize ? safe_normalize(normal) : normal;
     s.l = light_vector(frame, position);
     s.v = view_vector(frame, position);
     s.terms = evaluate_lighting(in, s.n, s.l, s.v);
@@ -54,6 +54,11 @@ SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, c
             return s;
         }
         case Shading::Phong: break;
+    }
+    if (state.mistake.no_renormalize) {
+        // The classic mistake: unit normals per vertex, their interpolation used as it comes (too short).
+        for (auto& n : normal_at) n = safe_normalize(n);
+        return light_at(in, frame, interpolate(position_at), interpolate(normal_at), false);
     }
     return light_at(in, frame, interpolate(position_at), interpolate(normal_at));
 }

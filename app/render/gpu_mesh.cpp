@@ -6,49 +6,77 @@
 namespace shadelab {
 
 namespace {
-struct Vertex {
+
+struct SmoothVertex {
     glm::vec3 position;
     glm::vec3 normal;
+};
+
+struct FlatVertex {
+    glm::vec3 position;
     glm::vec3 face_normal;
     glm::vec3 centroid;
 };
+
+void attribute(GLuint index, GLsizei stride, std::size_t offset) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+}
+
+template <class Vertex>
+void upload(GLenum target, GLuint buffer, const std::vector<Vertex>& data) {
+    glBindBuffer(target, buffer);
+    glBufferData(target, GLsizeiptr(data.size() * sizeof(Vertex)), data.data(), GL_STATIC_DRAW);
+}
+
 }  // namespace
 
 GpuMesh::GpuMesh(const Mesh& mesh) {
-    std::vector<Vertex> vertices;
-    vertices.reserve(mesh.triangles.size() * 3);
+    std::vector<SmoothVertex> smooth;
+    smooth.reserve(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) smooth.push_back({mesh.positions[i], mesh.normals[i]});
+    std::vector<FlatVertex> flat;
+    flat.reserve(mesh.triangles.size() * 3);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3 corners = mesh.triangles[t];
-        const glm::vec3 face_normal = mesh.face_normal(t);
         const glm::vec3 centroid =
             (mesh.positions[corners.x] + mesh.positions[corners.y] + mesh.positions[corners.z]) / 3.0f;
-        for (int i = 0; i < 3; ++i)
-            vertices.push_back({mesh.positions[corners[i]], mesh.normals[corners[i]], face_normal, centroid});
+        for (int i = 0; i < 3; ++i) flat.push_back({mesh.positions[corners[i]], mesh.face_normal(t), centroid});
     }
-    vertex_count_ = GLsizei(vertices.size());
+    index_count_ = GLsizei(mesh.triangles.size() * 3);
+    flat_vertex_count_ = GLsizei(flat.size());
 
-    glGenVertexArrays(1, &vertex_array_);
-    glBindVertexArray(vertex_array_);
-    glGenBuffers(1, &buffer_);
-    glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
-    const std::size_t offsets[] = {offsetof(Vertex, position), offsetof(Vertex, normal),
-                                   offsetof(Vertex, face_normal), offsetof(Vertex, centroid)};
-    for (GLuint i = 0; i < 4; ++i) {
-        glEnableVertexAttribArray(i);
-        glVertexAttribPointer(i, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offsets[i]));
-    }
+    glGenBuffers(3, buffers_);
+    glGenVertexArrays(1, &smooth_vertex_array_);
+    glBindVertexArray(smooth_vertex_array_);
+    upload(GL_ARRAY_BUFFER, buffers_[0], smooth);
+    upload(GL_ELEMENT_ARRAY_BUFFER, buffers_[1], mesh.triangles);
+    attribute(0, sizeof(SmoothVertex), offsetof(SmoothVertex, position));
+    attribute(1, sizeof(SmoothVertex), offsetof(SmoothVertex, normal));
+
+    glGenVertexArrays(1, &flat_vertex_array_);
+    glBindVertexArray(flat_vertex_array_);
+    upload(GL_ARRAY_BUFFER, buffers_[2], flat);
+    attribute(0, sizeof(FlatVertex), offsetof(FlatVertex, position));
+    attribute(1, sizeof(FlatVertex), offsetof(FlatVertex, face_normal));
+    attribute(2, sizeof(FlatVertex), offsetof(FlatVertex, centroid));
     glBindVertexArray(0);
 }
 
 GpuMesh::~GpuMesh() {
-    glDeleteBuffers(1, &buffer_);
-    glDeleteVertexArrays(1, &vertex_array_);
+    glDeleteBuffers(3, buffers_);
+    glDeleteVertexArrays(1, &smooth_vertex_array_);
+    glDeleteVertexArrays(1, &flat_vertex_array_);
 }
 
-void GpuMesh::draw() const {
-    glBindVertexArray(vertex_array_);
-    glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+void GpuMesh::draw(Shading shading) const {
+    if (shading == Shading::Flat) {
+        glBindVertexArray(flat_vertex_array_);
+        glDrawArrays(GL_TRIANGLES, 0, flat_vertex_count_);
+    } else {
+        glBindVertexArray(smooth_vertex_array_);
+        glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    }
     glBindVertexArray(0);
 }
 

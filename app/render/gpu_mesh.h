@@ -1,6 +1,9 @@
-// A mesh on the GPU, one vertex per triangle corner so that each corner can carry its
-// triangle's face normal and centroid (flat shading lights with those, not the shared normals).
+// A mesh on the GPU, twice: indexed with its vertex normals (Gouraud and Phong shading, where
+// the vertex cache shares each vertex between its triangles), and one vertex per triangle corner
+// carrying its triangle's face normal and centroid (flat shading lights with those, not with the
+// shared normals).
 #pragma once
+#include "core/lab_state.h"
 #include "core/mesh.h"
 #include "render/gl.h"
 
@@ -13,12 +16,13 @@ public:
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    void draw() const;
+    // Attributes: 0 position, 1 normal (the face normal for flat shading), 2 triangle centroid.
+    void draw(Shading shading) const;
 
 private:
-    GLuint vertex_array_ = 0;
-    GLuint buffer_ = 0;
-    GLsizei vertex_count_ = 0;
+    GLuint smooth_vertex_array_ = 0, flat_vertex_array_ = 0;
+    GLuint buffers_[3] = {};   // smooth vertices, smooth indices, flat vertices
+    GLsizei index_count_ = 0, flat_vertex_count_ = 0;
 };
 
 }  // namespace shadelab

@@ -18,8 +18,9 @@ static std::optional<std::string> rename_into_place(const fs::path& temporary, c
     std::error_code error;
     fs::rename(temporary, path, error);
     if (!error) return std::nullopt;
+    const std::string reason = error.message();
     fs::remove(temporary, error);
-    return path.string() + ": cannot write: " + std::strerror(errno);
+    return path.string() + ": cannot write: " + reason;
 }
 
 std::optional<std::string> write_png(const fs::path& path, const Image& image) {

@@ -1,64 +1,117 @@
 #include "render/renderer.h"
 
+#include "core/colormap.h"
 #include "core/lighting.h"
 #include "core/transforms.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shadelab {
 
-Renderer::Renderer(const std::filesystem::path& shader_directory)
-    : surface_(shader_directory, "surface.vert", "surface.frag") {}
+Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
+    surface_program(Shading::Phong, false);   // report shader errors now, not at the first frame
+}
+
+ShaderProgram& Renderer::surface_program(Shading shading, bool heatmap) {
+    auto& program = programs_[{shading, heatmap}];
+    if (!program) {
+        const std::string defines = "#define SHADING " + std::to_string(int(shading)) + "\n" +
+                                    (heatmap ? "#define HEATMAP 1\n" : "");
+        program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
+    }
+    return *program;
+}
 
 void Renderer::set_mesh(const Mesh& mesh) { mesh_ = std::make_unique<GpuMesh>(mesh); }
 
-void Renderer::set_lighting_uniforms(const LabState& state, const LightingFrame& frame) {
+static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state, const LightingFrame& frame) {
     const LightingInputs in = lighting_inputs(state);
-    surface_.set("u_lighting_model", int(in.model));
-    surface_.set("u_exponent", in.exponent);
-    surface_.set("u_normalize_halfway", in.normalize_halfway);
-    surface_.set("u_material_color", in.material_color);
-    surface_.set("u_light_color", in.light_color);
-    surface_.set("u_ka", in.ka);
-    surface_.set("u_kd", in.kd);
-    surface_.set("u_ks", in.ks);
+    surface.set("u_lighting_model", int(in.model));
+    surface.set("u_exponent", in.exponent);
+    surface.set("u_normalize_halfway", in.normalize_halfway);
+    surface.set("u_material_color", in.material_color);
+    surface.set("u_light_color", in.light_color);
+    surface.set("u_ka", in.ka);
+    surface.set("u_kd", in.kd);
+    surface.set("u_ks", in.ks);
 
-    surface_.set("u_point_to_space", frame.point_to_space);
-    surface_.set("u_divide_by_w", frame.divide_by_w);
-    surface_.set("u_normal_to_space", frame.normal_to_space);
-    surface_.set("u_local_viewer", frame.local_viewer);
-    surface_.set("u_eye", frame.eye);
-    surface_.set("u_view_dir", frame.view_dir);
-    surface_.set("u_light", frame.light);
+    surface.set("u_point_to_space", frame.point_to_space);
+    surface.set("u_divide_by_w", frame.divide_by_w);
+    surface.set("u_normal_to_space", frame.normal_to_space);
+    surface.set("u_local_viewer", frame.local_viewer);
+    surface.set("u_eye", frame.eye);
+    surface.set("u_view_dir", frame.view_dir);
+    surface.set("u_light", frame.light);
 }
 
-void Renderer::draw_surface(const LabState& state, glm::ivec2 size) {
-    glViewport(0, 0, size.x, size.y);
+void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, framebuffer_size.x, framebuffer_size.y);
     glClearColor(state.background.x, state.background.y, state.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!mesh_) return;
+}
 
-    const float aspect = float(size.x) / float(size.y);
+void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool heatmap) {
+    if (!mesh_) return;
+    const glm::mat4 model = model_matrix(state);
     const glm::mat4 model_view_projection =
-        projection_matrix(state.camera, aspect) * view_matrix(state.camera) * model_matrix(state);
+        projection_matrix(state.camera, viewport.aspect()) * view_matrix(state.camera) * model;
+    glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    surface_.use();
-    surface_.set("u_model_view_projection", model_view_projection);
-    surface_.set("u_shading", int(state.shading));
-    set_lighting_uniforms(state, make_lighting_frame(state, aspect));
-    mesh_->draw();
+    glDisable(GL_BLEND);
+    ShaderProgram& surface = surface_program(state.shading, heatmap);
+    surface.use();
+    surface.set("u_model_view_projection", model_view_projection);
+    surface.set("u_renormalize", !state.mistake.no_renormalize);
+    if (heatmap) {
+        surface.set("u_heat_max_degrees", kHeatmapMaxDegrees);
+        surface.set("u_heat_used", normal_matrix(glm::mat3(model), state.normal_transform).matrix);
+        surface.set("u_heat_correct", normal_matrix(glm::mat3(model), NormalTransform::InverseTranspose).matrix);
+    }
+    set_lighting_uniforms(surface, state, make_lighting_frame(state, viewport.aspect()));
+    mesh_->draw(state.shading);
+}
+
+void Renderer::draw_lit(const LabState& state, Viewport viewport) { draw_surface_pass(state, viewport, false); }
+
+void Renderer::draw_scene(const LabState& state, Viewport viewport) {
+    const bool heatmap = state.show.heatmap;
+    if (!state.show.split) {
+        draw_surface_pass(state, viewport, heatmap);
+        return;
+    }
+    // Both halves share the camera and the viewport; the scissor decides who draws where.
+    const int divider = viewport.origin.x + int(std::lround(state.show.split_position * float(viewport.size.x)));
+    LabState correct = state;
+    correct.normal_transform = NormalTransform::InverseTranspose;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
+    draw_surface_pass(correct, viewport, heatmap);
+    glScissor(divider, viewport.origin.y, viewport.origin.x + viewport.size.x - divider, viewport.size.y);
+    draw_surface_pass(state, viewport, heatmap);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_surface(const LabState& state, glm::ivec2 size) {
+    clear(state, size);
+    draw_lit(state, Viewport{{0, 0}, size});
 }
 
 Image Renderer::read_pixels(glm::ivec2 size) {
     Image image(size.x, size.y);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> bottom_up(image.rgba.size());
-    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    // GL rows run bottom-up; flip in place (one row of scratch, not a second image).
     const std::size_t row = std::size_t(size.x) * 4;
-    for (int y = 0; y < size.y; ++y)   // GL rows run bottom-up
-        std::copy_n(&bottom_up[std::size_t(size.y - 1 - y) * row], row, image.at(0, y));
+    std::vector<std::uint8_t> scratch(row);
+    for (int top = 0, bottom = size.y - 1; top < bottom; ++top, --bottom) {
+        std::copy_n(image.at(0, top), row, scratch.data());
+        std::copy_n(image.at(0, bottom), row, image.at(0, top));
+        std::copy_n(scratch.data(), row, image.at(0, bottom));
+    }
     return image;
 }
 

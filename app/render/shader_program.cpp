@@ -39,7 +39,7 @@ struct Source {
     std::vector<std::string> files;   // index = source-string number
 };
 
-static Source load_source(const fs::path& directory, const std::string& file) {
+static Source load_source(const fs::path& directory, const std::string& file, const std::string& defines) {
     Source source;
     source.files.push_back(file);
     std::istringstream lines(read_file(directory / file));
@@ -56,6 +56,8 @@ static Source load_source(const fs::path& directory, const std::string& file) {
             source.text += "#line " + std::to_string(line_number + 1) + " 0\n";
         } else {
             source.text += line + "\n";
+            if (line.rfind("#version", 0) == 0 && !defines.empty())
+                source.text += defines + "#line " + std::to_string(line_number + 1) + " 0\n";
         }
     }
     return source;
@@ -78,8 +80,8 @@ static std::string translate_log(const std::string& log, const Source& source, c
     return out;
 }
 
-static GLuint compile(GLenum stage, const fs::path& directory, const std::string& file) {
-    const Source source = load_source(directory, file);
+static GLuint compile(GLenum stage, const fs::path& directory, const std::string& file, const std::string& defines) {
+    const Source source = load_source(directory, file, defines);
     const GLuint shader = glCreateShader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader, 1, &text, nullptr);
@@ -99,11 +101,11 @@ static GLuint compile(GLenum stage, const fs::path& directory, const std::string
 }
 
 ShaderProgram::ShaderProgram(const fs::path& directory, const std::string& vertex_file,
-                             const std::string& fragment_file) {
-    const GLuint vertex = compile(GL_VERTEX_SHADER, directory, vertex_file);
+                             const std::string& fragment_file, const std::string& defines) {
+    const GLuint vertex = compile(GL_VERTEX_SHADER, directory, vertex_file, defines);
     GLuint fragment = 0;
     try {
-        fragment = compile(GL_FRAGMENT_SHADER, directory, fragment_file);
+        fragment = compile(GL_FRAGMENT_SHADER, directory, fragment_file, defines);
     } catch (...) {
         glDeleteShader(vertex);
         throw;

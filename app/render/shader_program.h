@@ -21,8 +21,9 @@ std::filesystem::path find_shader_directory(const std::filesystem::path& overrid
 class ShaderProgram {
 public:
     // Throws ShaderError naming the file and line of any compile or link error.
+    // defines: "#define ..." lines placed right after each stage's #version line.
     ShaderProgram(const std::filesystem::path& directory, const std::string& vertex_file,
-                  const std::string& fragment_file);
+                  const std::string& fragment_file, const std::string& defines = "");
     ~ShaderProgram();
     ShaderProgram(const ShaderProgram&) = delete;
     ShaderProgram& operator=(const ShaderProgram&) = delete;

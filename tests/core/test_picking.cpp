@@ -56,3 +56,20 @@ TEST(Picking, ReadoutSaysWhenThePointFacesAwayFromTheLight) {
     EXPECT_TRUE(r.faces_away_from_light);
     EXPECT_EQ(r.sample.terms.specular, glm::vec3(0.0f));
 }
+
+TEST(Picking, ClosestSurfacePointFindsThePickAgainAfterRetessellation) {
+    const LabState s;
+    const Readout r = make_readout(s, make_sphere(32), {800, 600}, glm::ivec2{450, 260});
+    ASSERT_TRUE(r.hit);
+    const auto again = closest_surface_point(make_sphere(32), r.at.object_position);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->triangle, r.at.triangle);
+    EXPECT_LT(glm::distance(again->object_position, r.at.object_position), 1e-5f);
+    const auto finer = closest_surface_point(make_sphere(128), r.at.object_position);
+    ASSERT_TRUE(finer);
+    EXPECT_LT(glm::distance(finer->object_position, r.at.object_position), 0.01f);
+    // Off the surface: the nearest point is on it, in the same direction.
+    const auto outside = closest_surface_point(make_sphere(64), {0.0f, 0.0f, 2.0f});
+    ASSERT_TRUE(outside);
+    EXPECT_NEAR(outside->object_position.z, 1.0f, 1e-3f);
+}

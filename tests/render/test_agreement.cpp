@@ -29,6 +29,7 @@ struct Combination {
     Viewer viewer;
     Space space;
     NormalTransform normal_transform;
+    bool mistakes = false;   // both classic mistakes on: h = (l+v)/2, normal not renormalised
 };
 
 std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
@@ -44,6 +45,7 @@ std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
     std::string name;
     for (const char* key : {"shading", "lighting", "viewer", "space", "normal_transform"})
         name += (name.empty() ? "" : "_") + find_param(key)->format(s);
+    if (info.param.mistakes) name += "_with_mistakes";
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -58,6 +60,9 @@ std::vector<Combination> all_combinations() {
                     for (NormalTransform nt : {NormalTransform::InverseTranspose, NormalTransform::Model,
                                                NormalTransform::Cofactor})
                         all.push_back({sh, li, vi, sp, nt});
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Space sp : {Space::World, Space::Clip})
+            all.push_back({sh, Lighting::BlinnPhong, Viewer::Local, sp, NormalTransform::InverseTranspose, true});
     return all;
 }
 
@@ -72,6 +77,7 @@ TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
     s.viewer = GetParam().viewer;
     s.space = GetParam().space;
     s.normal_transform = GetParam().normal_transform;
+    s.mistake.unnormalized_halfway = s.mistake.no_renormalize = GetParam().mistakes;
     s.exponent = 24;
     s.blinn_exponent = 96;
     s.tessellation = 16;   // coarse, so the three shading models really differ
