@@ -17,9 +17,14 @@ target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 
+file(GLOB UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
+add_library(shadelab_ui STATIC ${UI_SOURCES})
+target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends)
+target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
+
 file(GLOB PLATFORM_SOURCES CONFIGURE_DEPENDS platform/*.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
-target_link_libraries(shadelab_platform PUBLIC shadelab_render PkgConfig::OSMESA glfw)
+target_link_libraries(shadelab_platform PUBLIC shadelab_ui PkgConfig::OSMESA glfw)
 target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
@@ -36,3 +41,10 @@ add_custom_target(shadelab_shaders ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR}/shaders
   COMMENT "Copying shaders next to shadelab")
 add_dependencies(shadelab shadelab_shaders)
+
+# lessons: the lesson format (TOML), its parser and validator, checks and per-user progress.
+find_package(tomlplusplus REQUIRED)
+file(GLOB LESSONS_SOURCES CONFIGURE_DEPENDS lessons/*.cpp)
+add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
+target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})

@@ -15,7 +15,8 @@ function(shadelab_test_binary name folder)
   target_compile_definitions(${name} PRIVATE
     SHADELAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SHADELAB_EXE="$<TARGET_FILE:shadelab>")
+    SHADELAB_EXE="$<TARGET_FILE:shadelab>"
+    SHADELAB_GOLDEN_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/golden-output")
   add_dependencies(${name} shadelab)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
@@ -33,3 +34,15 @@ if(BENCH_SOURCES)
   target_compile_definitions(shadelab_bench PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
   add_dependencies(shadelab_bench shadelab)
 endif()
+
+# The real window under Xvfb (parity with headless, and mouse input through GLFW).
+add_executable(compare_images window/compare_images_main.cpp golden/image_compare.cpp)
+target_link_libraries(compare_images PRIVATE shadelab_render)
+target_include_directories(compare_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(compare_images PRIVATE ${SHADELAB_WARNINGS})
+add_test(NAME window_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:shadelab>
+          $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
+set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
+
+shadelab_test_binary(lessons_tests lessons shadelab_lessons)

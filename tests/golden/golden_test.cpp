@@ -2,7 +2,7 @@
 // `shadelab render --state NAME.state` and compared with tests/golden/NAME.png.
 //
 // A line "#! ARGS" in a state file adds command-line arguments (default size 320x240).
-// On a failure, golden-output/ in the test's working directory receives NAME.actual.png,
+// On a failure, tests/golden-output/ in the build folder receives NAME.actual.png,
 // NAME.diff.png and NAME.side-by-side.png (expected | actual | diff).
 // `./lab update-goldens` (SHADELAB_UPDATE_GOLDENS=1) writes the renders as the new goldens:
 // look at every one before committing it.
@@ -56,7 +56,7 @@ TEST_P(Golden, MatchesTheReviewedImage) {
     const std::string name = GetParam();
     const fs::path state_file = kGoldenDir / (name + ".state");
     const fs::path golden_file = kGoldenDir / (name + ".png");
-    const fs::path output_dir = fs::current_path() / "golden-output";
+    const fs::path output_dir = SHADELAB_GOLDEN_OUTPUT;
     fs::create_directories(output_dir);
     const fs::path actual_file = output_dir / (name + ".actual.png");
 

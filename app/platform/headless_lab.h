@@ -1,0 +1,35 @@
+// The whole lab without a display: an OSMesa context, Dear ImGui and the same LabView the window
+// uses, so `render --ui` and scripted screenshots show exactly what the window shows.
+#pragma once
+#include "core/image.h"
+#include "platform/headless_context.h"
+#include "ui/imgui_session.h"
+#include "ui/lab_view.h"
+
+#include <memory>
+
+namespace shadelab {
+
+class HeadlessLab {
+public:
+    // nullptr and a message when no GL context can be made; throws ShaderError for bad shaders.
+    static std::unique_ptr<HeadlessLab> create(glm::ivec2 size, const std::filesystem::path& shader_directory,
+                                               std::string& error);
+
+    // Runs one frame (input already in ImGui's IO) and returns its pixels.
+    Image frame(LabState& state);
+    // Runs frames until ImGui's layout has settled (auto-sized windows take two) and returns the last.
+    Image settled_frame(LabState& state);
+
+    void resize(glm::ivec2 size) { context_->resize(size); }
+    glm::ivec2 size() const { return context_->size(); }
+    LabView& view() { return *view_; }
+
+private:
+    HeadlessLab() = default;
+    std::unique_ptr<HeadlessContext> context_;
+    std::unique_ptr<ImGuiSession> imgui_;
+    std::unique_ptr<LabView> view_;
+};
+
+}  // namespace shadelab

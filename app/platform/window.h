@@ -1,0 +1,24 @@
+// The lab in a GLFW window: the same LabView as headless, with the mouse and keyboard coming in
+// through Dear ImGui's GLFW backend.
+#pragma once
+#include "core/lab_state.h"
+
+#include <filesystem>
+#include <glm/glm.hpp>
+
+namespace shadelab {
+
+struct WindowOptions {
+    glm::ivec2 size{1440, 900};          // in screen coordinates; HiDPI scales the framebuffer
+    int benchmark_frames = 0;            // > 0: render this many frames without vsync, print fps, exit
+    std::filesystem::path shaders;       // empty: find_shader_directory()
+    std::filesystem::path screenshot;    // set: after the layout settles, save the window as PNG and exit
+    std::filesystem::path save_state;    // set: write the final lab state there (key=value) on exit
+};
+
+bool display_available();   // DISPLAY or WAYLAND_DISPLAY is set
+
+// Runs until the window is closed; returns the exit status (1 if no window could be opened).
+int run_window(LabState state, const WindowOptions& options);
+
+}  // namespace shadelab

@@ -1,0 +1,163 @@
+#include "ui/gizmos.h"
+
+#include "core/spaces.h"
+#include "core/transforms.h"
+
+#include <imgui.h>
+
+namespace shadelab {
+
+namespace {
+constexpr float kArrowLength = 0.55f;   // world units; the built-in meshes fit the unit sphere
+constexpr float kHedgehogLength = 0.12f;
+constexpr std::size_t kMaxHedgehogs = 1500;
+
+ImU32 to_imgui(glm::vec3 c, float alpha = 1.0f) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, alpha));
+}
+
+glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
+    return projection_matrix(state.camera, info.view.aspect()) * view_matrix(state.camera);
+}
+}  // namespace
+
+const std::array<VectorStyle, 5>& vector_styles() {
+    static const std::array<VectorStyle, 5> styles{{
+        {"n", "surface normal", {1.00f, 1.00f, 1.00f}},
+        {"l", "to the light", {1.00f, 0.80f, 0.10f}},
+        {"v", "to the eye", {0.20f, 0.75f, 1.00f}},
+        {"r", "l reflected about n", {1.00f, 0.30f, 0.85f}},
+        {"h", "halfway between l and v", {0.30f, 1.00f, 0.40f}},
+    }};
+    return styles;
+}
+
+const VectorStyle& correct_normal_style() {
+    static const VectorStyle style{"n (correct)", "normal by M⁻ᵀ", {0.55f, 0.55f, 0.60f}};
+    return style;
+}
+
+std::optional<glm::vec2> project_to_pixel(const LabState& state, const FrameInfo& info, glm::vec3 world) {
+    const glm::vec4 clip = view_projection(state, info) * glm::vec4(world, 1.0f);
+    if (clip.w <= 1e-6f) return std::nullopt;
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    const Viewport& v = info.view;
+    const float x = float(v.origin.x) + (ndc.x * 0.5f + 0.5f) * float(v.size.x);
+    const float y_up = float(v.origin.y) + (ndc.y * 0.5f + 0.5f) * float(v.size.y);
+    return glm::vec2(x, float(info.framebuffer_size.y) - y_up);
+}
+
+static void add_hedgehogs(const LabState& state, const FrameInfo& info, const Mesh& mesh, Gizmos& g) {
+    const glm::mat4 model = model_matrix(state);
+    const glm::mat3 used = normal_matrix(glm::mat3(model), state.normal_transform).matrix;
+    const glm::mat3 correct = normal_matrix(glm::mat3(model), NormalTransform::InverseTranspose).matrix;
+    const bool wrong = state.normal_transform != NormalTransform::InverseTranspose;
+    const LightingFrame world_frame = [&] {
+        LabState world = state;
+        world.space = Space::World;
+        return make_lighting_frame(world, info.view.aspect());
+    }();
+    const std::size_t step = std::max<std::size_t>(1, mesh.positions.size() / kMaxHedgehogs);
+    for (std::size_t i = 0; i < mesh.positions.size(); i += step) {
+        const glm::vec3 p = model * glm::vec4(mesh.positions[i], 1.0f);
+        if (state.show.normals) {
+            const glm::vec3 n = safe_normalize(used * mesh.normals[i]);
+            g.hedgehogs.push_back({p, p + kHedgehogLength * n, vector_styles()[0].color});
+            if (wrong) {
+                const glm::vec3 c = safe_normalize(correct * mesh.normals[i]);
+                g.hedgehogs.push_back({p, p + kHedgehogLength * c, correct_normal_style().color});
+            }
+        }
+        if (state.show.view_vectors) {
+            const glm::vec3 v = world_frame.local_viewer ? safe_normalize(world_frame.eye - p) : world_frame.view_dir;
+            g.hedgehogs.push_back({p, p + 1.5f * kHedgehogLength * v, vector_styles()[2].color});
+        }
+    }
+}
+
+Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh) {
+    Gizmos g;
+    if (state.show.normals || state.show.view_vectors) add_hedgehogs(state, info, mesh, g);
+    const Readout& r = info.world_readout;
+    if (!state.show.gizmos || !r.hit) return g;
+
+    const glm::vec3 origin = r.at.world_position;
+    const SurfaceSample& s = r.sample;
+    const glm::vec3 directions[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
+    for (std::size_t i = 0; i < 5; ++i) {
+        const VectorStyle& style = vector_styles()[i];
+        // h is drawn as computed, so the unnormalised mistake shows as a shorter arrow.
+        const float length = kArrowLength * (i == 4 ? glm::length(directions[i]) : 1.0f);
+        if (glm::length(directions[i]) < 1e-6f) continue;
+        g.arrows.push_back({origin, directions[i], length, style.color});
+        g.labels.push_back({origin + (length + 0.06f) * glm::normalize(directions[i]), style.label, style.color});
+    }
+    if (state.normal_transform != NormalTransform::InverseTranspose) {
+        LabState correct = state;
+        correct.normal_transform = NormalTransform::InverseTranspose;
+        correct.space = Space::World;
+        const glm::vec3 n = make_readout(correct, mesh, info.view.size, r.at).sample.n;
+        if (glm::length(n) > 1e-6f) {
+            g.arrows.push_back({origin, n, kArrowLength, correct_normal_style().color});
+            g.labels.push_back({origin + (kArrowLength + 0.06f) * n, "n correct", correct_normal_style().color});
+        }
+    }
+    return g;
+}
+
+void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const Gizmos& g, OverlayRenderer& overlays) {
+    const Viewport& v = info.view;
+    glViewport(v.origin.x, v.origin.y, v.size.x, v.size.y);
+    const glm::mat4 vp = view_projection(state, info);
+    overlays.draw_lines(g.hedgehogs, vp);
+    overlays.draw_arrows(g.arrows, vp, state.camera.eye);
+    if (state.show.gizmos && info.readout.hit) overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, state.camera.eye);
+}
+
+static void text_with_outline(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* text) {
+    const ImU32 shadow = IM_COL32(0, 0, 0, 200);
+    for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1), ImVec2(1, 1)})
+        list->AddText(font, size, ImVec2(at.x + d.x, at.y + d.y), shadow, text);
+    list->AddText(font, size, at, color, text);
+}
+
+void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, const UiFonts& fonts) {
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const float size = fonts.text->FontSize * 1.35f;
+    const float points = 1.0f / info.pixels_per_point;
+    for (const Label& label : g.labels) {
+        const auto pixel = project_to_pixel(state, info, label.world);
+        if (!pixel) continue;
+        const ImVec2 extent = fonts.text->CalcTextSizeA(size, 1e9f, 0.0f, label.text.c_str());
+        const ImVec2 at(pixel->x * points - extent.x / 2, pixel->y * points - extent.y / 2);
+        text_with_outline(list, fonts.text, size, at, to_imgui(label.color), label.text.c_str());
+    }
+    if (state.show.gizmos && info.readout.hit) {
+        if (const auto light = project_to_pixel(state, info, light_world_position(state)))
+            text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(light->x * points + 10, light->y * points - 8),
+                              to_imgui(state.light.color), "light");
+    }
+}
+
+void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    if (!state.show.gizmos || !info.readout.hit) return;
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const float points = 1.0f / info.pixels_per_point;
+    const float line = fonts.text->FontSize * 1.3f;
+    const bool wrong = state.normal_transform != NormalTransform::InverseTranspose;
+    const int rows = 5 + (wrong ? 1 : 0);
+    const ImVec2 origin(float(info.view.origin.x) * points + 12,
+                        float(info.framebuffer_size.y) * points - 12 - line * float(rows) - 8);
+    list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 6), ImVec2(origin.x + 230 * fonts.text->FontSize / 15, origin.y + line * float(rows) + 2),
+                        IM_COL32(20, 22, 26, 190), 4.0f);
+    const auto row = [&](int i, const VectorStyle& s) {
+        const ImVec2 at(origin.x, origin.y + line * float(i));
+        list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imgui(s.color), 2.0f);
+        const std::string text = std::string(s.label) + "  " + s.meaning;
+        list->AddText(fonts.text, fonts.text->FontSize, ImVec2(at.x + line + 2, at.y + 1), IM_COL32(230, 230, 230, 255), text.c_str());
+    };
+    for (int i = 0; i < 5; ++i) row(i, vector_styles()[std::size_t(i)]);
+    if (wrong) row(5, correct_normal_style());
+}
+
+}  // namespace shadelab

@@ -1,0 +1,121 @@
+#include "ui/interaction.h"
+
+#include "core/camera_control.h"
+#include "ui/keys.h"
+
+#include <imgui.h>
+
+namespace shadelab {
+
+namespace {
+
+constexpr float kOrbitDegreesPerPixel = 0.3f;
+constexpr float kZoomPerWheelStep = 0.9f;
+constexpr float kDividerGrabPixels = 8.0f;
+
+template <class E>
+E next(E value, int count) { return E((int(value) + 1) % count); }
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
+
+void handle_keys(LabState& s, UiState& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;   // typing in a field
+    if (pressed(keys::letter('1'))) s.shading = Shading::Flat;
+    if (pressed(keys::letter('2'))) s.shading = Shading::Gouraud;
+    if (pressed(keys::letter('3'))) s.shading = Shading::Phong;
+    if (pressed(keys::letter('b'))) s.lighting = next(s.lighting, 2);
+    if (pressed(keys::letter('v'))) s.viewer = next(s.viewer, 2);
+    if (pressed(keys::letter('s'))) s.space = next(s.space, 4);
+    if (pressed(keys::letter('n'))) s.normal_transform = next(s.normal_transform, 3);
+    if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
+    if (pressed(keys::letter('d'))) s.show.split = !s.show.split;
+    if (pressed(keys::letter('r'))) s.camera = Camera{};
+    if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
+    if (pressed(keys::kF1) || (pressed(keys::kSlash) && io.KeyShift)) ui.show_help = !ui.show_help;
+    if (pressed(keys::kEscape)) {
+        if (ui.show_help) ui.show_help = false;
+        else s.pick.active = false;
+    }
+}
+
+bool inside(const FrameInfo& info, glm::vec2 pixel) {
+    const Viewport& v = info.view;
+    const float top = float(info.framebuffer_size.y - v.origin.y - v.size.y);
+    return pixel.x >= float(v.origin.x) && pixel.x < float(v.origin.x + v.size.x) && pixel.y >= top &&
+           pixel.y < top + float(v.size.y);
+}
+
+float divider_x(const LabState& s, const FrameInfo& info) {
+    return float(info.view.origin.x) + s.show.split_position * float(info.view.size.x);
+}
+
+}  // namespace
+
+const std::vector<Shortcut>& shortcuts() {
+    static const std::vector<Shortcut> list{
+        {"left drag", "orbit the camera (on the surface: move the picked point)"},
+        {"click", "pick a point on the surface"},
+        {"right drag, shift + left drag", "pan"},
+        {"wheel", "zoom"},
+        {"1  2  3", "flat, Gouraud, Phong shading"},
+        {"B", "Phong / Blinn-Phong lighting"},
+        {"V", "infinite / local viewer"},
+        {"S", "next lighting space"},
+        {"N", "next normal transform"},
+        {"H", "angle-error heatmap"},
+        {"D", "split view"},
+        {"R", "reset the view"},
+        {"Tab", "hide / show the panel"},
+        {"Esc", "clear the pick"},
+        {"F1  ?", "this help"},
+    };
+    return list;
+}
+
+void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
+                  const std::function<std::optional<PickHit>(glm::vec2)>& pick_at) {
+    handle_keys(s, ui);
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse = glm::vec2(io.MousePos.x, io.MousePos.y) * info.pixels_per_point;
+    const bool free = !io.WantCaptureMouse && inside(info, mouse);
+
+    if (ui.drag == Drag::None && free) {
+        const bool left = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+        const bool pan = ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
+                         (left && io.KeyShift);
+        if (pan) {
+            ui.drag = Drag::Pan;
+        } else if (left && s.show.split && std::abs(mouse.x - divider_x(s, info)) <= kDividerGrabPixels) {
+            ui.drag = Drag::SplitDivider;
+        } else if (left) {
+            ui.drag = pick_at(mouse) ? Drag::MovePick : Drag::Orbit;
+        }
+        ui.drag_last = mouse;
+        if (free && io.MouseWheel != 0.0f) s.camera = zoom(s.camera, std::pow(kZoomPerWheelStep, io.MouseWheel));
+    }
+    if (ui.drag == Drag::None) return;
+
+    const glm::vec2 delta = mouse - ui.drag_last;
+    ui.drag_last = mouse;
+    switch (ui.drag) {
+        case Drag::Orbit:
+            s.camera = orbit(s.camera, -delta.x * kOrbitDegreesPerPixel, delta.y * kOrbitDegreesPerPixel);
+            break;
+        case Drag::Pan:
+            s.camera = pan(s.camera, -delta.x / float(info.view.size.y), delta.y / float(info.view.size.y));
+            break;
+        case Drag::MovePick:
+            if (const auto hit = pick_at(mouse)) s.pick = Pick{true, hit->object_position};
+            break;
+        case Drag::SplitDivider:
+            s.show.split_position = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f, 1.0f);
+            break;
+        case Drag::None: break;
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+        !ImGui::IsMouseDown(ImGuiMouseButton_Middle))
+        ui.drag = Drag::None;
+}
+
+}  // namespace shadelab

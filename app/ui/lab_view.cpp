@@ -1,0 +1,107 @@
+#include "ui/lab_view.h"
+
+#include "core/mesh_loading.h"
+#include "core/transforms.h"
+#include "ui/gizmos.h"
+#include "ui/help_overlay.h"
+#include "ui/interaction.h"
+#include "ui/panel.h"
+
+#include <imgui.h>
+
+namespace shadelab {
+
+LabView::LabView(const std::filesystem::path& shader_directory)
+    : renderer_(shader_directory), overlays_(shader_directory) {}
+
+Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
+    const float scale = ImGui::GetIO().Fonts->Fonts.empty() ? 1.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize / 15.0f;
+    const int panel = ui.show_panel ? int(std::lround(ui.panel_width * scale * pixels_per_point)) : 0;
+    return Viewport{{0, 0}, {std::max(1, framebuffer_size.x - panel), std::max(1, framebuffer_size.y)}};
+}
+
+void LabView::use_mesh(const LabState& state, Mesh mesh) {
+    mesh_ = std::move(mesh);
+    mesh_name_ = state.mesh;
+    mesh_tessellation_ = state.tessellation;
+    info_.mesh_error.clear();
+    renderer_.set_mesh(mesh_);
+}
+
+void LabView::sync_mesh(LabState& state) {
+    const bool builtin = is_builtin_mesh(state.mesh);
+    if (state.mesh == mesh_name_ && (!builtin || state.tessellation == mesh_tessellation_)) return;
+    const ObjLoadResult loaded = load_state_mesh(state);
+    if (!loaded.mesh) {
+        info_.mesh_error = loaded.errors.front() + (loaded.errors.size() > 1 ? " (and more)" : "");
+        if (!mesh_name_.empty()) {
+            state.mesh = mesh_name_;   // keep showing the mesh we have
+            return;
+        }
+        state.mesh = "sphere";
+        return sync_mesh(state);
+    }
+    use_mesh(state, *loaded.mesh);
+}
+
+void LabView::update_readout(const LabState& state) {
+    info_.readout = Readout{};
+    info_.world_readout = Readout{};
+    if (!state.pick.active) return;
+    const auto hit = closest_surface_point(mesh_, state.pick.position);
+    if (!hit) return;
+    info_.readout = make_readout(state, mesh_, info_.view.size, *hit);
+    LabState world = state;
+    world.space = Space::World;
+    info_.world_readout = make_readout(world, mesh_, info_.view.size, *hit);
+}
+
+bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
+    const Viewport& v = info_.view;
+    const float top = float(info_.framebuffer_size.y - v.origin.y - v.size.y);
+    const glm::vec2 in_view(pixel.x - float(v.origin.x), pixel.y - top);
+    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(state.camera, v.size, in_view));
+    if (!hit) return false;
+    state.pick = Pick{true, hit->object_position};
+    return true;
+}
+
+void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts& fonts) {
+    const ImGuiIO& io = ImGui::GetIO();
+    info_.framebuffer_size = framebuffer_size;
+    info_.pixels_per_point = io.DisplaySize.x > 0 ? float(framebuffer_size.x) / io.DisplaySize.x : 1.0f;
+    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
+    sync_mesh(state);
+
+    handle_input(state, ui, info_, [&](glm::vec2 pixel) -> std::optional<PickHit> {
+        LabState probe = state;
+        if (!pick_pixel(probe, pixel)) return std::nullopt;
+        return closest_surface_point(mesh_, probe.pick.position);
+    });
+    sync_mesh(state);   // the panel or a shortcut may have changed it
+    info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
+    update_readout(state);
+
+    Renderer::clear(state, framebuffer_size);
+    renderer_.draw_scene(state, info_.view);
+    info_.gpu_color.reset();
+    if (info_.readout.hit) {
+        if (const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position)) {
+            const glm::ivec2 p(int(pixel->x), framebuffer_size.y - 1 - int(pixel->y));
+            if (p.x >= 0 && p.y >= 0 && p.x < framebuffer_size.x && p.y < framebuffer_size.y) {
+                std::uint8_t rgba[4] = {};
+                glReadPixels(p.x, p.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+                info_.gpu_color = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
+            }
+        }
+    }
+    const Gizmos gizmos = build_gizmos(state, info_, mesh_);
+    draw_overlay_geometry(state, info_, gizmos, overlays_);
+
+    draw_labels(state, info_, gizmos, fonts);
+    draw_legend(state, info_, fonts);
+    if (ui.show_panel) draw_panel(state, ui, info_, fonts);
+    if (ui.show_help) draw_help_overlay(fonts);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,48 @@
+// One frame of the lab, the same in the window and headless: input from ImGui's IO, the 3D view
+// (surface, split view or heatmap, hedgehogs, arrows at the pick), then the panels. A frame is a
+// function of the lab state and the UI state.
+#pragma once
+#include "core/mesh.h"
+#include "render/overlay_renderer.h"
+#include "render/renderer.h"
+#include "ui/frame_info.h"
+#include "ui/imgui_session.h"
+#include "ui/ui_state.h"
+
+#include <filesystem>
+
+namespace shadelab {
+
+class LabView {
+public:
+    explicit LabView(const std::filesystem::path& shader_directory);
+
+    // Between ImGuiSession::new_frame() and render(). May change the state (panel, mouse, keys).
+    void frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts& fonts);
+
+    // Shows mesh as the one state.mesh and state.tessellation name (it was loaded already).
+    void use_mesh(const LabState& state, Mesh mesh);
+
+    // Picks the surface under a framebuffer pixel (top-left origin) of the last frame's view.
+    bool pick_pixel(LabState& state, glm::vec2 pixel);
+
+    UiState ui;
+    const FrameInfo& info() const { return info_; }
+    const Mesh& mesh() const { return mesh_; }
+
+    // The 3D view's rectangle for a framebuffer, given whether the panel is shown.
+    Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;
+
+private:
+    void sync_mesh(LabState& state);
+    void update_readout(const LabState& state);
+
+    Renderer renderer_;
+    OverlayRenderer overlays_;
+    Mesh mesh_;
+    std::string mesh_name_;   // what mesh_ was built from
+    int mesh_tessellation_ = 0;
+    FrameInfo info_;
+};
+
+}  // namespace shadelab

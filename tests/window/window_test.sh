@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The real window under Xvfb: (1) window/headless parity: a state rendered in the window equals
+# `render --ui` of the same state; (2) mouse input through the X server and GLFW: a drag on empty
+# space orbits the camera, a click on the sphere picks it, Ctrl+Q quits and the state is saved.
+# Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
+set -euo pipefail
+shadelab=$1 compare=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# A private X server on a free display number.
+display=""
+for n in $(seq 90 120); do
+    if [[ ! -e /tmp/.X$n-lock && ! -e /tmp/.X11-unix/X$n ]]; then display=:$n; break; fi
+done
+[[ -n $display ]] || fail "no free X display number"
+Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true' EXIT
+export DISPLAY=$display
+for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+xdotool mousemove 1599 999   # keep the pointer off the window: hover highlights would differ
+
+state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gouraud --set tessellation=24
+       --set show.lobe_plot=on)
+
+# --- 1. parity -------------------------------------------------------------------------------
+timeout 120 "$shadelab" --size 1000x700 "${state[@]}" --screenshot "$work/window.png"
+timeout 120 "$shadelab" render --ui --size 1000x700 "${state[@]}" --out "$work/headless.png"
+"$compare" "$work/headless.png" "$work/window.png" "$work/parity-diff.png" || fail "window and headless renders differ (see $work)"
+echo "parity: window and headless frames match"
+
+# --- 2. mouse input through the window ---------------------------------------------------------
+timeout 60 "$shadelab" --size 1000x700 --save-state "$work/after.state" &
+app=$!
+window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+xdotool windowmove --sync "$window" 0 0
+xdotool windowfocus --sync "$window"
+sleep 2   # the first frames compile shaders; ImGui samples the mouse once a frame, so go slowly
+# The 3D view is the left 620 pixels; the unit sphere sits in its middle (about x 310, y 350).
+xdotool mousemove 40 60 mousedown 1
+sleep 0.3
+for x in 60 80 100 120 140 160; do xdotool mousemove "$x" 60; sleep 0.1; done
+sleep 0.3
+xdotool mouseup 1
+sleep 0.3
+xdotool mousemove 310 350 mousedown 1
+sleep 0.3
+xdotool mouseup 1
+sleep 0.5
+xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
+wait $app || fail "shadelab exited with status $?"
+
+grep -q '^pick.active=on$' "$work/after.state" || fail "the click did not pick the sphere"
+eye=$(sed -n 's/^camera.eye=//p' "$work/after.state")
+[[ $eye != "0,0,3" ]] || fail "the drag did not orbit the camera (camera.eye=$eye)"
+position=$(sed -n 's/^pick.position=//p' "$work/after.state")
+awk -F, -v p="$position" 'BEGIN { split(p, c, ","); r = sqrt(c[1]^2 + c[2]^2 + c[3]^2); exit !(r > 0.98 && r < 1.02) }' \
+    || fail "the picked point $position is not on the unit sphere"
+echo "input: orbit moved the eye to $eye, the click picked $position"
