@@ -87,7 +87,10 @@ int open_lab(const std::vector<std::string>& args) {
         }
     }
     state_args.insert(state_args.end(), {"--out", "unused.png"});
-    const shadelab::RenderOptions options = shadelab::parse_render_options(state_args, errors);
+    // The first view: a point already picked, so the five vectors and their numbers show at once.
+    shadelab::LabState first_view;
+    first_view.pick = shadelab::Pick{true, glm::normalize(glm::vec3(0.35f, 0.3f, 0.88f))};
+    const shadelab::RenderOptions options = shadelab::parse_render_options(state_args, errors, first_view);
     if (!errors.empty()) {
         for (const auto& e : errors) std::cerr << "shadelab: " << e << "\n";
         return shadelab::kExitBadInput;

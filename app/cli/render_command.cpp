@@ -47,8 +47,10 @@ static void apply_state_file(LabState& state, const fs::path& path, std::vector<
     for (auto& e : apply_state_text(state, text.str(), path.string())) errors.push_back(std::move(e));
 }
 
-RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
+RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors,
+                                   const LabState& base) {
     RenderOptions o;
+    o.state = base;
     std::vector<std::string> assignments;
     std::vector<fs::path> state_files;
     std::optional<std::string> pick_text;
@@ -118,7 +120,8 @@ struct Rendered {
 // bar, the lobe plot or the panel need the lab's ImGui frame; the rest the renderer alone draws.
 bool needs_lab_frame(const RenderOptions& o) {
     const Overlays& show = o.state.show;
-    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split || show.lobe_plot);
+    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split || show.lobe_plot ||
+                          show.observer);
 }
 
 // The lit surface only: the renderer alone, the readout over the whole image. Without overlays

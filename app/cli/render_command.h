@@ -23,7 +23,9 @@ struct RenderOptions {
 constexpr int kMaxImageSide = 8192;
 
 // Parses the arguments after "render"; every problem is one line in errors.
-RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors);
+// The state starts from base, then --state files, then --set.
+RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors,
+                                   const LabState& base = LabState{});
 
 // Parses "WxH" (each side 1..kMaxImageSide).
 std::optional<glm::ivec2> parse_size(const std::string& text);

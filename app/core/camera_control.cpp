@@ -19,6 +19,19 @@ Camera orbit(const Camera& camera, float yaw_degrees, float pitch_degrees) {
     return moved;
 }
 
+Camera observer_camera(const Camera& eye) {
+    Camera observer = orbit(eye, 75.0f, 20.0f);
+    const glm::vec3 look_at = eye.target + 0.45f * (eye.eye - eye.target);
+    observer.eye = look_at + 1.5f * (observer.eye - eye.target);
+    observer.target = look_at;
+    observer.far = std::max(eye.far, 4.0f * glm::length(observer.eye - look_at));
+    return observer;
+}
+
+Camera viewing_camera(const LabState& state) {
+    return state.show.observer ? observer_camera(state.camera) : state.camera;
+}
+
 Camera pan(const Camera& camera, float dx, float dy) {
     const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));

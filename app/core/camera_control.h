@@ -9,6 +9,13 @@ namespace shadelab {
 // axis, in degrees; pitch stops short of the poles so up never becomes parallel to the view.
 Camera orbit(const Camera& camera, float yaw_degrees, float pitch_degrees);
 
+// A camera beside and above the eye, looking at the scene and the eye together, so that what
+// the eye cannot see of itself (v pointing at it, its position) shows.
+Camera observer_camera(const Camera& eye);
+
+// The camera the picture is drawn from: the eye, or its observer with show.observer.
+Camera viewing_camera(const LabState& state);
+
 // Moves eye and target together by a fraction of the view height (dx to the right, dy up).
 Camera pan(const Camera& camera, float dx, float dy);
 

@@ -48,6 +48,7 @@ struct Overlays {
     bool split = false;            // left: correct normal transform, right: the chosen one
     float split_position = 0.5f;   // where the divider is, 0 (left edge) .. 1 (right edge)
     bool lobe_plot = false;        // specular factor against angle, Phong and Blinn-Phong
+    bool observer = false;         // look from the side: lighting keeps camera.eye, which is drawn
     bool operator==(const Overlays&) const = default;
 };
 

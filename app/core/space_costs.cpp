@@ -44,13 +44,13 @@ SpaceCost space_cost(Space space, LightAttach light, Viewer viewer) {
             c.per_vertex = {{"gl_Position = PVM p_m", 1}, {"p_m, n_m used as given", 0}};
             break;
         case Space::World:
-            c.per_vertex = {{"p_w = M p_m", 1}, {"gl_Position = PV p_w", 1}, {"n_w = M^-T n_m", 1}};
+            c.per_vertex = {{"p_w = M p_m", 1}, {"gl_Position = PV p_w", 1}, {"n_w = N n_m (N: the normal matrix of M)", 1}};
             break;
         case Space::Eye:
-            c.per_vertex = {{"p_e = VM p_m", 1}, {"gl_Position = P p_e", 1}, {"n_e = (VM)^-T n_m", 1}};
+            c.per_vertex = {{"p_e = VM p_m", 1}, {"gl_Position = P p_e", 1}, {"n_e = N n_m (N: the normal matrix of VM)", 1}};
             break;
         case Space::Clip:
-            c.per_vertex = {{"p_c = PVM p_m (also gl_Position)", 1}, {"n_c = (PVM)^-T n_m", 1}};
+            c.per_vertex = {{"p_c = PVM p_m (also gl_Position)", 1}, {"n_c = N n_m (N: the normal matrix of PVM)", 1}};
             break;
     }
     c.per_frame = {light_cost(space, light), viewer_cost(space, viewer)};

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include "core/camera_control.h"
 #include "core/colormap.h"
 #include "core/lighting.h"
 #include "core/transforms.h"
@@ -55,8 +56,9 @@ void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
 void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool heatmap) {
     if (!mesh_) return;
     const glm::mat4 model = model_matrix(state);
+    const Camera viewer = viewing_camera(state);   // the lighting keeps state.camera
     const glm::mat4 model_view_projection =
-        projection_matrix(state.camera, viewport.aspect()) * view_matrix(state.camera) * model;
+        projection_matrix(viewer, viewport.aspect()) * view_matrix(viewer) * model;
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

@@ -1,5 +1,6 @@
 #include "ui/gizmos.h"
 
+#include "core/camera_control.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
 
@@ -17,7 +18,8 @@ ImU32 to_imgui(glm::vec3 c, float alpha = 1.0f) {
 }
 
 glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
-    return projection_matrix(state.camera, info.view.aspect()) * view_matrix(state.camera);
+    const Camera viewer = viewing_camera(state);
+    return projection_matrix(viewer, info.view.aspect()) * view_matrix(viewer);
 }
 }  // namespace
 
@@ -33,7 +35,7 @@ const std::array<VectorStyle, 5>& vector_styles() {
 }
 
 const VectorStyle& correct_normal_style() {
-    static const VectorStyle style{"n (correct)", "normal by M⁻ᵀ", {0.55f, 0.55f, 0.60f}};
+    static const VectorStyle style{"n (correct)", "normal by M⁻ᵀ", {0.62f, 0.55f, 1.00f}};
     return style;
 }
 
@@ -69,8 +71,11 @@ static void add_hedgehogs(const LabState& state, const FrameInfo& info, const Me
             }
         }
         if (state.show.view_vectors) {
+            // Only where the eye sees the surface; long enough, seen from the side, to converge visibly.
             const glm::vec3 v = world_frame.local_viewer ? safe_normalize(world_frame.eye - p) : world_frame.view_dir;
-            g.hedgehogs.push_back({p, p + 1.5f * kHedgehogLength * v, vector_styles()[2].color});
+            const glm::vec3 n = safe_normalize(correct * mesh.normals[i]);
+            const float length = (state.show.observer ? 4.0f : 1.5f) * kHedgehogLength;
+            if (glm::dot(n, v) > 0.0f) g.hedgehogs.push_back({p, p + length * v, vector_styles()[2].color});
         }
     }
 }
@@ -110,8 +115,10 @@ void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const G
     glViewport(v.origin.x, v.origin.y, v.size.x, v.size.y);
     const glm::mat4 vp = view_projection(state, info);
     overlays.draw_lines(g.hedgehogs, vp);
-    overlays.draw_arrows(g.arrows, vp, state.camera.eye);
-    if (state.show.gizmos && info.readout.hit) overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, state.camera.eye);
+    const glm::vec3 viewer = viewing_camera(state).eye;
+    overlays.draw_arrows(g.arrows, vp, viewer);
+    if (state.show.gizmos && info.readout.hit) overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
+    if (state.show.observer) overlays.draw_marker(state.camera.eye, 0.07f, vector_styles()[2].color, vp, viewer);
 }
 
 static void text_with_outline(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* text) {
@@ -137,6 +144,10 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
             text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(light->x * points + 10, light->y * points - 8),
                               to_imgui(state.light.color), "light");
     }
+    if (state.show.observer)
+        if (const auto eye = project_to_pixel(state, info, state.camera.eye))
+            text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(eye->x * points + 12, eye->y * points - 8),
+                              to_imgui(vector_styles()[2].color), "eye");
 }
 
 void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {

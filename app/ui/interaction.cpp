@@ -30,6 +30,7 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::letter('n'))) s.normal_transform = next(s.normal_transform, 3);
     if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
     if (pressed(keys::letter('d'))) s.show.split = !s.show.split;
+    if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
     if (pressed(keys::letter('r'))) s.camera = Camera{};
     if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
     if (pressed(keys::kF1) || (pressed(keys::kSlash) && io.KeyShift)) ui.show_help = !ui.show_help;
@@ -65,6 +66,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"N", "next normal transform"},
         {"H", "angle-error heatmap"},
         {"D", "split view"},
+        {"O", "watch from the side: see the eye and where v points"},
         {"R", "reset the view"},
         {"Tab", "hide / show the panel"},
         {"Esc", "clear the pick"},

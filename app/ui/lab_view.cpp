@@ -1,8 +1,10 @@
 #include "ui/lab_view.h"
 
+#include "core/camera_control.h"
 #include "core/mesh_loading.h"
 #include "core/transforms.h"
 #include "ui/gizmos.h"
+#include "ui/heatmap_legend.h"
 #include "ui/help_overlay.h"
 #include "ui/interaction.h"
 #include "ui/panel.h"
@@ -60,7 +62,7 @@ bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
     const Viewport& v = info_.view;
     const float top = float(info_.framebuffer_size.y - v.origin.y - v.size.y);
     const glm::vec2 in_view(pixel.x - float(v.origin.x), pixel.y - top);
-    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(state.camera, v.size, in_view));
+    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(viewing_camera(state), v.size, in_view));
     if (!hit) return false;
     state.pick = Pick{true, hit->object_position};
     return true;
@@ -100,6 +102,8 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
 
     draw_labels(state, info_, gizmos, fonts);
     draw_legend(state, info_, fonts);
+    if (state.show.split) draw_split_divider(state, info_, fonts);
+    if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
     if (ui.show_panel) draw_panel(state, ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
 }

@@ -73,3 +73,27 @@ TEST(Picking, ClosestSurfacePointFindsThePickAgainAfterRetessellation) {
     ASSERT_TRUE(outside);
     EXPECT_NEAR(outside->object_position.z, 1.0f, 1e-3f);
 }
+
+TEST(Picking, ThePickStaysGluedToTheSurfaceWhenTheModelChanges) {
+    // Picked once, kept in object coordinates: after scaling and rotating, the same surface point
+    // is found again and sits where M puts it, on the transformed surface, under its own pixel.
+    LabState s;
+    const Mesh sphere = make_sphere(64);
+    const Readout first = make_readout(s, sphere, {800, 600}, glm::ivec2{460, 250});
+    ASSERT_TRUE(first.hit);
+    const glm::vec3 kept = first.at.object_position;
+    s.scale = {1.8f, 0.6f, 1.2f};
+    s.rotate = {15, 40, -10};
+    s.translate = {0.2f, -0.1f, 0.0f};
+    const auto again = closest_surface_point(sphere, kept);
+    ASSERT_TRUE(again);
+    EXPECT_LT(glm::distance(again->object_position, kept), 1e-5f);
+    const Readout moved = make_readout(s, sphere, {800, 600}, *again);
+    const glm::vec3 expected_world = model_matrix(s) * glm::vec4(kept, 1.0f);
+    EXPECT_LT(glm::distance(moved.at.world_position, expected_world), 1e-5f);
+    // Casting a ray at the moved point from the eye hits that very point (it is on the surface).
+    const Ray ray{s.camera.eye, glm::normalize(expected_world - s.camera.eye)};
+    const auto hit = pick(sphere, model_matrix(s), ray);
+    ASSERT_TRUE(hit);
+    EXPECT_LT(glm::distance(hit->world_position, expected_world), 1e-3f);
+}

@@ -32,7 +32,7 @@ timeout 120 "$shadelab" render --ui --size 1000x700 "${state[@]}" --out "$work/h
 echo "parity: window and headless frames match"
 
 # --- 2. mouse input through the window ---------------------------------------------------------
-timeout 60 "$shadelab" --size 1000x700 --save-state "$work/after.state" &
+timeout 60 "$shadelab" --size 1000x700 --set pick.active=off --save-state "$work/after.state" &
 app=$!
 window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
 xdotool windowmove --sync "$window" 0 0

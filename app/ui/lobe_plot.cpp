@@ -1,0 +1,167 @@
+#include "ui/lobe_plot.h"
+
+#include "core/lighting.h"
+#include "ui/gizmos.h"
+#include "ui/panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace shadelab {
+
+namespace {
+
+constexpr float kMaxDegrees = 90.0f;   // the x axis: θ = ∠(r,v) from 0 to 90°
+constexpr int kTickDegrees = 15;
+
+// S against θ: Phong (r·v)^α = cos^α(θ); Blinn-Phong (n·h)^α' with ∠(n,h) = θ/2 in the plane of incidence.
+float phong_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta))), alpha); }
+float blinn_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta) * 0.5f)), alpha); }
+
+float degrees_of(float cosine) { return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f))); }
+
+ImU32 color_u32(glm::vec3 c, float alpha = 1.0f) {
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, alpha));
+}
+
+// The plotting rectangle in screen points; S = 1 at the top.
+struct PlotArea {
+    ImVec2 min, max;
+    ImVec2 at(float theta, float s) const {
+        return {min.x + (max.x - min.x) * theta / kMaxDegrees, max.y - (max.y - min.y) * s};
+    }
+};
+
+void draw_axes(ImDrawList* list, const PlotArea& a) {
+    const ImU32 grid = IM_COL32(255, 255, 255, 26), axis = IM_COL32(190, 190, 190, 255);
+    const ImU32 ink = ImGui::GetColorU32(ImGuiCol_Text);
+    const float font = ImGui::GetFontSize();
+    list->AddRectFilled(a.min, a.max, IM_COL32(20, 22, 28, 255));
+    for (int d = kTickDegrees; d <= int(kMaxDegrees); d += kTickDegrees)
+        list->AddLine(a.at(float(d), 0.0f), a.at(float(d), 1.0f), grid);
+    for (const float s : {0.25f, 0.5f, 0.75f, 1.0f}) list->AddLine(a.at(0.0f, s), a.at(kMaxDegrees, s), grid);
+    list->AddLine(a.at(0.0f, 0.0f), a.at(kMaxDegrees, 0.0f), axis, 1.5f);
+    list->AddLine(a.at(0.0f, 0.0f), a.at(0.0f, 1.0f), axis, 1.5f);
+
+    char text[16];
+    for (int d = 0; d <= int(kMaxDegrees); d += kTickDegrees) {
+        const ImVec2 p = a.at(float(d), 0.0f);
+        list->AddLine(p, ImVec2(p.x, p.y + 4.0f), axis, 1.5f);
+        std::snprintf(text, sizeof text, "%d°", d);
+        const float w = ImGui::CalcTextSize(text).x;
+        list->AddText(ImVec2(p.x - w * 0.5f, p.y + 5.0f), ink, text);
+    }
+    for (const float s : {0.0f, 0.5f, 1.0f}) {
+        const ImVec2 p = a.at(0.0f, s);
+        list->AddLine(ImVec2(p.x - 4.0f, p.y), p, axis, 1.5f);
+        std::snprintf(text, sizeof text, "%g", double(s));
+        const float w = ImGui::CalcTextSize(text).x;
+        list->AddText(ImVec2(p.x - 7.0f - w, p.y - font * 0.5f), ink, text);
+    }
+    const char* x_title = "θ = ∠(r,v)";
+    const float w = ImGui::CalcTextSize(x_title).x;
+    list->AddText(ImVec2((a.min.x + a.max.x - w) * 0.5f, a.max.y + 6.0f + font), ink, x_title);
+    list->AddText(ImVec2(a.min.x - 7.0f - ImGui::CalcTextSize("S").x, a.at(0.0f, 0.75f).y - font * 0.5f), ink, "S");
+}
+
+void draw_curve(ImDrawList* list, const PlotArea& a, float (*lobe)(float, float), float exponent, ImU32 color,
+                float thickness) {
+    const int samples = std::max(2, int(a.max.x - a.min.x));   // one per point of width
+    ImVector<ImVec2> points;
+    points.resize(samples + 1);
+    for (int i = 0; i <= samples; ++i) {
+        const float theta = kMaxDegrees * float(i) / float(samples);
+        points[i] = a.at(theta, lobe(theta, exponent));
+    }
+    list->AddPolyline(points.Data, points.Size, color, ImDrawFlags_None, thickness);
+}
+
+void draw_marker(ImDrawList* list, const PlotArea& a, float theta, float s, ImU32 color) {
+    const ImVec2 p = a.at(theta, s);
+    list->AddLine(ImVec2(p.x, a.max.y), p, (color & ~IM_COL32_A_MASK) | (110u << IM_COL32_A_SHIFT), 1.0f);
+    list->AddCircleFilled(p, 5.5f, IM_COL32(0, 0, 0, 220));
+    list->AddCircleFilled(p, 4.0f, color);
+}
+
+void legend_row(const char* text, ImU32 color, float thickness) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float font = ImGui::GetFontSize();
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(p.x, p.y + font * 0.55f), ImVec2(p.x + font * 1.6f, p.y + font * 0.55f),
+                                        color, thickness);
+    ImGui::SetCursorScreenPos(ImVec2(p.x + font * 2.0f, p.y));
+    ImGui::TextUnformatted(text);
+}
+
+std::string pick_caption(const LabState& state, float theta_phong, float theta_blinn) {
+    char text[256];
+    std::snprintf(text, sizeof text, "At the pick: ∠(r,v) = %.1f°, Phong S = %.3f;  2∠(n,h) = %.1f°, Blinn-Phong S = %.3f.",
+                  double(theta_phong), double(phong_lobe(theta_phong, state.exponent)), double(theta_blinn),
+                  double(blinn_lobe(theta_blinn, blinn_exponent(state))));
+    std::string caption = text;
+    if (theta_phong > kMaxDegrees || theta_blinn > kMaxDegrees) caption += " Angles past 90° are off the plot (S = 0 for Phong).";
+    if (state.mistake.unnormalized_halfway)
+        caption += " With h = ½(l+v) unnormalised, 2·acos(n·h) overstates the angle: the Blinn-Phong marker shows the S "
+                   "actually used.";
+    return caption;
+}
+
+}  // namespace
+
+void draw_lobe_plot(const LabState& state, const Readout& readout) {
+    const float font = ImGui::GetFontSize();
+    const float alpha = state.exponent, alpha_blinn = blinn_exponent(state);
+    const bool phong_in_use = state.lighting == Lighting::Phong;
+    const ImU32 phong_color = color_u32(vector_styles()[3].color);   // r: Phong measures r·v
+    const ImU32 blinn_color = color_u32(vector_styles()[4].color);   // h: Blinn-Phong measures n·h
+
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float width = ImGui::GetContentRegionAvail().x, height = font * (170.0f / 15.0f);
+    ImGui::InvisibleButton("lobe_plot", ImVec2(width, height));
+    const bool hovered = ImGui::IsItemHovered();
+    const PlotArea area{ImVec2(origin.x + font * 2.4f, origin.y + font * 0.6f),
+                        ImVec2(origin.x + width - font * 1.0f, origin.y + height - font * 2.6f)};
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    draw_axes(list, area);
+
+    list->PushClipRect(ImVec2(area.min.x, area.min.y - 6.0f), ImVec2(area.max.x + 6.0f, area.max.y), true);
+    // The model in use thick and underneath, the other thin on top: visible even where they coincide.
+    if (phong_in_use) {
+        draw_curve(list, area, phong_lobe, alpha, phong_color, 3.5f);
+        draw_curve(list, area, blinn_lobe, alpha_blinn, blinn_color, 1.5f);
+    } else {
+        draw_curve(list, area, blinn_lobe, alpha_blinn, blinn_color, 3.5f);
+        draw_curve(list, area, phong_lobe, alpha, phong_color, 1.5f);
+    }
+    float theta_phong = 0.0f, theta_blinn = 0.0f;
+    if (readout.hit) {
+        theta_phong = degrees_of(readout.sample.terms.r_dot_v);
+        theta_blinn = 2.0f * degrees_of(readout.sample.terms.n_dot_h);
+        if (theta_blinn <= kMaxDegrees) draw_marker(list, area, theta_blinn, blinn_lobe(theta_blinn, alpha_blinn), blinn_color);
+        if (theta_phong <= kMaxDegrees) draw_marker(list, area, theta_phong, phong_lobe(theta_phong, alpha), phong_color);
+    }
+    list->PopClipRect();
+
+    if (hovered) {
+        const float theta = std::clamp((ImGui::GetIO().MousePos.x - area.min.x) / (area.max.x - area.min.x), 0.0f, 1.0f) *
+                            kMaxDegrees;
+        list->AddLine(area.at(theta, 0.0f), area.at(theta, 1.0f), IM_COL32(255, 255, 255, 90));
+        ImGui::SetTooltip("θ = %.1f°\nPhong  cos^α(θ) = %.3f\nBlinn-Phong  cos^α'(θ/2) = %.3f", double(theta),
+                          double(phong_lobe(theta, alpha)), double(blinn_lobe(theta, alpha_blinn)));
+    }
+
+    char text[96];
+    std::snprintf(text, sizeof text, "Phong  cosᵅ(θ),  α = %g%s", double(alpha), phong_in_use ? "  (in use)" : "");
+    legend_row(text, phong_color, phong_in_use ? 3.5f : 1.5f);
+    std::snprintf(text, sizeof text, "Blinn-Phong  cosᵅ'(θ/2),  α' = %g%s", double(alpha_blinn), phong_in_use ? "" : "  (in use)");
+    legend_row(text, blinn_color, phong_in_use ? 1.5f : 3.5f);
+    if (readout.hit)
+        note_text(pick_caption(state, theta_phong, theta_blinn).c_str());
+    else
+        note_text("Pick a point to mark it on both curves.");
+}
+
+}  // namespace shadelab

@@ -1,0 +1,16 @@
+// The panel's normal transform section: the choice of transform, M (upper 3×3), M⁻ᵀ and cof(M)
+// as small aligned grids with det M, and what changes when M is singular (M⁻ᵀ does not exist)
+// or mirrors (cof(M) points the other way).
+#pragma once
+#include "core/lab_state.h"
+#include "ui/imgui_session.h"
+
+namespace shadelab {
+
+// A 3×3 matrix as a bracketed grid (mono font, 3 decimals, columns aligned), its name on the
+// left and an optional remark (e.g. "in use") on the right.
+void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, const char* remark = nullptr);
+
+void draw_normal_transform(LabState& state, const UiFonts& fonts);
+
+}  // namespace shadelab

@@ -1,0 +1,375 @@
+// The side panel, top to bottom: warnings; the readout at the pick (readout_view); shading and
+// lighting with the lobe plot (lobe_plot); viewer and space, with the formulas and the cost of
+// the chosen space; the model (scale with a uniform lock, rotation, translation); the normal
+// transform (matrix_view); light and material; mesh; camera; overlays, whose heatmap colour bar
+// and split divider are drawn over the 3D view (heatmap_legend); the classic mistakes.
+// At the end, the text styles the sections share (panel.h).
+#include "ui/panel.h"
+
+#include "core/mesh.h"
+#include "core/space_costs.h"
+#include "core/spaces.h"
+#include "core/transforms.h"
+#include "ui/lobe_plot.h"
+#include "ui/matrix_view.h"
+#include "ui/param_widgets.h"
+#include "ui/readout_view.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <variant>
+
+namespace shadelab {
+
+namespace {
+
+const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
+const ImVec4 kNoteColor(0.70f, 0.72f, 0.76f, 1.0f);
+
+// The uniform-scale lock of the Model section: UI only, never part of the lab state.
+bool uniform_scale = false;
+
+// |sx| = |sy| = |sz|: then M = TRS is a similarity and preserves angles.
+bool is_uniform(glm::vec3 scale) {
+    const glm::vec3 a = glm::abs(scale);
+    const float largest = std::max({a.x, a.y, a.z});
+    return largest - std::min({a.x, a.y, a.z}) <= 1e-4f * largest;
+}
+
+// "M^-T" (the notation of core's cost items) as it is printed: "M⁻ᵀ".
+std::string pretty(std::string text) {
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"^-T", "⁻ᵀ"}, {"^-1", "⁻¹"}})
+        for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+    return text;
+}
+
+// A core message as the panel prints it: maths notation, a capital letter, a full stop.
+std::string sentence(const std::string& message) {
+    std::string text = pretty(message);
+    if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = char(text[0] - 'a' + 'A');
+    if (!text.empty() && text.back() != '.') text += '.';
+    return text;
+}
+
+// --- Shading and lighting -----------------------------------------------------------------------
+
+void shading_group(LabState& s, const FrameInfo& info) {
+    param_widget(s, "shading", "Shading");
+    param_widget(s, "lighting", "Lighting");
+    param_widget(s, "exponent", "α (Phong)");
+    param_widget(s, "blinn_match", "match Phong: α' = 4α");
+    ImGui::BeginDisabled(s.blinn_match);
+    if (s.blinn_match) s.blinn_exponent = 4.0f * s.exponent;
+    param_widget(s, "blinn_exponent", "α' (Blinn-Phong)");
+    ImGui::EndDisabled();
+    param_widget(s, "show.lobe_plot", "specular lobe plot");
+    if (s.show.lobe_plot) draw_lobe_plot(s, info.readout);
+}
+
+// --- Viewer and space ---------------------------------------------------------------------------
+
+// How points, normals, the light and v get into the chosen space (DESIGN.md, "Per space").
+std::vector<std::string> space_formulas(const LabState& s) {
+    const bool local = s.viewer == Viewer::Local;
+    const LightAttach on = s.light.attach;
+    const bool singular = is_singular(glm::mat3(model_matrix(s)));
+    const auto normal = [&s, singular](const std::string& product, const char* result) {
+        const std::string lhs = std::string(result) + " = ";
+        switch (s.normal_transform) {
+            case NormalTransform::Model: return lhs + product + " n_m   (the classic mistake)";
+            case NormalTransform::Cofactor: return lhs + "cof(" + product + ") n_m";
+            case NormalTransform::InverseTranspose:
+                if (singular) return lhs + "cof(" + product + ") n_m   (M⁻ᵀ does not exist)";
+                break;
+        }
+        return lhs + (product.size() > 1 ? "(" + product + ")" : product) + "⁻ᵀ n_m";
+    };
+    switch (s.space) {
+        case Space::Object:
+            return {"p_m, n_m as given (no transform)",
+                    on == LightAttach::Object ? "L_m = L, given on the object (headlight)" : "L_m = M⁻¹ L_w",
+                    local ? "e_m = (VM)⁻¹[0,0,0,1]ᵀ" : "v_m = M⁻¹(−look), normalised",
+                    local ? "v_m = (e_m − p_m)/‖e_m − p_m‖" : ""};
+        case Space::World:
+            return {"p_w = M p_m", normal("M", "n_w"),
+                    on == LightAttach::World    ? "L_w = L, given in the world (street light)"
+                    : on == LightAttach::Object ? "L_w = M L_m (headlight)"
+                                                : "L_w = V⁻¹ L_e (flashlight)",
+                    local ? "e_w = V⁻¹[0,0,0,1]ᵀ" : "v_w = −look", local ? "v_w = (e_w − p_w)/‖e_w − p_w‖" : ""};
+        case Space::Eye:
+            return {"p_e = VM p_m", normal("VM", "n_e"),
+                    on == LightAttach::Camera ? "L_e = L, given on the camera (flashlight)" : "L_e = V L_w",
+                    local ? "v_e = −p_e/‖p_e‖  (the eye is the origin)" : "v_e = (0,0,1)"};
+        case Space::Clip:
+            return {"p_c = PVM p_m / w", normal("PVM", "n_c") + "  (upper 3×3)", "L_c = PV L_w / w",
+                    "v_c = (0,0,−1): the eye is at infinity (both viewers)"};
+    }
+    return {};
+}
+
+const char* space_why(Space space) {
+    switch (space) {
+        case Space::Object:
+            return "Object space: per vertex only gl_Position; the light and the eye are brought to the object "
+                   "once per frame. Equivalent only while M preserves angles.";
+        case Space::World:
+            return "World space: lights placed in the world (street lights) cost nothing; each vertex pays for "
+                   "p_w and n_w.";
+        case Space::Eye:
+            return "Eye space: the eye is at the origin, so v costs nothing, and a light on the camera "
+                   "(flashlight) is free.";
+        case Space::Clip: return "Clip space: it looks cheap, but the lighting comes out wrong.";
+    }
+    return "";
+}
+
+void cost_rows(const char* heading, const std::vector<CostItem>& items, int total) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextDisabled("%s", heading);
+    for (const CostItem& item : items) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::Indent();
+        ImGui::TextWrapped("%s", pretty(item.what).c_str());
+        ImGui::Unindent();
+        ImGui::TableSetColumnIndex(1);
+        ImGui::Text("%d", item.multiplications);
+    }
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::Indent();
+    ImGui::TextUnformatted("total");
+    ImGui::Unindent();
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("%d", total);
+}
+
+void cost_table(const LabState& s) {
+    const SpaceCost cost = space_cost(s.space, s.light.attach, s.viewer);
+    if (!ImGui::BeginTable("costs", 2, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg)) return;
+    ImGui::TableSetupColumn("matrix-vector products", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("count", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableHeadersRow();
+    cost_rows("per vertex", cost.per_vertex, cost.vertex_total());
+    cost_rows("per frame", cost.per_frame, cost.frame_total());
+    ImGui::EndTable();
+}
+
+void space_group(LabState& s) {
+    param_widget(s, "viewer", "Viewer");
+    param_widget(s, "space", "Space");
+    ImGui::Spacing();
+    for (const std::string& line : space_formulas(s)) {
+        if (line.empty()) continue;
+        ImGui::Bullet();
+        ImGui::TextWrapped("%s", line.c_str());
+    }
+    if (s.space == Space::Eye) note_text("The slides print n_e = (VM)ᵀ n_m: a typo, the normal matrix is (VM)⁻ᵀ.");
+    if (s.space == Space::Object) note_text("The slides print e_m = (MV)⁻¹[0,0,0,1]ᵀ: a typo, it is (VM)⁻¹.");
+    ImGui::Spacing();
+    cost_table(s);
+    note_text(space_why(s.space));
+    if (s.space == Space::Clip)
+        warning_box("Don't light in clip space: the projection is not affine, so it distorts angles. n·l, r·v and "
+                    "n·h come out wrong, and the picture differs from object, world and eye space.");
+    if (s.space == Space::Object && !is_uniform(s.scale) && !is_singular(glm::mat3(model_matrix(s))))
+        warning_box("The scale is nonuniform: M⁻¹ does not preserve angles, so n·l, r·v and n·h measured in object "
+                    "space differ from world and eye space, and so does the picture.");
+}
+
+// --- Model --------------------------------------------------------------------------------------
+
+// Three sliders over a comfortable range; ctrl+click types any value in the table's range.
+// With lock on, the component the user moved sets all three.
+void vec3_slider(LabState& s, const char* name, const char* label, float shown_range, const char* format,
+                 bool lock = false) {
+    const Param* p = find_param(name);
+    glm::vec3& v = std::get<Vec3Access>(p->access)(s);
+    const glm::vec3 before = v;
+    const bool changed = ImGui::SliderFloat3(label, &v.x, -shown_range, shown_range, format);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min), double(p->max));
+    if (!changed) return;
+    v = glm::clamp(v, p->min, p->max);
+    if (lock)
+        for (int i = 0; i < 3; ++i)
+            if (v[i] != before[i]) v = glm::vec3(v[i]);
+}
+
+const char* scale_status(const LabState& s) {
+    const glm::vec3& k = s.scale;
+    if (k.x == 0.0f || k.y == 0.0f || k.z == 0.0f) return "A zero scale flattens the model: M is singular.";
+    if (!is_uniform(k)) return "Nonuniform scale: M does not preserve angles, so normals need M⁻ᵀ.";
+    if (k.x * k.y * k.z < 0.0f) return "A negative scale mirrors the model (det M < 0).";
+    return "Uniform scale: M is a similarity and preserves angles.";
+}
+
+void model_group(LabState& s) {
+    vec3_slider(s, "scale", "Scale", 3.0f, "%.2f", uniform_scale);
+    ImGui::Checkbox("uniform (x = y = z)", &uniform_scale);
+    note_text(scale_status(s));
+    vec3_slider(s, "rotate", "Rotate °", 180.0f, "%.0f");
+    vec3_slider(s, "translate", "Translate", 3.0f, "%.2f");
+    if (ImGui::Button("Reset model")) {
+        s.scale = glm::vec3(1.0f);
+        s.rotate = s.translate = glm::vec3(0.0f);
+    }
+    ImGui::SameLine();
+    ImGui::TextDisabled("M = T R S;  ctrl+click a slider to type");
+}
+
+// --- Light, mesh, camera, overlays, mistakes ----------------------------------------------------
+
+void light_group(LabState& s) {
+    param_widget(s, "light.attach", "Light on");
+    param_widget(s, "light.position", "Position");
+    param_widget(s, "light.color", "Light colour");
+    param_widget(s, "material.color", "Colour C");
+    param_widget(s, "material.ka", "ka");
+    param_widget(s, "material.kd", "kd");
+    param_widget(s, "material.ks", "ks");
+}
+
+void mesh_error_text(const FrameInfo& info) {
+    if (info.mesh_error.empty()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    ImGui::TextWrapped("%s", info.mesh_error.c_str());
+    ImGui::PopStyleColor();
+}
+
+void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
+    if (ImGui::BeginCombo("Mesh", is_builtin_mesh(s.mesh) ? s.mesh.c_str() : "OBJ file")) {
+        for (const std::string& name : builtin_mesh_names())
+            if (ImGui::Selectable(name.c_str(), s.mesh == name)) s.mesh = name;
+        ImGui::EndCombo();
+    }
+    if (ImGui::InputTextWithHint("##obj", "path/to/model.obj, then Enter", &ui.obj_path_field,
+                                 ImGuiInputTextFlags_EnterReturnsTrue))
+        s.mesh = ui.obj_path_field;
+    param_widget(s, "tessellation", "Tessellation");
+    mesh_error_text(info);
+}
+
+void camera_group(LabState& s) {
+    param_widget(s, "camera.eye", "Eye e");
+    param_widget(s, "camera.target", "Target");
+    param_widget(s, "camera.fov", "Field of view °");
+    if (ImGui::Button("Reset view")) s.camera = Camera{};
+}
+
+void overlays_group(LabState& s) {
+    param_widget(s, "show.gizmos", "n l v r h arrows at the pick");
+    param_widget(s, "show.normals", "normal hedgehog");
+    param_widget(s, "show.view_vectors", "v hedgehog");
+    param_widget(s, "show.observer", "watch from the side (the eye drawn)");
+    param_widget(s, "show.heatmap", "angle-error heatmap");
+    if (s.show.heatmap)
+        note_text("Each pixel coloured by the angle between the normal used and the correct one (M⁻ᵀ): "
+                  "dark violet is 0°, yellow 90° or more. All violet when the transform is correct.");
+    param_widget(s, "show.split", "split view");
+    if (s.show.split) {
+        note_text("left: M⁻ᵀ (correct) | right: the chosen transform; drag the divider");
+        param_widget(s, "show.split_position", "Divider");
+    }
+}
+
+// A switch with its one-line explanation of what goes wrong; returns the new value.
+bool mistake_switch(bool on, const char* label, const char* why) {
+    ImGui::Checkbox(label, &on);
+    ImGui::Indent();
+    note_text(why);
+    ImGui::Unindent();
+    return on;
+}
+
+void mistakes_group(LabState& s) {
+    s.mistake.unnormalized_halfway = mistake_switch(
+        s.mistake.unnormalized_halfway, "h = ½(l+v), not normalised",
+        "|½(l+v)| = cos(½∠(l,v)) < 1, so n·h is too small: the highlight shrinks and dims, most where l and v are "
+        "far apart (Blinn-Phong).");
+    s.mistake.no_renormalize = mistake_switch(
+        s.mistake.no_renormalize, "normal not renormalised per pixel",
+        "Interpolated unit normals are shorter than 1 between the vertices: n·l and the highlight sag in a pattern "
+        "that follows the triangles (Phong shading).");
+    const bool by_model = mistake_switch(
+        s.normal_transform == NormalTransform::Model, "normals transformed by M",
+        "Right for rotations and uniform scale; under a nonuniform scale M n is no longer perpendicular to the "
+        "surface. Try scale = 1, 0.3, 1.");
+    if (by_model != (s.normal_transform == NormalTransform::Model))
+        s.normal_transform = by_model ? NormalTransform::Model : NormalTransform::InverseTranspose;
+    const bool in_clip = mistake_switch(
+        s.space == Space::Clip, "lighting in clip space",
+        "The projection is not affine: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
+    if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
+}
+
+}  // namespace
+
+void draw_panel(LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float width = ui.panel_width * (io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f);
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
+    ImGui::Begin("ShadeLab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
+
+    for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());
+    if (!info.mesh_error.empty()) warning_box(info.mesh_error.c_str());
+    if (ImGui::CollapsingHeader("Readout at the pick", ImGuiTreeNodeFlags_DefaultOpen)) draw_readout(s, info, fonts);
+    if (ImGui::CollapsingHeader("Shading and lighting", ImGuiTreeNodeFlags_DefaultOpen)) shading_group(s, info);
+    if (ImGui::CollapsingHeader("Viewer and space", ImGuiTreeNodeFlags_DefaultOpen)) space_group(s);
+    if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) model_group(s);
+    if (ImGui::CollapsingHeader("Normal transform", ImGuiTreeNodeFlags_DefaultOpen)) draw_normal_transform(s, fonts);
+    if (ImGui::CollapsingHeader("Light and material")) light_group(s);
+    if (ImGui::CollapsingHeader("Mesh")) mesh_group(s, ui, info);
+    if (ImGui::CollapsingHeader("Camera")) camera_group(s);
+    if (ImGui::CollapsingHeader("Overlays")) overlays_group(s);
+    if (ImGui::CollapsingHeader("Classic mistakes")) mistakes_group(s);
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+// --- Text styles shared by the sections ---------------------------------------------------------
+
+void warning_box(const char* text) {
+    const float pad = ImGui::GetStyle().FramePadding.x;
+    const float width = ImGui::GetContentRegionAvail().x;
+    const ImVec2 text_size = ImGui::CalcTextSize(text, nullptr, false, width - 2.0f * pad);
+    const ImVec2 top = ImGui::GetCursorScreenPos();
+    const ImVec2 bottom(top.x + width, top.y + text_size.y + 2.0f * pad);
+    ImGui::Dummy(ImVec2(width, bottom.y - top.y));
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    list->AddRectFilled(top, bottom, IM_COL32(90, 62, 14, 150), 4.0f);
+    list->AddRect(top, bottom, ImGui::GetColorU32(kWarningColor), 4.0f);
+    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad), ImGui::GetColorU32(kWarningColor),
+                  text, nullptr, width - 2.0f * pad);
+}
+
+void note_text(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoteColor);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
+void status_text(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
+ImVec4 to_imvec4(glm::vec3 c) { return ImVec4(c.x, c.y, c.z, 1.0f); }
+
+std::string fixed(float value, int decimals, int width) {
+    const float step = 0.5f * std::pow(10.0f, -float(decimals));
+    char text[48];
+    std::snprintf(text, sizeof text, "%*.*f", width, decimals, double(std::abs(value) < step ? 0.0f : value));
+    return text;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,264 @@
+// Sections, in the order shown: where (the space), status in words, vectors, dot products and
+// angles, S and the terms, colours (CPU against GPU), what the shading model did.
+#include "ui/readout_view.h"
+
+#include "core/lighting.h"
+#include "ui/gizmos.h"
+#include "ui/panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+namespace shadelab {
+
+namespace {
+
+// CPU and GPU evaluate the same equation; beyond this many /255 they are not looking at the same point.
+constexpr int kAgreeingDifference = 3;
+
+// Angle between two directions in degrees, or nothing when either has no direction.
+std::optional<float> angle_degrees(glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 ua = safe_normalize(a), ub = safe_normalize(b);
+    if (ua == glm::vec3(0.0f) || ub == glm::vec3(0.0f)) return std::nullopt;
+    return glm::degrees(std::acos(std::clamp(glm::dot(ua, ub), -1.0f, 1.0f)));
+}
+
+// The readout's tables: columns as wide as their numbers, with room between them.
+bool begin_table(const char* id, int columns) {
+    ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(ImGui::GetFontSize() * 0.45f, 1.0f));
+    const bool open = ImGui::BeginTable(id, columns, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg);
+    ImGui::PopStyleVar();
+    return open;
+}
+
+void right_aligned_header(const UiFonts& fonts, const char* const* names, int count) {
+    ImGui::TableNextRow();
+    ImGui::PushFont(fonts.mono);
+    for (int i = 0; i < count; ++i) {
+        ImGui::TableSetColumnIndex(i + 1);
+        ImGui::TextDisabled("%6s", names[i]);
+    }
+    ImGui::PopFont();
+}
+
+void where(const LabState& state, const Readout& r) {
+    ImGui::Text("Lit in %s space", space_name(r.space));
+    if (r.space != state.space)
+        note_text("(object space was asked for, but M is singular: world space is used)");
+    if (r.space == Space::Object || r.space == Space::Clip)
+        note_text("The arrows in the view are drawn in world space; the numbers below are in this space.");
+}
+
+void status(const Readout& r) {
+    if (r.faces_away_from_light) status_text("Faces away from the light (n·l ≤ 0): only ambient.");
+    if (r.faces_away_from_viewer) status_text("Faces away from the viewer (n·v ≤ 0).");
+}
+
+void vectors(const Readout& r, const UiFonts& fonts) {
+    const SurfaceSample& s = r.sample;
+    const glm::vec3 values[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
+    if (!begin_table("vectors", 4)) return;
+    const char* const axes[] = {"x", "y", "z"};
+    right_aligned_header(fonts, axes, 3);
+    ImGui::PushFont(fonts.mono);
+    for (std::size_t i = 0; i < 5; ++i) {
+        const VectorStyle& style = vector_styles()[i];
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextColored(to_imvec4(style.color), "%s", style.label);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", style.meaning);
+        for (int c = 0; c < 3; ++c) {
+            ImGui::TableSetColumnIndex(c + 1);
+            ImGui::TextUnformatted(fixed(values[i][c], 3, 6).c_str());
+        }
+    }
+    ImGui::PopFont();
+    ImGui::EndTable();
+}
+
+// The lengths that the classic mistakes leave short of 1.
+void lengths(const LabState& state, const Readout& r) {
+    const SurfaceSample& s = r.sample;
+    if (state.mistake.unnormalized_halfway) {
+        const std::string text = "|h| = " + fixed(glm::length(s.terms.h)) +
+                                 ": h = ½(l+v) is not normalised, so n·h and S come out too small.";
+        status_text(text.c_str());
+    }
+    if (state.mistake.no_renormalize && state.shading == Shading::Phong) {
+        const std::string text = "|n| = " + fixed(glm::length(s.n)) +
+                                 ": the interpolated normal was not renormalised, so it is shorter than 1.";
+        status_text(text.c_str());
+    }
+}
+
+void dot_products(const LabState& state, const Readout& r, const UiFonts& fonts) {
+    const SurfaceSample& s = r.sample;
+    struct Row {
+        const char* dot;
+        float value;
+        const char* angle;
+        std::optional<float> degrees;
+        bool used_by_s;
+    };
+    const bool phong = state.lighting == Lighting::Phong;
+    const Row rows[3] = {
+        {"n·l", s.terms.n_dot_l, "∠(n,l)", angle_degrees(s.n, s.l), false},
+        {"r·v", s.terms.r_dot_v, "∠(r,v)", angle_degrees(s.terms.r, s.v), phong},
+        {"n·h", s.terms.n_dot_h, "∠(n,h)", angle_degrees(s.n, s.terms.h), !phong},
+    };
+    if (!begin_table("dots", 5)) return;
+    ImGui::PushFont(fonts.mono);
+    for (const Row& row : rows) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(row.dot);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(fixed(row.value, 3, 6).c_str());
+        ImGui::TableSetColumnIndex(2);
+        ImGui::TextUnformatted(row.angle);
+        ImGui::TableSetColumnIndex(3);
+        ImGui::TextUnformatted(row.degrees ? (fixed(*row.degrees, 1, 5) + "°").c_str() : "    —");
+        ImGui::TableSetColumnIndex(4);
+        if (row.used_by_s) ImGui::TextColored(ImVec4(0.45f, 0.75f, 1.0f, 1.0f), "← S");
+    }
+    ImGui::PopFont();
+    ImGui::EndTable();
+}
+
+void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
+    const LightingTerms& t = r.sample.terms;
+    const bool phong = state.lighting == Lighting::Phong;
+    ImGui::PushFont(fonts.mono);
+    ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'",
+                fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(), double(lighting_inputs(state).exponent),
+                fixed(t.specular_factor).c_str());
+    ImGui::PopFont();
+
+    note_text("colour = ka·C·Lc + kd·max(0, n·l)·C·Lc");
+    note_text("          + [n·l > 0]·ks·S·Lc, clamped to [0, 1]");
+    const std::pair<const char*, glm::vec3> rows[4] = {
+        {"ambient", t.ambient}, {"diffuse", t.diffuse}, {"specular", t.specular}, {"colour", t.color}};
+    if (!begin_table("terms", 4)) return;
+    const char* const channels[] = {"R", "G", "B"};
+    right_aligned_header(fonts, channels, 3);
+    ImGui::PushFont(fonts.mono);
+    for (const auto& [name, value] : rows) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(name);
+        for (int c = 0; c < 3; ++c) {
+            ImGui::TableSetColumnIndex(c + 1);
+            ImGui::TextUnformatted(fixed(value[c], 3, 6).c_str());
+        }
+    }
+    ImGui::PopFont();
+    ImGui::EndTable();
+}
+
+void swatch(const char* id, glm::vec3 color) {
+    const float size = ImGui::GetFrameHeight();
+    ImGui::ColorButton(id, to_imvec4(color), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
+                       ImVec2(size * 1.4f, size));
+}
+
+// Which pixel the GPU colour is, when it is not the lit surface as chosen at the pick.
+std::optional<std::string> gpu_caveat(const LabState& state, const FrameInfo& info) {
+    if (state.show.heatmap) return "The view shows the heatmap, so the GPU pixel is its colour, not the lit one.";
+    if (!state.show.split || state.normal_transform == NormalTransform::InverseTranspose) return std::nullopt;
+    const auto pixel = project_to_pixel(state, info, info.readout.at.world_position);
+    const float divider = float(info.view.origin.x) + state.show.split_position * float(info.view.size.x);
+    if (pixel && pixel->x < divider)
+        return "The pick is in the left half of the split view, where the GPU uses M⁻ᵀ, not the chosen transform.";
+    return std::nullopt;
+}
+
+void colours(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    const glm::vec3 cpu = info.readout.sample.color;
+    swatch("##cpu", cpu);
+    ImGui::SameLine();
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("CPU");
+    ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
+    if (!info.gpu_color) {
+        ImGui::TextDisabled("GPU pixel: not in the view");
+        return;
+    }
+    swatch("##gpu", *info.gpu_color);
+    ImGui::SameLine();
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("GPU pixel");
+    if (const auto caveat = gpu_caveat(state, info)) {
+        note_text(caveat->c_str());
+        return;
+    }
+    const glm::vec3 difference = glm::abs(glm::round(cpu * 255.0f) - glm::round(*info.gpu_color * 255.0f));
+    const int largest = int(std::max({difference.x, difference.y, difference.z}));
+    ImGui::PushFont(fonts.mono);
+    ImGui::Text("difference %d/255", largest);
+    ImGui::PopFont();
+    ImGui::SameLine();
+    ImGui::TextDisabled("(largest of R, G, B)");
+    if (largest > kAgreeingDifference)
+        note_text("The pixel probably shows another part of the surface: one in front of the pick, or one that "
+                  "coincides with it (a flattened model).");
+}
+
+void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts) {
+    switch (state.shading) {
+        case Shading::Gouraud: {
+            note_text("Gouraud: the colour is interpolated from the colours lit at the triangle's vertices; "
+                      "the terms above are lit at this point, as per-pixel shading would light it.");
+            if (!begin_table("gouraud", 5)) break;
+            const std::pair<const char*, glm::vec3> rows[2] = {{"drawn", r.sample.color},
+                                                               {"per-pixel would be", r.sample.terms.color}};
+            for (const auto& [name, color] : rows) {
+                ImGui::TableNextRow();
+                ImGui::TableSetColumnIndex(0);
+                ImGui::AlignTextToFramePadding();   // level with the swatch
+                ImGui::TextUnformatted(name);
+                ImGui::TableSetColumnIndex(1);
+                swatch(name, color);
+                ImGui::PushFont(fonts.mono);
+                for (int c = 0; c < 3; ++c) {
+                    ImGui::TableSetColumnIndex(c + 2);
+                    ImGui::AlignTextToFramePadding();
+                    ImGui::TextUnformatted(fixed(color[c], 3, 6).c_str());
+                }
+                ImGui::PopFont();
+            }
+            ImGui::EndTable();
+            break;
+        }
+        case Shading::Flat:
+            note_text("Flat: n is the face normal, and l and v are taken at the triangle's centre, so the "
+                      "whole triangle gets this one colour.");
+            break;
+        case Shading::Phong: break;
+    }
+}
+
+}  // namespace
+
+void draw_readout(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    const Readout& r = info.readout;
+    if (!r.hit) {
+        note_text("Click the surface to pick a point");
+        return;
+    }
+    where(state, r);
+    status(r);
+    vectors(r, fonts);
+    lengths(state, r);
+    dot_products(state, r, fonts);
+    ImGui::Spacing();
+    terms(state, r, fonts);
+    ImGui::Spacing();
+    colours(state, info, fonts);
+    shading_notes(state, r, fonts);
+}
+
+}  // namespace shadelab
