@@ -1,8 +1,8 @@
 #include "render/shader_program.h"
 
+#include <cstdio>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
-#include <regex>
 #include <sstream>
 #include <unistd.h>
 #include <vector>
@@ -39,17 +39,22 @@ struct Source {
     std::vector<std::string> files;   // index = source-string number
 };
 
+// The file name of an `#include "file"` line, or empty.
+static std::string included_file(const std::string& line) {
+    const auto start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line.compare(start, 8, "#include") != 0) return {};
+    const auto open = line.find('"', start + 8), close = line.rfind('"');
+    return open != std::string::npos && close > open + 1 ? line.substr(open + 1, close - open - 1) : std::string{};
+}
+
 static Source load_source(const fs::path& directory, const std::string& file, const std::string& defines) {
     Source source;
     source.files.push_back(file);
     std::istringstream lines(read_file(directory / file));
-    static const std::regex include(R"(^\s*#include\s+"([^"]+)\"\s*$)");
     int line_number = 0;
     for (std::string line; std::getline(lines, line);) {
         ++line_number;
-        std::smatch match;
-        if (std::regex_match(line, match, include)) {
-            const std::string included = match[1];
+        if (const std::string included = included_file(line); !included.empty()) {
             source.files.push_back(included);
             source.text += "#line 1 " + std::to_string(source.files.size() - 1) + "\n";
             source.text += read_file(directory / included) + "\n";
@@ -63,17 +68,17 @@ static Source load_source(const fs::path& directory, const std::string& file, co
     return source;
 }
 
+// Mesa writes "SOURCE:LINE(COLUMN): error: ..."; the result says "FILE:LINE:COLUMN: error: ...".
 static std::string translate_log(const std::string& log, const Source& source, const fs::path& directory) {
-    static const std::regex location(R"((\d+):(\d+)\((\d+)\))");
     std::string out;
     std::istringstream lines(log);
     for (std::string line; std::getline(lines, line);) {
-        std::smatch match;
-        if (std::regex_search(line, match, location)) {
-            const auto index = std::stoul(match[1]);
+        unsigned index = 0, line_number = 0, column = 0;
+        int consumed = 0;
+        if (std::sscanf(line.c_str(), "%u:%u(%u)%n", &index, &line_number, &column, &consumed) == 3) {
             const std::string file = index < source.files.size() ? source.files[index] : "?";
-            line = (directory / file).string() + ":" + match[2].str() + ":" + match[3].str() + ":" +
-                   match.suffix().str();
+            line = (directory / file).string() + ":" + std::to_string(line_number) + ":" + std::to_string(column) + ":" +
+                   line.substr(std::size_t(consumed));
         }
         out += line + "\n";
     }
