@@ -1,0 +1,48 @@
+#include "lessons/check.h"
+
+#include "core/params.h"
+#include "lessons/check_keys.h"
+
+#include <stdexcept>
+
+namespace shadelab {
+
+std::string RequirementResult::message() const { return key + " is " + value + ", needs " + needs; }
+
+static std::string range_text(const Requirement& r) {
+    if (r.min && r.max) return format_float(*r.min) + ".." + format_float(*r.max);
+    if (r.min) return "at least " + format_float(*r.min);
+    return "at most " + format_float(r.max.value_or(0.0f));
+}
+
+static RequirementResult evaluate(const Requirement& r, const LabState& state, const Readout& readout) {
+    const auto key = CheckKey::find(r.key);
+    if (!key) throw std::invalid_argument("requirement on unknown key '" + r.key + "'");
+    RequirementResult result{r.key, false, "undefined (nothing picked)", r.equals ? *r.equals : range_text(r)};
+    const auto text = key->current_text(state, readout);
+    if (!text) return result;
+    result.value = *text;
+    if (r.equals) {
+        result.holds = *text == *r.equals;
+    } else {
+        const auto value = key->current_number(state, readout);
+        result.holds = value && (!r.min || *value >= *r.min) && (!r.max || *value <= *r.max);
+    }
+    return result;
+}
+
+CheckResult evaluate_task(const Task& task, const LabState& state, const Readout& readout) {
+    CheckResult result{true, {}};
+    for (const Requirement& r : task.requirements) {
+        result.requirements.push_back(evaluate(r, state, readout));
+        result.passed = result.passed && result.requirements.back().holds;
+    }
+    return result;
+}
+
+ChoiceResult evaluate_choice(const Choice& choice, std::size_t answer) {
+    const Answer& chosen = choice.answers.at(answer);
+    return {chosen.correct, chosen.explanation};
+}
+
+}  // namespace shadelab

@@ -1,0 +1,99 @@
+#include "lessons/check_keys.h"
+
+#include "lessons/suggest.h"
+
+namespace shadelab {
+
+const std::vector<ReadoutKey>& readout_keys() {
+    using R = const Readout&;
+    static const std::vector<ReadoutKey> keys{
+        {"readout.hit", "whether the picked point is on the surface", ReadoutFlag([](R r) { return r.hit; })},
+        {"readout.n_dot_l", "n.l at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_l; }),
+         -1.0f, 1.0f},
+        {"readout.r_dot_v", "r.v at the picked point", ReadoutNumber([](R r) { return r.sample.terms.r_dot_v; }),
+         -1.0f, 1.0f},
+        {"readout.n_dot_h", "n.h at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_h; }),
+         -1.0f, 1.0f},
+        {"readout.specular_factor", "the specular factor S at the picked point",
+         ReadoutNumber([](R r) { return r.sample.terms.specular_factor; }), 0.0f, 1.0f},
+        {"readout.faces_away_from_light", "n.l <= 0 at the picked point (only ambient light)",
+         ReadoutFlag([](R r) { return r.faces_away_from_light; })},
+        {"readout.faces_away_from_viewer", "n.v <= 0 at the picked point",
+         ReadoutFlag([](R r) { return r.faces_away_from_viewer; })},
+    };
+    return keys;
+}
+
+std::string check_keys_accepted() {
+    std::string list;
+    for (const ReadoutKey& k : readout_keys()) list += (list.empty() ? "" : ", ") + k.name;
+    return "a parameter name (see `shadelab params`) or one of " + list;
+}
+
+std::vector<std::string> check_key_names() {
+    std::vector<std::string> names = param_names();
+    for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
+    return names;
+}
+
+std::optional<CheckKey> CheckKey::find(std::string_view name) {
+    if (const Param* param = find_param(name)) return CheckKey(param);
+    for (const ReadoutKey& k : readout_keys())
+        if (k.name == name) return CheckKey(&k);
+    return std::nullopt;
+}
+
+const std::string& CheckKey::name() const { return param_ ? param_->name : readout_->name; }
+
+bool CheckKey::is_number() const {
+    if (param_) return param_->type == ParamType::Float || param_->type == ParamType::Int;
+    return std::holds_alternative<ReadoutNumber>(readout_->get);
+}
+
+bool CheckKey::allows_equals() const {
+    if (param_) return param_->type != ParamType::Float;
+    return !is_number();
+}
+
+float CheckKey::min() const { return param_ ? param_->min : readout_->min; }
+float CheckKey::max() const { return param_ ? param_->max : readout_->max; }
+
+static std::string flag_text(bool value) { return value ? "on" : "off"; }
+
+std::optional<std::string> CheckKey::text_form(std::string_view text) const {
+    if (param_) {
+        LabState scratch;
+        if (param_->parse(scratch, text)) return std::nullopt;
+        return param_->format(scratch);
+    }
+    text = trim(text);
+    for (const char* word : {"on", "true", "yes", "1"})
+        if (text == word) return flag_text(true);
+    for (const char* word : {"off", "false", "no", "0"})
+        if (text == word) return flag_text(false);
+    return std::nullopt;
+}
+
+std::string CheckKey::accepted() const {
+    if (param_) return param_->accepted();
+    return is_number() ? "a number" : "on or off (also true/false, yes/no, 1/0)";
+}
+
+bool CheckKey::undefined(const Readout& readout) const {
+    return readout_ && readout_->name != "readout.hit" && !readout.hit;
+}
+
+std::optional<std::string> CheckKey::current_text(const LabState& state, const Readout& readout) const {
+    if (param_) return param_->format(state);
+    if (undefined(readout)) return std::nullopt;
+    if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) return format_float((*number)(readout));
+    return flag_text(std::get<ReadoutFlag>(readout_->get)(readout));
+}
+
+std::optional<float> CheckKey::current_number(const LabState& state, const Readout& readout) const {
+    if (param_) return parse_float(param_->format(state));
+    if (undefined(readout)) return std::nullopt;
+    return std::get<ReadoutNumber>(readout_->get)(readout);
+}
+
+}  // namespace shadelab

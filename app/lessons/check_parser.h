@@ -1,0 +1,15 @@
+// Reads a step's [step.check] table: a task with [[step.check.require]] conditions on state and
+// readout keys (check_keys.h), or a multiple-choice question with [[step.check.answer]] tables.
+#pragma once
+#include "lessons/lesson.h"
+#include "lessons/toml_fields.h"
+
+#include <cstddef>
+#include <optional>
+
+namespace shadelab {
+
+// step_number counts from 1. nullopt when anything is wrong (every problem is reported).
+std::optional<Check> parse_check(const toml::table& table, std::size_t step_number, ErrorList& errors);
+
+}  // namespace shadelab

@@ -1,0 +1,118 @@
+// A lesson: plain data read from a TOML file a teacher writes (lesson_parser.h), and apply_step,
+// which turns one of its steps into a lab state. Nothing in a lesson is executed: its checks are
+// declarative data, evaluated by check.h. lessons/FORMAT.md is the teacher's guide to the format.
+//
+//   title = "Blinn-Phong and the halfway vector"        # required
+//   summary = "Why h = (l+v)/|l+v|, and why alpha' is about 4 alpha."
+//
+//   [[step]]                                            # at least one
+//   title = "The halfway vector"                        # required
+//   text = """Markdown: headings, *emphasis*, lists, `code`, Unicode formulas."""   # required
+//   teacher_notes = "Ask the class first where they expect the highlight."
+//   highlight = ["lighting", "blinn_exponent"]         # parameter names (`shadelab params`)
+//   pick = [0.35, 0.45, 0.82]                           # object coordinates: sets pick.active, pick.position
+//   [step.state]                                        # the same keys as --set, dotted or quoted;
+//   lighting = "blinn-phong"                            #   strings, numbers, booleans and lists of
+//   camera.eye = "0,0,3"                                #   numbers ([0, 0, 3]) are accepted
+//   show.lobe_plot = true
+//   mesh = "models/bunny.obj"                           # relative to the lesson's folder, inside it
+//
+//   [step.check]                                        # optional: a task ...
+//   type = "task"
+//   task = "Make the Blinn-Phong highlight as small as the Phong one."   # required
+//   success = "Yes: with alpha' near 4 alpha the two lobes match."
+//   hint = "Drag alpha' up; compare with the lobe plot."
+//   [[step.check.require]]                              # at least one; all must hold
+//   key = "blinn_exponent"                              # a state key or a readout key (check_keys.h)
+//   min = 100                                           # min and/or max for numbers, or equals alone
+//   max = 160                                           #   (in the key's text form: "blinn-phong", true)
+//
+//   # ... or a multiple-choice question (at least 2 answers, at least one correct):
+//   # [step.check]
+//   # type = "choice"
+//   # question = "Which matrix transforms normals correctly?"
+//   # [[step.check.answer]]
+//   # text = "M^-T"                                     # required
+//   # correct = true                                    # default false
+//   # explanation = "It keeps normals perpendicular to transformed tangents."
+//
+// Each step is self-contained: its state is the defaults plus that step's assignments, never the
+// steps before it, so "reset this step" and jumping to any step are well defined.
+#pragma once
+#include "core/lab_state.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace shadelab {
+
+// One "key=value" of a step's state, as apply_assignment takes it (value in the parameter's text
+// form, an OBJ path still relative to the lesson's folder).
+struct Assignment {
+    std::string key;
+    std::string value;
+    bool operator==(const Assignment&) const = default;
+};
+
+// One condition of a task: either min and/or max (numbers) or equals (the key's text form).
+struct Requirement {
+    std::string key;                     // a state key or a readout key (check_keys.h)
+    std::optional<float> min;
+    std::optional<float> max;
+    std::optional<std::string> equals;   // normalised: "on"/"off" for flags, "blinn-phong", "64"
+    bool operator==(const Requirement&) const = default;
+};
+
+struct Task {
+    std::string task;
+    std::string success;   // shown once every requirement holds (may be empty)
+    std::string hint;      // may be empty
+    std::vector<Requirement> requirements;
+    bool operator==(const Task&) const = default;
+};
+
+struct Answer {
+    std::string text;
+    bool correct = false;
+    std::string explanation;   // may be empty
+    bool operator==(const Answer&) const = default;
+};
+
+struct Choice {
+    std::string question;
+    std::vector<Answer> answers;   // at least 2, at least one correct
+    bool operator==(const Choice&) const = default;
+};
+
+using Check = std::variant<Task, Choice>;
+
+struct Step {
+    std::string title;
+    std::string text;            // Markdown
+    std::string teacher_notes;   // may be empty
+    std::vector<std::string> highlight;   // parameter names
+    std::optional<glm::vec3> pick;        // object coordinates
+    std::vector<Assignment> state;        // in the order of the file
+    std::optional<Check> check;
+    bool operator==(const Step&) const = default;
+};
+
+struct Lesson {
+    std::string title;
+    std::string summary;
+    std::vector<Step> steps;      // at least one
+    std::filesystem::path source; // the lesson file; OBJ paths are relative to its folder
+    bool operator==(const Lesson&) const = default;
+};
+
+// base (normally LabState{}, the lesson's defaults) with steps[step]'s assignments applied in order,
+// a relative OBJ mesh path resolved against the lesson's folder, then its pick (pick.active = on).
+// Passing LabState{} keeps each step self-contained. Throws std::out_of_range for a step past the
+// end and std::invalid_argument for an assignment core rejects (a parsed lesson has none).
+LabState apply_step(const LabState& base, const Lesson& lesson, std::size_t step);
+
+}  // namespace shadelab

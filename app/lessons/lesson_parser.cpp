@@ -1,0 +1,58 @@
+#include "lessons/lesson_parser.h"
+
+#include "lessons/step_parser.h"
+#include "lessons/toml_fields.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace shadelab {
+
+LessonLoadResult load_lesson(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file, ignored))
+        return {std::nullopt, {name + ": cannot open: it is a directory, not a lesson file"}};
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return {std::nullopt, {name + ": cannot open: " + std::strerror(errno)}};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_lesson(text.str(), file);
+}
+
+LessonLoadResult parse_lesson(std::string_view text, const std::filesystem::path& file) {
+    const std::string name = file.string();
+    ErrorList errors(name);
+    toml::table root;
+    try {
+        root = toml::parse(text, std::string_view(name));
+    } catch (const toml::parse_error& error) {
+        errors.add(error.source(), "TOML syntax error: " + std::string(error.description()));
+        return {std::nullopt, errors.sorted()};
+    }
+
+    const std::string where = "at the top of the lesson";
+    check_fields(root, {"title", "summary", "step"}, where, errors);
+    Lesson lesson;
+    lesson.source = file;
+    if (!root.contains("title")) errors.add_at_start("missing field 'title' " + where + " (expected a string)");
+    lesson.title = string_field(root, "title", false, where, errors).value_or("");
+    lesson.summary = string_field(root, "summary", false, where, errors).value_or("");
+
+    const toml::node* steps = root.get("step");
+    const auto* list = steps ? steps->as_array() : nullptr;
+    if (!steps || (list && list->empty())) {
+        errors.add_at_start("the lesson has no steps (expected at least one [[step]] table with a title and text)");
+    } else if (!list || !list->is_array_of_tables()) {
+        report_type(*steps, "step", "a list of [[step]] tables", where, errors);
+    } else {
+        for (std::size_t i = 0; i < list->size(); ++i)
+            lesson.steps.push_back(parse_step(*list->get(i)->as_table(), i + 1, file, errors));
+    }
+    if (!errors.empty()) return {std::nullopt, errors.sorted()};
+    return {std::move(lesson), {}};
+}
+
+}  // namespace shadelab

@@ -1,0 +1,16 @@
+// "Did you mean ...?" for typos in lesson files: the accepted name closest to a rejected one.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadelab {
+
+// "did you mean 'title'? " when one of candidates is within two edits of name (the closest, the
+// first of equals), else "". Meant to open the parenthesis of a message: "(did you mean ...? accepted: ...)".
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
+
+// The names of the parameter table (core/params.h), in table order.
+std::vector<std::string> param_names();
+
+}  // namespace shadelab

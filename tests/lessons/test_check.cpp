@@ -1,0 +1,155 @@
+// Check evaluation: tasks pass only when every requirement holds, and each requirement says its
+// current value and what it needs; readout keys; multiple-choice answers.
+#include "lessons/check.h"
+#include "lessons/check_keys.h"
+
+#include "core/mesh.h"
+#include "core/picking.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+namespace {
+
+const Task kBlinnTask{"Match the highlights", "Yes.", "Drag alpha'.",
+                      {{"blinn_exponent", 100.0f, 160.0f, std::nullopt},
+                       {"lighting", std::nullopt, std::nullopt, "blinn-phong"}}};
+
+std::vector<std::string> messages(const CheckResult& result) {
+    std::vector<std::string> lines;
+    for (const RequirementResult& r : result.requirements) lines.push_back(r.message());
+    return lines;
+}
+
+Readout hit_readout(float n_dot_l) {
+    Readout readout;
+    readout.hit = true;
+    readout.sample.terms.n_dot_l = n_dot_l;
+    readout.sample.terms.specular_factor = 0.25f;
+    readout.faces_away_from_light = n_dot_l <= 0.0f;
+    return readout;
+}
+
+}  // namespace
+
+TEST(EvaluateTask, FailsAndSaysWhyForEachRequirement) {
+    LabState state;
+    state.blinn_exponent = 40.0f;
+    const CheckResult result = evaluate_task(kBlinnTask, state, Readout{});
+    EXPECT_FALSE(result.passed);
+    ASSERT_EQ(result.requirements.size(), 2u);
+    EXPECT_FALSE(result.requirements[0].holds);
+    EXPECT_FALSE(result.requirements[1].holds);
+    EXPECT_EQ(result.requirements[0].value, "40");
+    EXPECT_EQ(messages(result), (std::vector<std::string>{"blinn_exponent is 40, needs 100..160",
+                                                          "lighting is phong, needs blinn-phong"}));
+}
+
+TEST(EvaluateTask, PassesOnlyWhenAllHold) {
+    LabState state;
+    state.lighting = Lighting::BlinnPhong;
+    state.blinn_exponent = 40.0f;
+    CheckResult result = evaluate_task(kBlinnTask, state, Readout{});
+    EXPECT_FALSE(result.passed);
+    EXPECT_TRUE(result.requirements[1].holds);
+    state.blinn_exponent = 160.0f;   // the bounds are inclusive
+    result = evaluate_task(kBlinnTask, state, Readout{});
+    EXPECT_TRUE(result.passed);
+    EXPECT_EQ(messages(result), (std::vector<std::string>{"blinn_exponent is 160, needs 100..160",
+                                                          "lighting is blinn-phong, needs blinn-phong"}));
+    state.blinn_exponent = 160.5f;
+    EXPECT_FALSE(evaluate_task(kBlinnTask, state, Readout{}).passed);
+}
+
+TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
+    const Task task{"t", "", "",
+                    {{"material.ks", 0.6f, std::nullopt, std::nullopt},
+                     {"tessellation", std::nullopt, 32.0f, std::nullopt},
+                     {"show.lobe_plot", std::nullopt, std::nullopt, "on"},
+                     {"scale", std::nullopt, std::nullopt, "1,0.5,1"},
+                     {"mesh", std::nullopt, std::nullopt, "teapot"}}};
+    LabState state;
+    EXPECT_EQ(messages(evaluate_task(task, state, Readout{})),
+              (std::vector<std::string>{"material.ks is 0.5, needs at least 0.6", "tessellation is 64, needs at most 32",
+                                        "show.lobe_plot is off, needs on", "scale is 1,1,1, needs 1,0.5,1",
+                                        "mesh is sphere, needs teapot"}));
+    state.material.ks = 0.6f;   // 0.6 as a float, compared as a float
+    state.tessellation = 32;
+    state.show.lobe_plot = true;
+    state.scale = {1.0f, 0.5f, 1.0f};
+    state.mesh = "teapot";
+    EXPECT_TRUE(evaluate_task(task, state, Readout{}).passed);
+}
+
+TEST(EvaluateTask, ReadoutValuesAreUndefinedWithNothingPicked) {
+    const Task task{"t", "", "",
+                    {{"readout.hit", std::nullopt, std::nullopt, "on"},
+                     {"readout.n_dot_l", 0.5f, std::nullopt, std::nullopt},
+                     {"readout.faces_away_from_light", std::nullopt, std::nullopt, "off"}}};
+    const CheckResult nothing = evaluate_task(task, LabState{}, Readout{});
+    EXPECT_FALSE(nothing.passed);
+    EXPECT_EQ(messages(nothing), (std::vector<std::string>{
+                                     "readout.hit is off, needs on",
+                                     "readout.n_dot_l is undefined (nothing picked), needs at least 0.5",
+                                     "readout.faces_away_from_light is undefined (nothing picked), needs off"}));
+
+    EXPECT_TRUE(evaluate_task(task, LabState{}, hit_readout(0.75f)).passed);
+    EXPECT_EQ(messages(evaluate_task(task, LabState{}, hit_readout(-0.25f))),
+              (std::vector<std::string>{"readout.hit is on, needs on", "readout.n_dot_l is -0.25, needs at least 0.5",
+                                        "readout.faces_away_from_light is on, needs off"}));
+}
+
+TEST(EvaluateTask, WorksOnARealReadout) {
+    LabState state;   // sphere seen from +z, light up and to the right
+    const Mesh mesh = make_builtin_mesh(state.mesh, state.tessellation);
+    const glm::ivec2 size{64, 64};
+    const Readout readout = make_readout(state, mesh, size, size / 2);
+    ASSERT_TRUE(readout.hit);
+    const Task task{"t", "", "", {{"readout.n_dot_l", 0.0f, 1.0f, std::nullopt},
+                                  {"readout.specular_factor", 0.0f, 1.0f, std::nullopt}}};
+    const CheckResult result = evaluate_task(task, state, readout);
+    EXPECT_TRUE(result.passed);
+    EXPECT_EQ(result.requirements[0].value, format_float(readout.sample.terms.n_dot_l));
+    EXPECT_EQ(result.requirements[1].value, format_float(readout.sample.terms.specular_factor));
+}
+
+TEST(EvaluateTask, UnknownKeysInAHandMadeTaskThrow) {
+    const Task task{"t", "", "", {{"no.such.key", 1.0f, std::nullopt, std::nullopt}}};
+    EXPECT_THROW(evaluate_task(task, LabState{}, Readout{}), std::invalid_argument);
+}
+
+TEST(CheckKeys, TheReadoutKeysAreTheDocumentedOnes) {
+    std::vector<std::string> names;
+    for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"readout.hit", "readout.n_dot_l", "readout.r_dot_v", "readout.n_dot_h",
+                                               "readout.specular_factor", "readout.faces_away_from_light",
+                                               "readout.faces_away_from_viewer"}));
+    for (const std::string& name : names) EXPECT_TRUE(CheckKey::find(name)) << name;
+    for (const Param& p : params()) EXPECT_TRUE(CheckKey::find(p.name)) << p.name;
+    EXPECT_FALSE(CheckKey::find("readout.colour"));
+}
+
+TEST(CheckKeys, TextFormsFollowTheParameter) {
+    EXPECT_EQ(CheckKey::find("show.split")->text_form("true"), "on");
+    EXPECT_EQ(CheckKey::find("readout.hit")->text_form("no"), "off");
+    EXPECT_EQ(CheckKey::find("scale")->text_form("1, 2, 3"), "1,2,3");
+    EXPECT_EQ(CheckKey::find("lighting")->text_form("blinn"), std::nullopt);
+    EXPECT_TRUE(CheckKey::find("exponent")->is_number());
+    EXPECT_FALSE(CheckKey::find("exponent")->allows_equals());
+    EXPECT_TRUE(CheckKey::find("tessellation")->allows_equals());
+    EXPECT_FALSE(CheckKey::find("readout.n_dot_h")->allows_equals());
+}
+
+TEST(EvaluateChoice, SaysWhetherCorrectWithTheExplanation) {
+    const Choice choice{"Which matrix transforms normals correctly?",
+                        {{"M", false, "M tilts normals under a nonuniform scale."},
+                         {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
+    const ChoiceResult wrong = evaluate_choice(choice, 0);
+    EXPECT_FALSE(wrong.correct);
+    EXPECT_EQ(wrong.explanation, "M tilts normals under a nonuniform scale.");
+    const ChoiceResult right = evaluate_choice(choice, 1);
+    EXPECT_TRUE(right.correct);
+    EXPECT_EQ(right.explanation, "It keeps normals perpendicular to transformed tangents.");
+    EXPECT_THROW(evaluate_choice(choice, 2), std::out_of_range);
+}

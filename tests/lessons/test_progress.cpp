@@ -1,0 +1,166 @@
+// Per-user progress: where it lives, round trips, atomic replacement (a leftover temporary file
+// from a crash never hides the old progress), and corrupt or unreadable files reported and ignored.
+#include "lessons/atomic_file.h"
+#include "lessons/progress.h"
+
+#include "temp_folder.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+using namespace shadelab;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kIgnoring = " (ignoring it: progress starts afresh)";
+
+Progress sample_progress() {
+    Progress p;
+    p.lessons["/home/ann/lessons/blinn_phong.toml"] = {2, {0, 2}};
+    p.lessons["/home/ann/lessons/\"quoted\" \\ and ünïcode.toml"] = {0, {}};
+    return p;
+}
+
+std::string read(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::vector<fs::path> files_in(const fs::path& folder) {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder)) files.push_back(entry.path().filename());
+    return files;
+}
+
+}  // namespace
+
+TEST(ProgressFile, FollowsTheXdgDataHome) {
+    EXPECT_EQ(progress_file("/data", "/home/ann"), fs::path("/data/shadelab/progress.toml"));
+    EXPECT_EQ(progress_file("", "/home/ann"), fs::path("/home/ann/.local/share/shadelab/progress.toml"));
+    EXPECT_EQ(progress_file("relative/data", "/home/ann"), fs::path("/home/ann/.local/share/shadelab/progress.toml"));
+    EXPECT_EQ(progress_file("", ""), std::nullopt);
+
+    const char* xdg = std::getenv("XDG_DATA_HOME");
+    const std::string saved = xdg ? xdg : "";
+    ::setenv("XDG_DATA_HOME", "/tmp/xdg-test", 1);
+    EXPECT_EQ(default_progress_file(), fs::path("/tmp/xdg-test/shadelab/progress.toml"));
+    if (xdg)
+        ::setenv("XDG_DATA_HOME", saved.c_str(), 1);
+    else
+        ::unsetenv("XDG_DATA_HOME");
+}
+
+TEST(ProgressFile, LessonsAreKeyedByTheirCanonicalPath) {
+    TempFolder folder;
+    const fs::path lesson = folder.write("lessons/a.toml", "");
+    fs::create_directory_symlink(folder.path() / "lessons", folder.path() / "link");
+    const std::string key = lesson_key(lesson);
+    EXPECT_EQ(key, fs::canonical(lesson).string());
+    EXPECT_EQ(lesson_key(folder.path() / "lessons" / "." / "a.toml"), key);
+    EXPECT_EQ(lesson_key(folder.path() / "link" / "a.toml"), key);
+    EXPECT_TRUE(fs::path(lesson_key("relative/lesson.toml")).is_absolute());
+}
+
+TEST(Progress, RoundTrips) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "data" / "shadelab" / "progress.toml";   // folders are created
+    const Progress progress = sample_progress();
+    ASSERT_EQ(save_progress(progress, file), std::nullopt);
+    const ProgressLoadResult loaded = load_progress(file);
+    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.progress, progress);
+    EXPECT_EQ(files_in(file.parent_path()), std::vector<fs::path>{"progress.toml"});   // no temporary left
+
+    ASSERT_EQ(save_progress(Progress{}, file), std::nullopt);
+    EXPECT_EQ(load_progress(file).progress, Progress{});
+}
+
+TEST(Progress, MissingFileIsEmptyProgressWithoutAProblem) {
+    TempFolder folder;
+    const ProgressLoadResult loaded = load_progress(folder.path() / "progress.toml");
+    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.progress, Progress{});
+}
+
+TEST(Progress, ALeftoverTemporaryFromACrashLeavesTheOldProgress) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    const Progress old = sample_progress();
+    ASSERT_EQ(save_progress(old, file), std::nullopt);
+    // A save killed half-way: its temporary file holds half of the new contents.
+    folder.write("progress.toml.tmp-Ab12Cd", "version = 1\n[[lesson]]\npath = \"/x.toml\"\nstep_rea");
+    const ProgressLoadResult loaded = load_progress(file);
+    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.progress, old);
+    // The next save goes through.
+    Progress newer = old;
+    newer.lessons["/x.toml"] = {5, {1}};
+    ASSERT_EQ(save_progress(newer, file), std::nullopt);
+    EXPECT_EQ(load_progress(file).progress, newer);
+}
+
+TEST(Progress, SavingReplacesTheFileInsteadOfRewritingIt) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    ASSERT_EQ(save_progress(sample_progress(), file), std::nullopt);
+    const std::string old_text = read(file);
+    std::ifstream old_reader(file, std::ios::binary);   // a reader that opened the old file
+    ASSERT_EQ(save_progress(Progress{}, file), std::nullopt);
+    std::ostringstream seen;
+    seen << old_reader.rdbuf();
+    EXPECT_EQ(seen.str(), old_text);   // still the complete old file: it was renamed over, not truncated
+    EXPECT_NE(read(file), old_text);
+}
+
+TEST(Progress, AFailedSaveReportsAndLeavesNoTemporary) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    fs::create_directories(file / "in_the_way");   // a non-empty folder where the file should go
+    const auto problem = save_progress(sample_progress(), file);
+    ASSERT_TRUE(problem);
+    EXPECT_EQ(*problem, file.string() + ": cannot replace: Is a directory");
+    EXPECT_EQ(files_in(folder.path()), std::vector<fs::path>{"progress.toml"});
+    EXPECT_EQ(write_file_atomically(folder.path() / "no_folder" / "f", "x"),
+              (folder.path() / "no_folder" / "f").string() + ": cannot create a temporary file: No such file or directory");
+}
+
+TEST(Progress, ACorruptFileIsReportedInOneLineAndIgnored) {
+    TempFolder folder;
+    const auto problem_with = [&](std::string_view text) {
+        const fs::path file = folder.write("progress.toml", text);
+        const ProgressLoadResult loaded = load_progress(file);
+        EXPECT_EQ(loaded.progress, Progress{}) << text;
+        return loaded.problem.value_or("no problem reported");
+    };
+    const std::string name = (folder.path() / "progress.toml").string();
+    EXPECT_EQ(problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = -1\n"),
+              name + ":2:1: progress file is corrupt: step_reached is not an index (an integer >= 0)" + kIgnoring);
+    EXPECT_EQ(problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = 1\npassed_checks = [1, \"x\"]\n"),
+              name + ":5:21: progress file is corrupt: passed_checks holds something other than an index" + kIgnoring);
+    EXPECT_EQ(problem_with("version = 7\n"), name + ":1:11: progress file is corrupt: expected version = 1" + kIgnoring);
+    EXPECT_EQ(problem_with("[[lesson]]\n"), name + ":1:1: progress file is corrupt: expected version = 1" + kIgnoring);
+    EXPECT_EQ(problem_with("version = 1\nlesson = 3\n"),
+              name + ":2:10: progress file is corrupt: lesson is not a list of [[lesson]] tables" + kIgnoring);
+    for (std::string_view garbage : {std::string_view("version = = 1\n"), std::string_view("\xff\xfe\x00\x01", 4),
+                                     std::string_view("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_rea")}) {
+        const std::string problem = problem_with(garbage);
+        EXPECT_EQ(problem.rfind(name + ":", 0), 0u) << problem;
+        EXPECT_NE(problem.find(": progress file is corrupt: "), std::string::npos) << problem;
+        EXPECT_EQ(problem.find('\n'), std::string::npos) << problem;
+    }
+}
+
+TEST(Progress, AnUnreadableFileIsReportedAndIgnored) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    fs::create_directory(file);
+    const ProgressLoadResult loaded = load_progress(file);
+    EXPECT_EQ(loaded.progress, Progress{});
+    EXPECT_EQ(loaded.problem, file.string() + ": cannot read progress: not a file" + kIgnoring);
+}
