@@ -22,6 +22,13 @@ add_library(shadelab_ui STATIC ${UI_SOURCES})
 target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends)
 target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
 
+# lessons: the lesson format (TOML), its parser and validator, checks and per-user progress.
+find_package(tomlplusplus REQUIRED)
+file(GLOB LESSONS_SOURCES CONFIGURE_DEPENDS lessons/*.cpp)
+add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
+target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
+
 file(GLOB PLATFORM_SOURCES CONFIGURE_DEPENDS platform/*.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
 target_link_libraries(shadelab_platform PUBLIC shadelab_ui PkgConfig::OSMESA glfw)
@@ -30,7 +37,7 @@ target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(shadelab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(shadelab_cli PUBLIC shadelab_platform nlohmann_json::nlohmann_json)
+target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json)
 target_compile_options(shadelab_cli PRIVATE ${SHADELAB_WARNINGS})
 
 add_executable(shadelab cli/main.cpp)
@@ -41,10 +48,3 @@ add_custom_target(shadelab_shaders ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR}/shaders
   COMMENT "Copying shaders next to shadelab")
 add_dependencies(shadelab shadelab_shaders)
-
-# lessons: the lesson format (TOML), its parser and validator, checks and per-user progress.
-find_package(tomlplusplus REQUIRED)
-file(GLOB LESSONS_SOURCES CONFIGURE_DEPENDS lessons/*.cpp)
-add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
-target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
-target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})

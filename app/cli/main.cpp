@@ -1,4 +1,5 @@
 // The shadelab command line: dispatches to the subcommands, or opens the lab.
+#include "cli/check_lesson_command.h"
 #include "cli/exit_codes.h"
 #include "cli/params_command.h"
 #include "cli/render_command.h"
@@ -21,6 +22,7 @@ Usage:
   shadelab render [--set KEY=VALUE]... [--state FILE] [--size WxH] [--plain]
                   [--pick X,Y] [--report FILE.json] [--ui] [--shaders DIR] --out FILE.png
   shadelab params                   list every state parameter, its values and meaning
+  shadelab check-lesson FILE...     validate lesson files (see lessons/FORMAT.md)
   shadelab --help | --version
 
 render:
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
     }
     if (command == "render") return shadelab::run_render_command(rest);
     if (command == "params") return shadelab::run_params_command();
-    std::cerr << "shadelab: unknown command '" << command << "' (accepted: render, params, --help, --version)\n";
+    if (command == "check-lesson") return shadelab::run_check_lesson_command(rest);
+    std::cerr << "shadelab: unknown command '" << command << "' (accepted: render, params, check-lesson, --help, --version)\n";
     return shadelab::kExitBadInput;
 }
