@@ -1,6 +1,6 @@
 #include "lessons/progress.h"
 
-#include "lessons/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <toml++/toml.h>
 

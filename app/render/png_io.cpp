@@ -1,36 +1,23 @@
 #include "render/png_io.h"
 
+#include "core/atomic_file.h"
+
 #include <cstring>
-#include <fstream>
 #include <stb_image.h>
 #include <stb_image_write.h>
-#include <unistd.h>
 
 namespace shadelab {
 
 namespace fs = std::filesystem;
 
-static fs::path temporary_beside(const fs::path& path) {
-    return path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()));
-}
-
-static std::optional<std::string> rename_into_place(const fs::path& temporary, const fs::path& path) {
-    std::error_code error;
-    fs::rename(temporary, path, error);
-    if (!error) return std::nullopt;
-    const std::string reason = error.message();
-    fs::remove(temporary, error);
-    return path.string() + ": cannot write: " + reason;
-}
-
 std::optional<std::string> write_png(const fs::path& path, const Image& image) {
-    const fs::path temporary = temporary_beside(path);
-    if (!stbi_write_png(temporary.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        return path.string() + ": cannot write PNG (does the folder exist and is it writable?)";
-    }
-    return rename_into_place(temporary, path);
+    std::string png;
+    const auto append = [](void* out, void* data, int size) {
+        static_cast<std::string*>(out)->append(static_cast<const char*>(data), std::size_t(size));
+    };
+    if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+        return path.string() + ": cannot encode the PNG";
+    return write_file_atomically(path, png);
 }
 
 std::optional<Image> read_png(const fs::path& path) {
@@ -44,18 +31,7 @@ std::optional<Image> read_png(const fs::path& path) {
 }
 
 std::optional<std::string> write_text_file(const fs::path& path, const std::string& text) {
-    const fs::path temporary = temporary_beside(path);
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            return path.string() + ": cannot write (does the folder exist and is it writable?)";
-        }
-    }
-    return rename_into_place(temporary, path);
+    return write_file_atomically(path, text);
 }
 
 }  // namespace shadelab

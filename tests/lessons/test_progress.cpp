@@ -1,6 +1,6 @@
 // Per-user progress: where it lives, round trips, atomic replacement (a leftover temporary file
 // from a crash never hides the old progress), and corrupt or unreadable files reported and ignored.
-#include "lessons/atomic_file.h"
+#include "core/atomic_file.h"
 #include "lessons/progress.h"
 
 #include "temp_folder.h"
@@ -124,10 +124,11 @@ TEST(Progress, AFailedSaveReportsAndLeavesNoTemporary) {
     fs::create_directories(file / "in_the_way");   // a non-empty folder where the file should go
     const auto problem = save_progress(sample_progress(), file);
     ASSERT_TRUE(problem);
-    EXPECT_EQ(*problem, file.string() + ": cannot replace: Is a directory");
+    EXPECT_EQ(*problem, file.string() + ": cannot write (replace): Is a directory");
     EXPECT_EQ(files_in(folder.path()), std::vector<fs::path>{"progress.toml"});
     EXPECT_EQ(write_file_atomically(folder.path() / "no_folder" / "f", "x"),
-              (folder.path() / "no_folder" / "f").string() + ": cannot create a temporary file: No such file or directory");
+              (folder.path() / "no_folder" / "f").string() + ": cannot write: the folder " +
+                  (folder.path() / "no_folder").string() + " does not exist");
 }
 
 TEST(Progress, ACorruptFileIsReportedInOneLineAndIgnored) {

@@ -1,9 +1,10 @@
-#include "lessons/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace shadelab {
@@ -11,7 +12,7 @@ namespace shadelab {
 namespace {
 
 std::string failure(const std::filesystem::path& file, const char* what, int error) {
-    return file.string() + ": cannot " + what + ": " + std::strerror(error);
+    return file.string() + ": cannot write (" + what + "): " + std::strerror(error);
 }
 
 bool write_all(int fd, std::string_view contents) {
@@ -39,9 +40,15 @@ bool sync_folder(const std::filesystem::path& folder) {
 
 std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents) {
     const std::filesystem::path folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    std::error_code ignored;
+    if (!std::filesystem::is_directory(folder, ignored))
+        return file.string() + ": cannot write: the folder " + folder.string() + " does not exist";
     std::string temp = (folder / (file.filename().string() + ".tmp-XXXXXX")).string();
     const int fd = ::mkstemp(temp.data());
     if (fd < 0) return failure(file, "create a temporary file", errno);
+    const mode_t umask_now = ::umask(0);   // mkstemp makes 0600; give it the usual permissions
+    ::umask(umask_now);
+    ::fchmod(fd, 0666 & ~umask_now);
 
     const char* failed = nullptr;   // the first step that failed, with its errno
     int error = 0;

@@ -11,9 +11,9 @@
 
 namespace shadelab {
 
-// nullopt on success, else "FILE: cannot WHAT: reason" (the old file is then as it was, unless
-// only the final folder flush failed). The folder must exist. The new file is readable only by
-// its owner (mode 0600).
+// nullopt on success, else "FILE: cannot write (STEP): reason" (the old file is then as it was, unless
+// only the final folder flush failed). The folder must exist. The new file gets the permissions
+// of any new file (0666 less the umask).
 std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
 }  // namespace shadelab
