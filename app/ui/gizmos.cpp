@@ -132,6 +132,10 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const float size = fonts.text->FontSize * 1.35f;
     const float points = 1.0f / info.pixels_per_point;
+    const Viewport& v = info.view;   // labels stay inside the 3D view, off the panel
+    const float top = float(info.framebuffer_size.y - v.origin.y - v.size.y) * points;
+    list->PushClipRect(ImVec2(float(v.origin.x) * points, top),
+                       ImVec2(float(v.origin.x + v.size.x) * points, top + float(v.size.y) * points), true);
     for (const Label& label : g.labels) {
         const auto pixel = project_to_pixel(state, info, label.world);
         if (!pixel) continue;
@@ -148,6 +152,7 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
         if (const auto eye = project_to_pixel(state, info, state.camera.eye))
             text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(eye->x * points + 12, eye->y * points - 8),
                               to_imgui(vector_styles()[2].color), "eye");
+    list->PopClipRect();
 }
 
 void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
