@@ -21,8 +21,6 @@ public:
     // Runs frames until ImGui's layout has settled (auto-sized windows take two) and returns the last.
     Image settled_frame(LabState& state);
 
-    void resize(glm::ivec2 size) { context_->resize(size); }
-    glm::ivec2 size() const { return context_->size(); }
     LabView& view() { return *view_; }
 
 private:

@@ -26,10 +26,13 @@ namespace {
 
 constexpr int kSettleFrames = 3;   // ImGui sizes auto-fitting windows over the first frames (as headless)
 
-// Ctrl+Q quits. Seen by GLFW directly (ImGui's backend passes keys on to it), so even a tap
-// shorter than a frame counts.
-void quit_on_ctrl_q(GLFWwindow* window, int key, int, int action, int mods) {
-    if (key == GLFW_KEY_Q && action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+// Every key press goes to the lab's queue as it happens (ImGui's backend passes keys on to this),
+// so even a tap shorter than a frame counts. Ctrl+Q quits.
+void record_key(GLFWwindow* window, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    auto* queue = static_cast<std::vector<KeyPress>*>(glfwGetWindowUserPointer(window));
+    if (queue) queue->push_back({key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
 }
 
 void report_glfw_error(int code, const char* description) {
@@ -70,7 +73,9 @@ int run_window(LabState state, const WindowOptions& options) {
         float content_scale = 1.0f;
         glfwGetWindowContentScale(window, &content_scale, nullptr);
         ImGuiSession imgui(content_scale);
-        glfwSetKeyCallback(window, quit_on_ctrl_q);   // before ImGui's, which chains to it
+        std::vector<KeyPress> key_queue;
+        glfwSetWindowUserPointer(window, &key_queue);
+        glfwSetKeyCallback(window, record_key);   // before ImGui's, which chains to it
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         try {
             LabView view(find_shader_directory(options.shaders));
@@ -86,6 +91,8 @@ int run_window(LabState state, const WindowOptions& options) {
                 }
                 ImGui_ImplGlfw_NewFrame();
                 imgui.new_frame();
+                view.ui.keys_pressed.insert(view.ui.keys_pressed.end(), key_queue.begin(), key_queue.end());
+                key_queue.clear();
                 view.frame(state, framebuffer, imgui.fonts());
                 imgui.render();
                 if (!options.screenshot.empty() && ++frames == kSettleFrames) {
@@ -108,6 +115,7 @@ int run_window(LabState state, const WindowOptions& options) {
             status = 1;
         }
         ImGui_ImplGlfw_Shutdown();
+        glfwSetWindowUserPointer(window, nullptr);
     }
     if (!options.save_state.empty())
         if (auto e = write_text_file(options.save_state, format_state(state))) {

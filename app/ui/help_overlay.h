@@ -3,7 +3,7 @@
 
 namespace shadelab {
 
-// The keyboard and mouse reference (F1 or ?), centred over the view.
+// The keyboard and mouse reference (F1 or ?), centred in the window.
 void draw_help_overlay(const UiFonts& fonts);
 
 }  // namespace shadelab

@@ -3,6 +3,7 @@
 #include "core/camera_control.h"
 #include "ui/keys.h"
 
+#include <algorithm>
 #include <imgui.h>
 
 namespace shadelab {
@@ -16,11 +17,16 @@ constexpr float kDividerGrabPixels = 8.0f;
 template <class E>
 E next(E value, int count) { return E((int(value) + 1) % count); }
 
-bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
-
 void handle_keys(LabState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
+    const std::vector<KeyPress> presses = std::move(ui.keys_pressed);
+    ui.keys_pressed.clear();
     if (io.WantTextInput) return;   // typing in a field
+    const auto pressed = [&](int key) {
+        return std::any_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == key && !p.ctrl; });
+    };
+    const bool question_mark =
+        std::any_of(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == keys::kSlash && p.shift; });
     if (pressed(keys::letter('1'))) s.shading = Shading::Flat;
     if (pressed(keys::letter('2'))) s.shading = Shading::Gouraud;
     if (pressed(keys::letter('3'))) s.shading = Shading::Phong;
@@ -33,7 +39,7 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
     if (pressed(keys::letter('r'))) s.camera = Camera{};
     if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
-    if (pressed(keys::kF1) || (pressed(keys::kSlash) && io.KeyShift)) ui.show_help = !ui.show_help;
+    if (pressed(keys::kF1) || question_mark) ui.show_help = !ui.show_help;
     if (pressed(keys::kEscape)) {
         if (ui.show_help) ui.show_help = false;
         else s.pick.active = false;
@@ -71,6 +77,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Tab", "hide / show the panel"},
         {"Esc", "clear the pick"},
         {"F1  ?", "this help"},
+        {"Ctrl+Q", "quit"},
     };
     return list;
 }

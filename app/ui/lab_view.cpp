@@ -17,8 +17,7 @@ LabView::LabView(const std::filesystem::path& shader_directory)
     : renderer_(shader_directory), overlays_(shader_directory) {}
 
 Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
-    const float scale = ImGui::GetIO().Fonts->Fonts.empty() ? 1.0f : ImGui::GetIO().Fonts->Fonts[0]->FontSize / 15.0f;
-    const int panel = ui.show_panel ? int(std::lround(ui.panel_width * scale * pixels_per_point)) : 0;
+    const int panel = ui.show_panel ? int(std::lround(panel_width_in_points(ui) * pixels_per_point)) : 0;
     return Viewport{{0, 0}, {std::max(1, framebuffer_size.x - panel), std::max(1, framebuffer_size.y)}};
 }
 

@@ -28,7 +28,6 @@ public:
 
     UiState ui;
     const FrameInfo& info() const { return info_; }
-    const Mesh& mesh() const { return mesh_; }
 
     // The 3D view's rectangle for a framebuffer, given whether the panel is shown.
     Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;

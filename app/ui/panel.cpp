@@ -311,9 +311,14 @@ void mistakes_group(LabState& s) {
 
 }  // namespace
 
+float panel_width_in_points(const UiState& ui) {
+    const ImGuiIO& io = ImGui::GetIO();
+    return ui.panel_width * (io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f);
+}
+
 void draw_panel(LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
     const ImGuiIO& io = ImGui::GetIO();
-    const float width = ui.panel_width * (io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f);
+    const float width = panel_width_in_points(ui);
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
     ImGui::Begin("ShadeLab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);

@@ -11,6 +11,9 @@
 
 namespace shadelab {
 
+// The panel's width in ImGui points: its design width, grown with the font (UI scale).
+float panel_width_in_points(const UiState& ui);
+
 void draw_panel(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // Shared by the panel's sections.

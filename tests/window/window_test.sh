@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The real window under Xvfb: (1) window/headless parity: a state rendered in the window equals
 # `render --ui` of the same state; (2) mouse input through the X server and GLFW: a drag on empty
-# space orbits the camera, a click on the sphere picks it, Ctrl+Q quits and the state is saved.
+# space orbits the camera, a click on the sphere picks it, a key switches the shading, Ctrl+Q quits
+# and the state is saved.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 compare=$2 work=$3
@@ -53,13 +54,16 @@ xdotool mousemove 310 350 mousedown 1
 sleep 0.3
 xdotool mouseup 1
 sleep 0.5
+xdotool key 1   # a shortcut: flat shading (a quick tap, shorter than a frame, must count)
+sleep 0.3
 xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab exited with status $?"
 
 grep -q '^pick.active=on$' "$work/after.state" || fail "the click did not pick the sphere"
+grep -q '^shading=flat$' "$work/after.state" || fail "the key 1 did not switch to flat shading"
 eye=$(sed -n 's/^camera.eye=//p' "$work/after.state")
 [[ $eye != "0,0,3" ]] || fail "the drag did not orbit the camera (camera.eye=$eye)"
 position=$(sed -n 's/^pick.position=//p' "$work/after.state")
 awk -F, -v p="$position" 'BEGIN { split(p, c, ","); r = sqrt(c[1]^2 + c[2]^2 + c[3]^2); exit !(r > 0.98 && r < 1.02) }' \
     || fail "the picked point $position is not on the unit sphere"
-echo "input: orbit moved the eye to $eye, the click picked $position"
+echo "input: orbit moved the eye to $eye, the click picked $position, the key 1 chose flat shading"
