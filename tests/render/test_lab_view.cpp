@@ -1,0 +1,71 @@
+// The lab's frame, headless, as the window runs it: a failed OBJ leaves the current mesh and says
+// why; a pick made on the screen stays glued to the surface when the model changes.
+#include "core/transforms.h"
+#include "platform/headless_lab.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+namespace {
+std::unique_ptr<HeadlessLab> make_lab() {
+    std::string error;
+    auto lab = HeadlessLab::create({400, 300}, find_shader_directory(), error);
+    EXPECT_TRUE(lab) << error;
+    if (lab) lab->view().ui.show_panel = false;   // the 3D view is the whole 400x300
+    return lab;
+}
+}  // namespace
+
+TEST(LabView, AnObjThatFailsKeepsTheCurrentMeshAndShowsTheError) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    LabState state;
+    lab->frame(state);
+    state.mesh = "/no/such/model.obj";
+    lab->frame(state);
+    EXPECT_EQ(state.mesh, "sphere");
+    EXPECT_NE(lab->view().info().mesh_error.find("/no/such/model.obj"), std::string::npos)
+        << lab->view().info().mesh_error;
+    state.mesh = "torus";
+    lab->frame(state);
+    EXPECT_EQ(state.mesh, "torus");
+    EXPECT_TRUE(lab->view().info().mesh_error.empty());
+}
+
+TEST(LabView, APickOnTheScreenStaysOnTheSurfaceWhenTheModelChanges) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    LabState state;
+    lab->frame(state);
+    ASSERT_TRUE(lab->view().pick_pixel(state, {230.0f, 120.0f}));
+    const glm::vec3 kept = state.pick.position;
+    EXPECT_NEAR(glm::length(kept), 1.0f, 2e-3f);
+    state.scale = {1.5f, 0.7f, 1.0f};
+    state.rotate = {0, 35, 10};
+    lab->frame(state);
+    const Readout& r = lab->view().info().readout;
+    ASSERT_TRUE(r.hit);
+    EXPECT_EQ(state.pick.position, kept) << "the pick is kept in object coordinates";
+    const glm::vec3 expected = model_matrix(state) * glm::vec4(kept, 1.0f);
+    EXPECT_LT(glm::distance(r.at.world_position, expected), 1e-4f);
+    EXPECT_TRUE(lab->view().info().gpu_color.has_value());
+}
+
+TEST(LabView, AZeroScaleWarnsAndTheReadoutStaysFinite) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    LabState state;
+    state.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
+    state.scale = {1.0f, 1.0f, 0.0f};
+    state.show.heatmap = true;
+    lab->frame(state);
+    const FrameInfo& info = lab->view().info();
+    ASSERT_FALSE(info.warnings.empty());
+    EXPECT_NE(info.warnings.front().find("singular"), std::string::npos);
+    if (info.readout.hit) {
+        for (float value : {info.readout.sample.terms.n_dot_l, info.readout.sample.terms.r_dot_v,
+                            info.readout.sample.color.x, info.readout.sample.n.x})
+            EXPECT_TRUE(std::isfinite(value));
+    }
+}
