@@ -5,14 +5,13 @@
 #include "core/mesh_loading.h"
 #include "core/params.h"
 #include "core/picking.h"
+#include "core/read_file.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace shadelab {
 
@@ -37,14 +36,13 @@ static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
 }
 
 static void apply_state_file(LabState& state, const fs::path& path, std::vector<std::string>& errors) {
-    std::ifstream in(path);
-    if (!in) {
-        errors.push_back("--state " + path.string() + ": cannot open the file");
+    std::string error;
+    const auto text = read_whole_file(path, "a state file", error);
+    if (!text) {
+        errors.push_back("--state " + error);
         return;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    for (auto& e : apply_state_text(state, text.str(), path.string())) errors.push_back(std::move(e));
+    for (auto& e : apply_state_text(state, *text, path.string())) errors.push_back(std::move(e));
 }
 
 RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors,

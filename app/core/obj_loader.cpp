@@ -3,15 +3,13 @@
 // and a fit into the unit sphere.
 #include "core/obj_loader.h"
 
+#include "core/read_file.h"
+
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <unordered_map>
 #include <utility>
 
@@ -325,16 +323,10 @@ ObjLoadResult parse_obj(std::string_view text, const std::string& file_name_for_
 }
 
 ObjLoadResult load_obj(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    std::error_code ignored;
-    if (std::filesystem::is_directory(path, ignored)) {
-        return {std::nullopt, {name + ": cannot open: it is a directory, not an OBJ file"}};
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {std::nullopt, {name + ": cannot open: " + std::strerror(errno)}};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_obj(text.str(), name);
+    std::string error;
+    const auto text = read_whole_file(path, "an OBJ file", error);
+    if (!text) return {std::nullopt, {error}};
+    return parse_obj(*text, path.string());
 }
 
 }  // namespace shadelab

@@ -1,25 +1,18 @@
 #include "lessons/lesson_parser.h"
 
+#include "core/read_file.h"
+
 #include "lessons/step_parser.h"
 #include "lessons/toml_fields.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace shadelab {
 
 LessonLoadResult load_lesson(const std::filesystem::path& file) {
-    const std::string name = file.string();
-    std::error_code ignored;
-    if (std::filesystem::is_directory(file, ignored))
-        return {std::nullopt, {name + ": cannot open: it is a directory, not a lesson file"}};
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return {std::nullopt, {name + ": cannot open: " + std::strerror(errno)}};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_lesson(text.str(), file);
+    std::string error;
+    const auto text = read_whole_file(file, "a lesson file", error);
+    if (!text) return {std::nullopt, {error}};
+    return parse_lesson(*text, file);
 }
 
 LessonLoadResult parse_lesson(std::string_view text, const std::filesystem::path& file) {

@@ -1,7 +1,8 @@
 #include "render/shader_program.h"
 
+#include "core/read_file.h"
+
 #include <cstdio>
-#include <fstream>
 #include <glm/gtc/type_ptr.hpp>
 #include <sstream>
 #include <unistd.h>
@@ -25,11 +26,10 @@ fs::path find_shader_directory(const fs::path& override_directory) {
 }
 
 static std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ShaderError(path.string() + ": cannot read shader file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    std::string error;
+    const auto text = read_whole_file(path, "a shader file", error);
+    if (!text) throw ShaderError(error + " (shader file)");
+    return *text;
 }
 
 // GLSL 330 has no file names in #line, so each file gets a source-string number; errors

@@ -26,7 +26,7 @@ TEST_F(StateFiles, EveryBadLineIsReported) {
 
 TEST_F(StateFiles, MissingFileIsNamed) {
     EXPECT_BAD_INPUT(shadelab({"render", "--state", "/no/such.state", "--out", "a.png"}),
-                     "shadelab render: --state /no/such.state: cannot open the file");
+                     "shadelab render: --state /no/such.state: cannot open: No such file or directory");
 }
 
 // The colour of the top-left pixel (background in a --plain render of the default sphere).

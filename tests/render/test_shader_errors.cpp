@@ -68,7 +68,7 @@ TEST(ShaderErrors, AMissingShaderFolderIsNamed) {
         Renderer renderer("/no/such/folder");
         FAIL() << "no error for a missing folder";
     } catch (const ShaderError& e) {
-        EXPECT_NE(std::string(e.what()).find("/no/such/folder/surface.vert: cannot read shader file"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("/no/such/folder/surface.vert: cannot open: No such file or directory"), std::string::npos)
             << e.what();
     }
 }
