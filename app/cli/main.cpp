@@ -19,7 +19,7 @@ constexpr const char* kUsage = R"(ShadeLab - an interactive lab for local lighti
 Usage:
   shadelab [--set KEY=VALUE]... [--state FILE] [window options]
                                     open the lab in a window (no display: render the default state)
-  shadelab render [--set KEY=VALUE]... [--state FILE] [--size WxH] [--plain]
+  shadelab render [--set KEY=VALUE]... [--state FILE [--step N]] [--size WxH] [--plain]
                   [--pick X,Y] [--report FILE.json] [--ui] [--shaders DIR] --out FILE.png
   shadelab params                   list every state parameter, its values and meaning
   shadelab check-lesson FILE...     validate lesson files (see lessons/FORMAT.md)
@@ -27,7 +27,8 @@ Usage:
 
 render:
   --set KEY=VALUE   set one parameter (repeatable; applied after --state)
-  --state FILE      a file of KEY=VALUE lines ('#' starts a comment)
+  --state FILE      a file of KEY=VALUE lines ('#' starts a comment), or a lesson (.toml)
+  --step N          with a lesson: the state of its step N (default 1)
   --size WxH        image size, default 800x600, at most 8192 on a side
   --plain           only the lit surface over the background, no overlays
   --ui              also draw the panel and readout, exactly as the window shows them
@@ -81,7 +82,8 @@ int open_lab(const std::vector<std::string>& args) {
             window.screenshot = args[++i];
         } else if (args[i] == "--save-state" && has_value) {
             window.save_state = args[++i];
-        } else if ((args[i] == "--set" || args[i] == "--state" || args[i] == "--shaders") && has_value) {
+        } else if ((args[i] == "--set" || args[i] == "--state" || args[i] == "--step" || args[i] == "--shaders") &&
+                   has_value) {
             state_args.push_back(args[i]);
             state_args.push_back(args[++i]);
         } else {

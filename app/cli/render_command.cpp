@@ -6,6 +6,7 @@
 #include "core/params.h"
 #include "core/picking.h"
 #include "core/read_file.h"
+#include "lessons/lesson_parser.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
 #include "render/png_io.h"
@@ -35,7 +36,21 @@ static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
     return glm::ivec2{*x, *y};
 }
 
-static void apply_state_file(LabState& state, const fs::path& path, std::vector<std::string>& errors) {
+// A lesson (.toml) gives the state of one of its steps; any other file is KEY=VALUE lines.
+static void apply_state_file(LabState& state, const fs::path& path, int step, std::vector<std::string>& errors) {
+    if (path.extension() == ".toml") {
+        const LessonLoadResult lesson = load_lesson(path);
+        for (const auto& e : lesson.errors) errors.push_back("--state " + e);
+        if (!lesson.lesson) return;
+        const int steps = int(lesson.lesson->steps.size());
+        if (step < 1 || step > steps) {
+            errors.push_back("--step " + std::to_string(step) + " is not accepted: " + path.string() + " has steps 1 to " +
+                             std::to_string(steps));
+            return;
+        }
+        state = apply_step(state, *lesson.lesson, std::size_t(step - 1));
+        return;
+    }
     std::string error;
     const auto text = read_whole_file(path, "a state file", error);
     if (!text) {
@@ -52,6 +67,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
     std::vector<std::string> assignments;
     std::vector<fs::path> state_files;
     std::optional<std::string> pick_text;
+    int step = 1;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         const auto value = [&]() -> std::optional<std::string> {
@@ -67,6 +83,11 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
             if (auto v = value()) assignments.push_back(*v);
         } else if (arg == "--state") {
             if (auto v = value()) state_files.emplace_back(*v);
+        } else if (arg == "--step") {
+            if (auto v = value()) {
+                if (auto n = parse_int(*v)) step = *n;
+                else errors.push_back("--step '" + *v + "' is not accepted: expected a step number (1 is the first)");
+            }
         } else if (arg == "--size") {
             if (auto v = value()) {
                 if (auto size = parse_size(*v)) o.size = *size;
@@ -86,7 +107,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
         }
     }
     // State files first, then --set in order, so the command line has the last word.
-    for (const auto& file : state_files) apply_state_file(o.state, file, errors);
+    for (const auto& file : state_files) apply_state_file(o.state, file, step, errors);
     for (const auto& assignment : assignments)
         if (auto error = apply_assignment(o.state, assignment)) errors.push_back("--set " + *error);
     for (auto& e : validate(o.state)) errors.push_back(std::move(e));

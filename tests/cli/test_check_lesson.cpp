@@ -24,3 +24,23 @@ TEST_F(CliTest, CheckLessonNeedsAFile) {
 }
 
 }  // namespace shadelab::test
+
+namespace shadelab::test {
+
+TEST_F(CliTest, StateFromALessonStepRendersItsState) {
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/09-normal-matrix.toml";
+    const auto r = shadelab({"render", "--state", lesson, "--step", "2", "--size", "64x48", "--pick", "32,24",
+                             "--report", "r.json", "--out", "a.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string report = read_file(path("r.json"));
+    EXPECT_NE(report.find("\"hit\""), std::string::npos);
+    EXPECT_EQ(outputs(), (std::set<std::string>{"a.png", "r.json"}));
+}
+
+TEST_F(CliTest, AStepBeyondTheLessonIsRefused) {
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/09-normal-matrix.toml";
+    EXPECT_BAD_INPUT(shadelab({"render", "--state", lesson, "--step", "99", "--out", "a.png"}),
+                     "--step 99 is not accepted: " + lesson + " has steps 1 to ");
+}
+
+}  // namespace shadelab::test
