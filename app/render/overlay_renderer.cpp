@@ -132,6 +132,19 @@ void OverlayRenderer::draw(const Shape& shape, const glm::mat4& model, GLsizei f
     glDrawArrays(GL_TRIANGLES, 3 * first, 3 * count);
 }
 
+// Depth-tested, back faces culled, opaque: the state every solid overlay starts from.
+void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye, int mode) {
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDisable(GL_BLEND);
+    solids_.use();
+    solids_.set("u_view_projection", view_projection);
+    solids_.set("u_eye", eye);
+    solids_.set("u_mode", mode);
+}
+
 void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::mat4& view_projection, glm::vec3 eye) {
     struct Placed {
         glm::mat4 model;
@@ -147,15 +160,7 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
     if (placed.empty()) return;
 
     const SavedState saved;
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDisable(GL_BLEND);
-    solids_.use();
-    solids_.set("u_view_projection", view_projection);
-    solids_.set("u_eye", eye);
-    solids_.set("u_mode", int(Mode::Headlight));
+    use_solids(view_projection, eye, int(Mode::Headlight));
     const auto draw_arrow = [&](const Placed& p) {   // the nearer part last
         const auto shaft = [&] { draw(arrow_, p.model, 0, arrow_shaft_triangles_); };
         const auto head = [&] { draw(arrow_, p.model, arrow_shaft_triangles_, arrow_.triangles - arrow_shaft_triangles_); };
@@ -211,17 +216,9 @@ void OverlayRenderer::draw_marker(glm::vec3 position, float radius, glm::vec3 co
                                   glm::vec3 eye) {
     if (!(radius > 0.0f)) return;
     const SavedState saved;
-    glEnable(GL_DEPTH_TEST);
+    use_solids(view_projection, eye, int(Mode::Emissive));
     glDepthFunc(GL_LESS);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDisable(GL_BLEND);
-    solids_.use();
-    solids_.set("u_view_projection", view_projection);
-    solids_.set("u_eye", eye);
     solids_.set("u_color", color);
-    solids_.set("u_mode", int(Mode::Emissive));
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), position);
     draw(sphere_, glm::scale(at, glm::vec3(radius)), 0, sphere_.triangles);
 

@@ -43,6 +43,8 @@ private:
         GLsizei triangles = 0;
     };
     static Shape upload(const Mesh& mesh);
+    // Sets up the solids program and the GL state for opaque, culled, depth-tested overlays.
+    void use_solids(const glm::mat4& view_projection, glm::vec3 eye, int mode);
     static void release(Shape& shape);
     // Draws triangles [first, first + count) of shape with u_model = model.
     void draw(const Shape& shape, const glm::mat4& model, GLsizei first, GLsizei count);
