@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "cli/params_command.h"
 #include "cli/render_command.h"
+#include "cli/shots_command.h"
 #include "core/params.h"
 #include "platform/window.h"
 #include "shadelab/version.h"
@@ -23,6 +24,8 @@ Usage:
                   [--pick X,Y] [--report FILE.json] [--ui] [--shaders DIR] --out FILE.png
   shadelab params                   list every state parameter, its values and meaning
   shadelab check-lesson FILE...     validate lesson files (see lessons/FORMAT.md)
+  shadelab shots LESSON... --out-dir DIR [--size WxH] [--ui]
+                                    render every step of each lesson to DIR/LESSON-stepNN.png
   shadelab --help | --version
 
 render:
@@ -123,6 +126,7 @@ int main(int argc, char** argv) {
     if (command == "render") return shadelab::run_render_command(rest);
     if (command == "params") return shadelab::run_params_command();
     if (command == "check-lesson") return shadelab::run_check_lesson_command(rest);
-    std::cerr << "shadelab: unknown command '" << command << "' (accepted: render, params, check-lesson, --help, --version)\n";
+    if (command == "shots") return shadelab::run_shots_command(rest);
+    std::cerr << "shadelab: unknown command '" << command << "' (accepted: render, params, check-lesson, shots, --help, --version)\n";
     return shadelab::kExitBadInput;
 }
