@@ -7,7 +7,6 @@
 #include "render/png_io.h"
 
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 
 namespace shadelab {
@@ -47,9 +46,8 @@ ShotsOptions parse_shots_options(const std::vector<std::string>& args, std::vect
 }
 
 std::string shot_name(const fs::path& lesson, std::size_t step) {
-    char number[16];
-    std::snprintf(number, sizeof number, "%02zu", step + 1);
-    return lesson.stem().string() + "-step" + number + ".png";
+    const std::string number = std::to_string(step + 1);
+    return lesson.stem().string() + "-step" + (number.size() < 2 ? "0" : "") + number + ".png";
 }
 
 }  // namespace
