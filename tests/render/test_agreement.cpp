@@ -32,16 +32,26 @@ struct Combination {
     bool mistakes = false;   // both classic mistakes on: h = (l+v)/2, normal not renormalised
 };
 
+// The scene every combination is tested on: a coarse, rotated, nonuniformly scaled sphere.
+LabState state_of(const Combination& c) {
+    LabState s;
+    s.shading = c.shading;
+    s.lighting = c.lighting;
+    s.viewer = c.viewer;
+    s.space = c.space;
+    s.normal_transform = c.normal_transform;
+    s.mistake.unnormalized_halfway = s.mistake.no_renormalize = c.mistakes;
+    s.exponent = 24;
+    s.blinn_exponent = 96;
+    s.tessellation = 16;   // coarse, so the three shading models really differ
+    s.scale = {1.2f, 0.8f, 1.0f};
+    s.rotate = {20, 35, 0};
+    s.camera.eye = {0.4f, 0.3f, 3.2f};
+    return s;
+}
+
 std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
-    const LabState s = [&] {
-        LabState t;
-        t.shading = info.param.shading;
-        t.lighting = info.param.lighting;
-        t.viewer = info.param.viewer;
-        t.space = info.param.space;
-        t.normal_transform = info.param.normal_transform;
-        return t;
-    }();
+    const LabState s = state_of(info.param);
     std::string name;
     for (const char* key : {"shading", "lighting", "viewer", "space", "normal_transform"})
         name += (name.empty() ? "" : "_") + find_param(key)->format(s);
@@ -71,20 +81,7 @@ std::vector<Combination> all_combinations() {
 class Agreement : public ::testing::TestWithParam<Combination> {};
 
 TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
-    LabState s;
-    s.shading = GetParam().shading;
-    s.lighting = GetParam().lighting;
-    s.viewer = GetParam().viewer;
-    s.space = GetParam().space;
-    s.normal_transform = GetParam().normal_transform;
-    s.mistake.unnormalized_halfway = s.mistake.no_renormalize = GetParam().mistakes;
-    s.exponent = 24;
-    s.blinn_exponent = 96;
-    s.tessellation = 16;   // coarse, so the three shading models really differ
-    s.scale = {1.2f, 0.8f, 1.0f};
-    s.rotate = {20, 35, 0};
-    s.camera.eye = {0.4f, 0.3f, 3.2f};
-
+    const LabState s = state_of(GetParam());
     const Mesh mesh = make_sphere(s.tessellation);
     auto& gl = test::headless_gl(kSize);
     ASSERT_TRUE(gl.renderer);
