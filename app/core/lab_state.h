@@ -33,7 +33,7 @@ struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 3.0f};
     glm::vec3 target{0.0f, 0.0f, 0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float fov = 45.0f;   // vertical, degrees
+    float fov = 45.0f;   // degrees, across the shorter side of the view (vertical when landscape)
     float near = 0.1f;
     float far = 100.0f;
     bool operator==(const Camera&) const = default;

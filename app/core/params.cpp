@@ -237,7 +237,7 @@ static std::vector<Param> make_params() {
         vec3("camera.target", "point the camera looks at", -100, 100,
              [](S& s) -> glm::vec3& { return s.camera.target; }),
         vec3("camera.up", "camera up direction", -1, 1, [](S& s) -> glm::vec3& { return s.camera.up; }),
-        number("camera.fov", "vertical field of view in degrees", 5, 170,
+        number("camera.fov", "field of view in degrees, across the shorter side of the view", 5, 170,
                [](S& s) -> float& { return s.camera.fov; }),
         number("camera.near", "near clipping distance", 0.001f, 100, [](S& s) -> float& { return s.camera.near; }),
         number("camera.far", "far clipping distance", 0.01f, 10000, [](S& s) -> float& { return s.camera.far; }),

@@ -1,5 +1,6 @@
 #include "core/transforms.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace shadelab {
@@ -25,7 +26,10 @@ glm::mat4 model_matrix(const LabState& state) {
 glm::mat4 view_matrix(const Camera& camera) { return glm::lookAt(camera.eye, camera.target, camera.up); }
 
 glm::mat4 projection_matrix(const Camera& camera, float aspect) {
-    return glm::perspective(glm::radians(camera.fov), aspect, camera.near, camera.far);
+    // fov spans the shorter side, so a view taller than wide (large panels) still shows the model.
+    float fovy = glm::radians(camera.fov);
+    if (aspect < 1.0f) fovy = 2.0f * std::atan(std::tan(0.5f * fovy) / aspect);
+    return glm::perspective(fovy, aspect, camera.near, camera.far);
 }
 
 glm::mat3 cofactor(const glm::mat3& a) {

@@ -10,7 +10,8 @@ glm::mat4 rotation_matrix(const LabState& state);      // R = Rz Ry Rx (x applie
 glm::mat4 scale_matrix(const LabState& state);         // S
 glm::mat4 model_matrix(const LabState& state);         // M = T R S
 glm::mat4 view_matrix(const Camera& camera);           // V, right-handed, looking down -z
-glm::mat4 projection_matrix(const Camera& camera, float aspect);   // P, OpenGL clip conventions
+// P, OpenGL clip conventions; camera.fov spans the view's shorter side (vertical when landscape).
+glm::mat4 projection_matrix(const Camera& camera, float aspect);
 
 // cof(A) = det(A) A^-T, built from cross products of A's columns: defined for any A.
 glm::mat3 cofactor(const glm::mat3& a);

@@ -79,3 +79,16 @@ TEST(Transforms, ZeroScaleIsSingularAndFallsBackToTheCofactor) {
     expect_parallel(n.matrix * glm::normalize(glm::vec3(0.2f, 0.3f, 0.9f)), axis);
     EXPECT_FALSE(is_singular(glm::mat3(model_matrix(with_scale({1e-3f, 1e-3f, 1e-3f})))));
 }
+
+// The field of view spans the shorter side: a tall view (wide panels) sees as far sideways as a
+// wide view sees up and down.
+TEST(Transforms, TheFieldOfViewSpansTheShorterSide) {
+    Camera camera;
+    camera.fov = 60.0f;
+    const float t = std::tan(glm::radians(30.0f));
+    const glm::mat4 wide = projection_matrix(camera, 2.0f), tall = projection_matrix(camera, 0.5f);
+    EXPECT_NEAR(wide[1][1], 1.0f / t, 1e-5f);          // vertical: the shorter side
+    EXPECT_NEAR(wide[0][0], 1.0f / (2.0f * t), 1e-5f);
+    EXPECT_NEAR(tall[0][0], 1.0f / t, 1e-5f);          // horizontal: now the shorter side
+    EXPECT_NEAR(tall[1][1], 1.0f / (2.0f * t), 1e-5f);
+}
