@@ -1,13 +1,19 @@
 #include "ui/imgui_session.h"
 
+#include "ui/theme.h"
+
+#include <cmath>
 #include <filesystem>
+#include <initializer_list>
+#include <string>
 #include <imgui_impl_opengl3.h>
 
 namespace shadelab {
 
 namespace {
 
-constexpr const char* kFontDirectory = "/usr/share/fonts/truetype/dejavu/";   // fonts-dejavu-core
+// DejaVuSans{,-Bold,Mono}.ttf are in fonts-dejavu-core, the oblique ones in fonts-dejavu-extra.
+constexpr const char* kFontDirectory = "/usr/share/fonts/truetype/dejavu/";
 
 const ImWchar* glyph_ranges() {
     static const ImWchar ranges[] = {
@@ -19,44 +25,43 @@ const ImWchar* glyph_ranges() {
         0x2190, 0x21FF,   // arrows
         0x2200, 0x22FF,   // mathematical operators
         0x25A0, 0x25FF,   // geometric shapes
+        0x2700, 0x27BF,   // dingbats: the ticks and crosses of lesson checks
         0,
     };
     return ranges;
 }
 
-ImFont* load_font(const char* file, float size) {
+// The first of files that exists (a style falls back to a plainer one), else ImGui's own font.
+ImFont* load_font(std::initializer_list<const char*> files, float size) {
     ImGuiIO& io = ImGui::GetIO();
-    const std::string path = std::string(kFontDirectory) + file;
-    if (std::filesystem::exists(path)) return io.Fonts->AddFontFromFileTTF(path.c_str(), size, nullptr, glyph_ranges());
+    for (const char* file : files) {
+        const std::string path = std::string(kFontDirectory) + file;
+        if (std::filesystem::exists(path))
+            return io.Fonts->AddFontFromFileTTF(path.c_str(), size, nullptr, glyph_ranges());
+    }
     ImFontConfig config;
     config.SizePixels = size;
     return io.Fonts->AddFontDefault(&config);   // still readable without fonts-dejavu-core
 }
 
-void apply_style(float ui_scale) {
-    ImGui::StyleColorsDark();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.WindowRounding = 4.0f;
-    style.FrameRounding = 3.0f;
-    style.GrabRounding = 3.0f;
-    style.WindowBorderSize = 0.0f;
-    style.FramePadding = ImVec2(6, 3);
-    style.ItemSpacing = ImVec2(8, 5);
-    style.Colors[ImGuiCol_WindowBg].w = 0.96f;
-    style.ScaleAllSizes(ui_scale);
-}
 
 }  // namespace
 
-ImGuiSession::ImGuiSession(float ui_scale) : ui_scale_(ui_scale) {
+ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;   // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
-    fonts_.text = load_font("DejaVuSans.ttf", 15.0f * ui_scale);
-    fonts_.mono = load_font("DejaVuSansMono.ttf", 14.0f * ui_scale);
-    apply_style(ui_scale);
+    const float size = 15.0f * ui_scale;
+    fonts_.text = load_font({"DejaVuSans.ttf"}, size);   // first: ImGui's default font
+    fonts_.mono = load_font({"DejaVuSansMono.ttf"}, 14.0f * ui_scale);
+    fonts_.bold = load_font({"DejaVuSans-Bold.ttf"}, size);
+    fonts_.italic = load_font({"DejaVuSans-Oblique.ttf", "DejaVuSans.ttf"}, size);
+    fonts_.bold_italic = load_font({"DejaVuSans-BoldOblique.ttf", "DejaVuSans-Bold.ttf"}, size);
+    fonts_.heading = load_font({"DejaVuSans-Bold.ttf"}, std::round(1.35f * size));
+    fonts_.heading2 = load_font({"DejaVuSans-Bold.ttf"}, std::round(1.15f * size));
+    apply_theme(theme, ui_scale);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 

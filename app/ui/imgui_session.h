@@ -2,19 +2,28 @@
 // lessons use), the style, and the OpenGL3 renderer backend. The platform (window or headless)
 // fills ImGui's IO (display size, time, input) before each new_frame().
 #pragma once
+#include "ui/theme.h"
+
 #include <imgui.h>
 
 namespace shadelab {
 
+// Every font has the same glyphs (Latin, Greek, maths). text is the first font loaded, so it is
+// ImGui's default; the others are for lesson text (markdown_view.h).
 struct UiFonts {
-    ImFont* text = nullptr;   // DejaVu Sans
-    ImFont* mono = nullptr;   // DejaVu Sans Mono, for numbers that line up
+    ImFont* text = nullptr;          // DejaVu Sans
+    ImFont* mono = nullptr;          // DejaVu Sans Mono, for numbers that line up and code
+    ImFont* bold = nullptr;          // DejaVu Sans Bold: **strong**, third-level headings
+    ImFont* italic = nullptr;        // DejaVu Sans Oblique: *emphasis* (regular if fonts-dejavu-extra is missing)
+    ImFont* bold_italic = nullptr;   // DejaVu Sans Bold Oblique: ***both*** (bold if missing)
+    ImFont* heading = nullptr;       // DejaVu Sans Bold at 1.35x: # headings
+    ImFont* heading2 = nullptr;      // DejaVu Sans Bold at 1.15x: ## headings
 };
 
 class ImGuiSession {
 public:
     // Needs a current OpenGL 3.3 context. ui_scale multiplies fonts and sizes (HiDPI, projector).
-    explicit ImGuiSession(float ui_scale = 1.0f);
+    explicit ImGuiSession(float ui_scale = 1.0f, Theme theme = Theme::Dark);
     ~ImGuiSession();
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
