@@ -57,7 +57,11 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
                         IM_COL32(20, 22, 26, 200), 4.0f);
 
     const char* title = "angle between the normal used and the correct one";
-    const float title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
+    float title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
+    if (title_width > box_width - 2.0f * pad) {   // a narrow view (large UI, both panels shown)
+        title = "error of the normal used";
+        title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
+    }
     list->AddText(font, line, ImVec2(box_left + (box_width - title_width) * 0.5f, box_top + pad), IM_COL32(235, 235, 235, 255),
                   title);
 

@@ -39,6 +39,13 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
     if (pressed(keys::letter('r'))) s.camera = Camera{};
     if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
+    if (pressed(keys::letter('l'))) ui.show_side_pane = !ui.show_side_pane;
+    // A presenter remote sends page up and down.
+    for (const KeyPress& p : presses) {
+        if (p.ctrl) continue;
+        if (p.key == keys::kRight || p.key == keys::kPageDown) ++ui.step_request;
+        if (p.key == keys::kLeft || p.key == keys::kPageUp) --ui.step_request;
+    }
     if (pressed(keys::kF1) || question_mark) ui.show_help = !ui.show_help;
     if (pressed(keys::kEscape)) {
         if (ui.show_help) ui.show_help = false;
@@ -74,7 +81,9 @@ const std::vector<Shortcut>& shortcuts() {
         {"D", "split view"},
         {"O", "watch from the side: see the eye and where v points"},
         {"R", "reset the view"},
-        {"Tab", "hide / show the panel"},
+        {"→  ←  PgDn  PgUp", "next / previous lesson step (a presenter remote)"},
+        {"L", "hide / show the lesson"},
+        {"Tab", "hide / show the panels"},
         {"Esc", "clear the pick"},
         {"F1  ?", "this help"},
         {"Ctrl+Q", "quit"},

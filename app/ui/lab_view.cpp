@@ -17,8 +17,10 @@ LabView::LabView(const std::filesystem::path& shader_directory)
     : renderer_(shader_directory), overlays_(shader_directory) {}
 
 Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
-    const int panel = ui.show_panel ? int(std::lround(panel_width_in_points(ui) * pixels_per_point)) : 0;
-    return Viewport{{0, 0}, {std::max(1, framebuffer_size.x - panel), std::max(1, framebuffer_size.y)}};
+    const auto pixels = [&](float points) { return ui.show_panel ? int(std::lround(points * pixels_per_point)) : 0; };
+    const int panel = pixels(panel_width_in_points(ui));
+    const int pane = side_pane && ui.show_side_pane ? pixels(side_pane_width_in_points(*side_pane)) : 0;
+    return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
 }
 
 void LabView::use_mesh(const LabState& state, Mesh mesh) {
@@ -79,9 +81,12 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
         if (!pick_pixel(probe, pixel)) return std::nullopt;
         return closest_surface_point(mesh_, probe.pick.position);
     });
-    sync_mesh(state);   // the panel or a shortcut may have changed it
+    if (side_pane) side_pane->update(state, ui);
+    ui.step_request = 0;
+    sync_mesh(state);   // a shortcut or the side pane may have changed it
     info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
     update_readout(state);
+    if (side_pane) side_pane->observe(state, info_);
 
     Renderer::clear(state, framebuffer_size);
     renderer_.draw_scene(state, info_.view);
@@ -89,7 +94,8 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     if (info_.readout.hit) {
         if (const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position)) {
             const glm::ivec2 p(int(pixel->x), framebuffer_size.y - 1 - int(pixel->y));
-            if (p.x >= 0 && p.y >= 0 && p.x < framebuffer_size.x && p.y < framebuffer_size.y) {
+            const Viewport& v = info_.view;   // outside it lie the panels, not the surface
+            if (p.x >= v.origin.x && p.y >= v.origin.y && p.x < v.origin.x + v.size.x && p.y < v.origin.y + v.size.y) {
                 std::uint8_t rgba[4] = {};
                 glReadPixels(p.x, p.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
                 info_.gpu_color = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
@@ -104,6 +110,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     if (state.show.split) draw_split_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
     if (ui.show_panel) draw_panel(state, ui, info_, fonts);
+    if (ui.show_panel && ui.show_side_pane && side_pane) draw_side_pane(*side_pane, state, ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
 }
 

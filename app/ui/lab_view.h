@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "ui/frame_info.h"
 #include "ui/imgui_session.h"
+#include "ui/side_pane.h"
 #include "ui/ui_state.h"
 
 #include <filesystem>
@@ -27,9 +28,10 @@ public:
     bool pick_pixel(LabState& state, glm::vec2 pixel);
 
     UiState ui;
+    SidePane* side_pane = nullptr;   // shown at the left while the panels are (not owned)
     const FrameInfo& info() const { return info_; }
 
-    // The 3D view's rectangle for a framebuffer, given whether the panel is shown.
+    // The 3D view's rectangle for a framebuffer, between the side pane and the panel when shown.
     Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;
 
 private:

@@ -14,6 +14,7 @@
 #include "ui/matrix_view.h"
 #include "ui/param_widgets.h"
 #include "ui/readout_view.h"
+#include "ui/theme.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -27,11 +28,11 @@ namespace shadelab {
 
 namespace {
 
-const ImVec4 kWarningColor(1.0f, 0.75f, 0.3f, 1.0f);
-const ImVec4 kNoteColor(0.70f, 0.72f, 0.76f, 1.0f);
 
 // The uniform-scale lock of the Model section: UI only, never part of the lab state.
 bool uniform_scale = false;
+// The highlight of the last frame: a group opens when a new highlight points into it.
+std::vector<std::string> last_highlight;
 
 // |sx| = |sy| = |sz|: then M = TRS is a similarity and preserves angles.
 bool is_uniform(glm::vec3 scale) {
@@ -195,6 +196,7 @@ void vec3_slider(LabState& s, const char* name, const char* label, float shown_r
     const bool changed = ImGui::SliderFloat3(label, &v.x, -shown_range, shown_range, format);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min), double(p->max));
+    frame_if_highlighted(name);
     if (!changed) return;
     v = glm::clamp(v, p->min, p->max);
     if (lock)
@@ -238,7 +240,7 @@ void light_group(LabState& s) {
 
 void mesh_error_text(const FrameInfo& info) {
     if (info.mesh_error.empty()) return;
-    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    ImGui::PushStyleColor(ImGuiCol_Text, palette().warning);
     ImGui::TextWrapped("%s", info.mesh_error.c_str());
     ImGui::PopStyleColor();
 }
@@ -249,6 +251,7 @@ void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
             if (ImGui::Selectable(name.c_str(), s.mesh == name)) s.mesh = name;
         ImGui::EndCombo();
     }
+    frame_if_highlighted("mesh");
     if (ImGui::InputTextWithHint("##obj", "path/to/model.obj, then Enter", &ui.obj_path_field,
                                  ImGuiInputTextFlags_EnterReturnsTrue))
         s.mesh = ui.obj_path_field;
@@ -260,6 +263,8 @@ void camera_group(LabState& s) {
     param_widget(s, "camera.eye", "Eye e");
     param_widget(s, "camera.target", "Target");
     param_widget(s, "camera.fov", "Field of view °");
+    param_widget(s, "camera.near", "Near plane");
+    param_widget(s, "camera.far", "Far plane");
     if (ImGui::Button("Reset view")) s.camera = Camera{};
 }
 
@@ -280,8 +285,9 @@ void overlays_group(LabState& s) {
 }
 
 // A switch with its one-line explanation of what goes wrong; returns the new value.
-bool mistake_switch(bool on, const char* label, const char* why) {
+bool mistake_switch(bool on, const char* label, const char* why, const char* param = "") {
     ImGui::Checkbox(label, &on);
+    frame_if_highlighted(param);
     ImGui::Indent();
     note_text(why);
     ImGui::Unindent();
@@ -292,11 +298,13 @@ void mistakes_group(LabState& s) {
     s.mistake.unnormalized_halfway = mistake_switch(
         s.mistake.unnormalized_halfway, "h = ½(l+v), not normalised",
         "|½(l+v)| = cos(½∠(l,v)) < 1, so n·h is too small: the highlight shrinks and dims, most where l and v are "
-        "far apart (Blinn-Phong).");
+        "far apart (Blinn-Phong).",
+        "mistake.unnormalized_halfway");
     s.mistake.no_renormalize = mistake_switch(
         s.mistake.no_renormalize, "normal not renormalised per pixel",
         "Interpolated unit normals are shorter than 1 between the vertices: n·l and the highlight sag in a pattern "
-        "that follows the triangles (Phong shading).");
+        "that follows the triangles (Phong shading).",
+        "mistake.no_renormalize");
     const bool by_model = mistake_switch(
         s.normal_transform == NormalTransform::Model, "normals transformed by M",
         "Right for rotations and uniform scale; under a nonuniform scale M n is no longer perpendicular to the "
@@ -311,9 +319,24 @@ void mistakes_group(LabState& s) {
 
 }  // namespace
 
-float panel_width_in_points(const UiState& ui) {
+// How much the font (the UI scale) has grown from its design size of 15 pixels.
+static float font_growth() {
     const ImGuiIO& io = ImGui::GetIO();
-    return ui.panel_width * (io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f);
+    return io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f;
+}
+
+float panel_width_in_points(const UiState& ui) { return ui.panel_width * font_growth(); }
+
+float side_pane_width_in_points(const SidePane& pane) { return pane.width_in_points() * font_growth(); }
+
+void draw_side_pane(SidePane& pane, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(side_pane_width_in_points(pane), io.DisplaySize.y));
+    ImGui::Begin("##side pane", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+    pane.draw(s, ui, info, fonts);
+    ImGui::End();
 }
 
 void draw_panel(LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
@@ -326,16 +349,32 @@ void draw_panel(LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& 
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());
     if (!info.mesh_error.empty()) warning_box(info.mesh_error.c_str());
-    if (ImGui::CollapsingHeader("Readout at the pick", ImGuiTreeNodeFlags_DefaultOpen)) draw_readout(s, info, fonts);
-    if (ImGui::CollapsingHeader("Shading and lighting", ImGuiTreeNodeFlags_DefaultOpen)) shading_group(s, info);
-    if (ImGui::CollapsingHeader("Viewer and space", ImGuiTreeNodeFlags_DefaultOpen)) space_group(s);
-    if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) model_group(s);
-    if (ImGui::CollapsingHeader("Normal transform", ImGuiTreeNodeFlags_DefaultOpen)) draw_normal_transform(s, fonts);
-    if (ImGui::CollapsingHeader("Light and material")) light_group(s);
-    if (ImGui::CollapsingHeader("Mesh")) mesh_group(s, ui, info);
-    if (ImGui::CollapsingHeader("Camera")) camera_group(s);
-    if (ImGui::CollapsingHeader("Overlays")) overlays_group(s);
-    if (ImGui::CollapsingHeader("Classic mistakes")) mistakes_group(s);
+    set_highlighted_params(ui.highlight);
+    const bool highlight_changed = ui.highlight != last_highlight;
+    last_highlight = ui.highlight;
+    const auto group = [&](const char* title, std::initializer_list<const char*> keys, bool open_at_first) {
+        const bool wanted = std::any_of(keys.begin(), keys.end(), [](const char* k) { return is_highlighted(k); });
+        if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);   // once: the student may close it again
+        if (wanted) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
+        const bool open = ImGui::CollapsingHeader(title, open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        if (wanted) ImGui::PopStyleColor();
+        return open;
+    };
+    if (group("Readout at the pick", {"pick.active", "pick.position"}, true)) draw_readout(s, info, fonts);
+    if (group("Shading and lighting", {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"}, true))
+        shading_group(s, info);
+    if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s);
+    if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s);
+    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, fonts);
+    if (group("Light and material", {"light.attach", "light.position", "light.color", "material.color", "material.ka",
+                                     "material.kd", "material.ks"}, false))
+        light_group(s);
+    if (group("Mesh", {"mesh", "tessellation"}, false)) mesh_group(s, ui, info);
+    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false)) camera_group(s);
+    if (group("Overlays", {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
+                           "show.split_position"}, false))
+        overlays_group(s);
+    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false)) mistakes_group(s);
     ImGui::PopItemWidth();
     ImGui::End();
 }
@@ -351,19 +390,19 @@ void warning_box(const char* text) {
     ImGui::Dummy(ImVec2(width, bottom.y - top.y));
     ImDrawList* list = ImGui::GetWindowDrawList();
     list->AddRectFilled(top, bottom, IM_COL32(90, 62, 14, 150), 4.0f);
-    list->AddRect(top, bottom, ImGui::GetColorU32(kWarningColor), 4.0f);
-    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad), ImGui::GetColorU32(kWarningColor),
+    list->AddRect(top, bottom, ImGui::GetColorU32(palette().warning), 4.0f);
+    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad), ImGui::GetColorU32(palette().warning),
                   text, nullptr, width - 2.0f * pad);
 }
 
 void note_text(const char* text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kNoteColor);
+    ImGui::PushStyleColor(ImGuiCol_Text, palette().note);
     ImGui::TextWrapped("%s", text);
     ImGui::PopStyleColor();
 }
 
 void status_text(const char* text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
+    ImGui::PushStyleColor(ImGuiCol_Text, palette().warning);
     ImGui::TextWrapped("%s", text);
     ImGui::PopStyleColor();
 }

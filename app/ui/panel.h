@@ -5,6 +5,7 @@
 #pragma once
 #include "ui/frame_info.h"
 #include "ui/imgui_session.h"
+#include "ui/side_pane.h"
 #include "ui/ui_state.h"
 
 #include <string>
@@ -15,6 +16,10 @@ namespace shadelab {
 float panel_width_in_points(const UiState& ui);
 
 void draw_panel(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
+
+// A side pane docked at the left edge, as tall as the window; its width grows with the font too.
+float side_pane_width_in_points(const SidePane& pane);
+void draw_side_pane(SidePane& pane, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // Shared by the panel's sections.
 void warning_box(const char* text);          // amber text in an amber frame, wrapped to the panel

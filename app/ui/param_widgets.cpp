@@ -1,5 +1,8 @@
 #include "ui/param_widgets.h"
 
+#include "ui/theme.h"
+
+#include <algorithm>
 #include <imgui.h>
 #include <variant>
 
@@ -16,6 +19,9 @@ void tooltip(const Param& p) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s = %s", p.meaning.c_str(), p.name.c_str(), p.accepted().c_str());
 }
 
+// UI only: what the current lesson step points at.
+std::vector<std::string> highlighted;
+
 // Exponents span orders of magnitude: a logarithmic slider gives the useful low range room.
 bool is_logarithmic(const Param& p) { return p.max / std::max(p.min, 1e-3f) >= 1000.0f; }
 
@@ -26,6 +32,7 @@ bool param_widget(LabState& state, const char* name, const char* label) {
     if (!p) return false;
     const char* shown = label ? label : p->name.c_str();
     ImGui::PushID(p->name.c_str());
+    ImGui::BeginGroup();
     bool changed = std::visit(
         Overloaded{
             [&](const ChoiceAccess& a) {
@@ -75,8 +82,24 @@ bool param_widget(LabState& state, const char* name, const char* label) {
             },
         },
         p->access);
+    ImGui::EndGroup();
+    frame_if_highlighted(p->name);
     ImGui::PopID();
     return changed;
+}
+
+void set_highlighted_params(const std::vector<std::string>& names) { highlighted = names; }
+
+bool is_highlighted(const std::string& name) {
+    return std::find(highlighted.begin(), highlighted.end(), name) != highlighted.end();
+}
+
+void frame_if_highlighted(const std::string& name) {
+    if (!is_highlighted(name)) return;
+    const float pad = ImGui::GetStyle().ItemSpacing.y * 0.5f + 1.0f;
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    ImGui::GetWindowDrawList()->AddRect(ImVec2(min.x - pad, min.y - pad), ImVec2(max.x + pad, max.y + pad),
+                                        ImGui::GetColorU32(palette().highlight), 4.0f, 0, 2.0f);
 }
 
 }  // namespace shadelab
