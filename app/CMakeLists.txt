@@ -1,5 +1,5 @@
 # The layers of DESIGN.md, each a library that links only the ones below it:
-# core -> render -> ui -> (lessons) -> platform and the shadelab executable.
+# core -> render -> ui -> lessons -> platform -> cli and the shadelab executable.
 
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shadelab/version.h)
 
@@ -17,27 +17,34 @@ target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 
+# md4c parses lesson Markdown (ui) and turns it into HTML for handouts (cli). Its CMake config is
+# unreliable on Debian, pkg-config is not.
+pkg_check_modules(MD4C REQUIRED IMPORTED_TARGET md4c)
+pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
+
 file(GLOB UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
-target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends)
+target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends PRIVATE PkgConfig::MD4C)
 target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
 
-# lessons: the lesson format (TOML), its parser and validator, checks and per-user progress.
+# lessons: the lesson format (TOML), its parser and validator, checks, per-user progress, and the
+# player with its pane (drawn with ui's widgets).
 find_package(tomlplusplus REQUIRED)
 file(GLOB LESSONS_SOURCES CONFIGURE_DEPENDS lessons/*.cpp)
 add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
-target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(shadelab_lessons PUBLIC shadelab_ui PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
 
 file(GLOB PLATFORM_SOURCES CONFIGURE_DEPENDS platform/*.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
-target_link_libraries(shadelab_platform PUBLIC shadelab_ui PkgConfig::OSMESA glfw)
+target_link_libraries(shadelab_platform PUBLIC shadelab_lessons PkgConfig::OSMESA glfw)
 target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(shadelab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json)
+target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json
+                                   PRIVATE PkgConfig::MD4C_HTML)
 target_compile_options(shadelab_cli PRIVATE ${SHADELAB_WARNINGS})
 
 add_executable(shadelab cli/main.cpp)

@@ -3,6 +3,8 @@
 #include "core/params.h"
 #include "lessons/check_keys.h"
 
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace shadelab {
@@ -13,6 +15,16 @@ static std::string range_text(const Requirement& r) {
     if (r.min && r.max) return format_float(*r.min) + ".." + format_float(*r.max);
     if (r.min) return "at least " + format_float(*r.min);
     return "at most " + format_float(r.max.value_or(0.0f));
+}
+
+// A measured number as the student reads it in the panel: three decimals, no trailing zeros.
+static std::string readable(float value) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(3) << value;
+    std::string text = out.str();
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+    return text == "-0" ? "0" : text;
 }
 
 static RequirementResult evaluate(const Requirement& r, const LabState& state, const Readout& readout) {
@@ -27,6 +39,7 @@ static RequirementResult evaluate(const Requirement& r, const LabState& state, c
     } else {
         const auto value = key->current_number(state, readout);
         result.holds = value && (!r.min || *value >= *r.min) && (!r.max || *value <= *r.max);
+        if (value) result.value = readable(*value);
     }
     return result;
 }

@@ -110,8 +110,12 @@ TEST(EvaluateTask, WorksOnARealReadout) {
                                   {"readout.specular_factor", 0.0f, 1.0f, std::nullopt}}};
     const CheckResult result = evaluate_task(task, state, readout);
     EXPECT_TRUE(result.passed);
-    EXPECT_EQ(result.requirements[0].value, format_float(readout.sample.terms.n_dot_l));
-    EXPECT_EQ(result.requirements[1].value, format_float(readout.sample.terms.specular_factor));
+    // Shown as the panel prints numbers: three decimals at most, trailing zeros dropped.
+    const std::string n_dot_l = result.requirements[0].value;
+    EXPECT_LE(n_dot_l.size() - n_dot_l.find('.'), 4u) << n_dot_l;
+    EXPECT_NEAR(std::stof(n_dot_l), readout.sample.terms.n_dot_l, 0.0005f);
+    EXPECT_LT(readout.sample.terms.specular_factor, 0.0005f);   // far from the highlight: 1e-9 reads "0"
+    EXPECT_EQ(result.requirements[1].value, "0");
 }
 
 TEST(EvaluateTask, UnknownKeysInAHandMadeTaskThrow) {
