@@ -12,6 +12,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace shadelab {
@@ -36,19 +37,26 @@ static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
     return glm::ivec2{*x, *y};
 }
 
+// A lesson with step (from 1) checked against its steps; nullopt after saying what is wrong.
+static std::optional<Lesson> load_lesson_at(const fs::path& path, int step, const std::string& option,
+                                            std::vector<std::string>& errors) {
+    LessonLoadResult lesson = load_lesson(path);
+    for (const auto& e : lesson.errors) errors.push_back(option + " " + e);
+    if (!lesson.lesson) return std::nullopt;
+    const int steps = int(lesson.lesson->steps.size());
+    if (step < 1 || step > steps) {
+        errors.push_back("--step " + std::to_string(step) + " is not accepted: " + path.string() + " has steps 1 to " +
+                         std::to_string(steps));
+        return std::nullopt;
+    }
+    return std::move(lesson.lesson);
+}
+
 // A lesson (.toml) gives the state of one of its steps; any other file is KEY=VALUE lines.
 static void apply_state_file(LabState& state, const fs::path& path, int step, std::vector<std::string>& errors) {
     if (path.extension() == ".toml") {
-        const LessonLoadResult lesson = load_lesson(path);
-        for (const auto& e : lesson.errors) errors.push_back("--state " + e);
-        if (!lesson.lesson) return;
-        const int steps = int(lesson.lesson->steps.size());
-        if (step < 1 || step > steps) {
-            errors.push_back("--step " + std::to_string(step) + " is not accepted: " + path.string() + " has steps 1 to " +
-                             std::to_string(steps));
-            return;
-        }
-        state = apply_step(state, *lesson.lesson, std::size_t(step - 1));
+        if (const auto lesson = load_lesson_at(path, step, "--state", errors))
+            state = apply_step(state, *lesson, std::size_t(step - 1));
         return;
     }
     std::string error;
@@ -67,6 +75,8 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
     std::vector<std::string> assignments;
     std::vector<fs::path> state_files;
     std::optional<std::string> pick_text;
+    std::optional<fs::path> lesson_file;
+    std::optional<float> ui_scale;
     int step = 1;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
@@ -87,6 +97,22 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
             if (auto v = value()) {
                 if (auto n = parse_int(*v)) step = *n;
                 else errors.push_back("--step '" + *v + "' is not accepted: expected a step number (1 is the first)");
+                o.step = std::size_t(std::max(step - 1, 0));
+            }
+        } else if (arg == "--lesson") {
+            if (auto v = value()) lesson_file = *v;
+        } else if (arg == "--present") {
+            o.present = true;
+        } else if (arg == "--high-contrast") {
+            o.look.theme = Theme::HighContrast;
+        } else if (arg == "--teacher-notes") {
+            o.teacher_notes = true;
+        } else if (arg == "--ui-scale") {
+            if (auto v = value()) {
+                ui_scale = parse_float(*v);
+                if (!ui_scale || *ui_scale < kMinUiScale || *ui_scale > kMaxUiScale)
+                    errors.push_back("--ui-scale '" + *v + "' is not accepted: expected a number from " +
+                                     format_float(kMinUiScale) + " to " + format_float(kMaxUiScale));
             }
         } else if (arg == "--size") {
             if (auto v = value()) {
@@ -106,8 +132,19 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
             errors.push_back("unknown option '" + arg + "' for render (see shadelab --help)");
         }
     }
-    // State files first, then --set in order, so the command line has the last word.
+    if (o.present) o.look = Look{kPresenterUiScale, Theme::HighContrast};
+    if (ui_scale) o.look.ui_scale = *ui_scale;
+    // A lesson, then state files, then --set in order, so the command line has the last word.
+    if (lesson_file) {
+        o.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
+        if (o.lesson) o.state = apply_step(o.state, *o.lesson, std::size_t(step - 1));
+    }
     for (const auto& file : state_files) apply_state_file(o.state, file, step, errors);
+    o.assignments = assignments;
+    const bool lesson_state = std::any_of(state_files.begin(), state_files.end(),
+                                          [](const fs::path& f) { return f.extension() == ".toml"; });
+    if (o.step && !lesson_file && !lesson_state)
+        errors.push_back("--step needs a lesson: --lesson FILE.toml or --state FILE.toml");
     for (const auto& assignment : assignments)
         if (auto error = apply_assignment(o.state, assignment)) errors.push_back("--set " + *error);
     for (auto& e : validate(o.state)) errors.push_back(std::move(e));
@@ -161,11 +198,15 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
 
 // The lab's own frame, as the window draws it (with the panel if --ui).
 Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error) {
-    auto lab = HeadlessLab::create(o.size, find_shader_directory(o.shaders), error);
+    auto lab = HeadlessLab::create(o.size, find_shader_directory(o.shaders), error, o.look);
     if (!lab) return {};
     lab->view().ui.show_panel = o.ui;
     lab->view().use_mesh(o.state, mesh);
     LabState state = o.state;
+    if (o.lesson) {   // the lesson pane, at the step whose state o.state already holds
+        lab->open_lesson(*o.lesson, LessonOptions{std::nullopt, o.step.value_or(0), o.teacher_notes}, state);
+        state = o.state;
+    }
     lab->frame(state);   // lays out the view, so the pick knows where the 3D view is
     const bool hit = o.pick && lab->view().pick_pixel(state, glm::vec2(*o.pick));
     // The panel's auto-sized parts need ImGui's layout to settle; the 3D view alone does not.

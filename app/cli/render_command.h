@@ -1,6 +1,8 @@
 // `shadelab render`: one state to one PNG, headless, with an optional pick and JSON report.
 #pragma once
 #include "core/lab_state.h"
+#include "lessons/lesson.h"
+#include "ui/theme.h"
 
 #include <filesystem>
 #include <optional>
@@ -18,9 +20,16 @@ struct RenderOptions {
     std::filesystem::path report;   // empty: none
     std::filesystem::path out;
     std::filesystem::path shaders;  // empty: find_shader_directory()
+    std::optional<Lesson> lesson;   // --lesson FILE: its step's state, and its pane with --ui or in the window
+    std::optional<std::size_t> step;        // --step N, from 0; nullopt when not given
+    std::vector<std::string> assignments;   // the --set values, re-applied over a lesson's step when it opens
+    Look look;                      // --ui-scale, --high-contrast, --present
+    bool present = false;           // --present: the presenter look, fullscreen in the window
+    bool teacher_notes = false;     // --teacher-notes: the lesson pane shows each step's notes
 };
 
 constexpr int kMaxImageSide = 8192;
+constexpr float kMinUiScale = 0.5f, kMaxUiScale = 4.0f;
 
 // Parses the arguments after "render"; every problem is one line in errors.
 // The state starts from base, then --state files, then --set.

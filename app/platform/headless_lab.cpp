@@ -5,11 +5,11 @@
 namespace shadelab {
 
 std::unique_ptr<HeadlessLab> HeadlessLab::create(glm::ivec2 size, const std::filesystem::path& shader_directory,
-                                                 std::string& error) {
+                                                 std::string& error, Look look) {
     std::unique_ptr<HeadlessLab> lab(new HeadlessLab);
     lab->context_ = HeadlessContext::create(size, error);
     if (!lab->context_) return nullptr;
-    lab->imgui_ = std::make_unique<ImGuiSession>(1.0f);
+    lab->imgui_ = std::make_unique<ImGuiSession>(look.ui_scale, look.theme);
     lab->view_ = std::make_unique<LabView>(shader_directory);
     return lab;
 }
@@ -24,6 +24,12 @@ Image HeadlessLab::frame(LabState& state) {
     view_->frame(state, size, imgui_->fonts());
     imgui_->render();
     return Renderer::read_pixels(size);
+}
+
+LessonPlayer& HeadlessLab::open_lesson(Lesson lesson, const LessonOptions& options, LabState& state) {
+    lesson_.reset();
+    lesson_ = std::make_unique<LessonSession>(*view_, std::move(lesson), options, state);
+    return lesson_->player();
 }
 
 Image HeadlessLab::settled_frame(LabState& state) {

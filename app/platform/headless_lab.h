@@ -2,6 +2,7 @@
 // uses, so `render --ui` and scripted screenshots show exactly what the window shows.
 #pragma once
 #include "core/image.h"
+#include "lessons/lesson_session.h"
 #include "platform/headless_context.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
@@ -14,7 +15,7 @@ class HeadlessLab {
 public:
     // nullptr and a message when no GL context can be made; throws ShaderError for bad shaders.
     static std::unique_ptr<HeadlessLab> create(glm::ivec2 size, const std::filesystem::path& shader_directory,
-                                               std::string& error);
+                                               std::string& error, Look look = {});
 
     // Runs one frame (input already in ImGui's IO) and returns its pixels.
     Image frame(LabState& state);
@@ -23,11 +24,16 @@ public:
 
     LabView& view() { return *view_; }
 
+    // Opens a lesson in the side pane (replacing any open one); state becomes its starting step's.
+    LessonPlayer& open_lesson(Lesson lesson, const LessonOptions& options, LabState& state);
+    LessonPlayer* lesson() { return lesson_ ? &lesson_->player() : nullptr; }
+
 private:
     HeadlessLab() = default;
     std::unique_ptr<HeadlessContext> context_;
     std::unique_ptr<ImGuiSession> imgui_;
     std::unique_ptr<LabView> view_;
+    std::unique_ptr<LessonSession> lesson_;
 };
 
 }  // namespace shadelab

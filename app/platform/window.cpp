@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <imgui_impl_glfw.h>
 #include <iostream>
+#include <memory>
 
 namespace shadelab {
 
@@ -26,11 +27,27 @@ namespace {
 
 constexpr int kSettleFrames = 3;   // ImGui sizes auto-fitting windows over the first frames (as headless)
 
+// Between fullscreen on the monitor the window is on (or the primary one) and the window size.
+void toggle_fullscreen(GLFWwindow* window) {
+    static int x = 100, y = 100, width = 1440, height = 900;   // the windowed placement to go back to
+    if (glfwGetWindowMonitor(window)) {
+        glfwSetWindowMonitor(window, nullptr, x, y, width, height, GLFW_DONT_CARE);
+        return;
+    }
+    glfwGetWindowPos(window, &x, &y);
+    glfwGetWindowSize(window, &width, &height);
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!monitor) return;
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    glfwSetWindowMonitor(window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+}
+
 // Every key press goes to the lab's queue as it happens (ImGui's backend passes keys on to this),
-// so even a tap shorter than a frame counts. Ctrl+Q quits.
+// so even a tap shorter than a frame counts. Ctrl+Q quits; F11 toggles fullscreen.
 void record_key(GLFWwindow* window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
     if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (key == GLFW_KEY_F11) toggle_fullscreen(window);
     auto* queue = static_cast<std::vector<KeyPress>*>(glfwGetWindowUserPointer(window));
     if (queue) queue->push_back({key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
 }
@@ -72,13 +89,19 @@ int run_window(LabState state, const WindowOptions& options) {
     {
         float content_scale = 1.0f;
         glfwGetWindowContentScale(window, &content_scale, nullptr);
-        ImGuiSession imgui(content_scale);
+        ImGuiSession imgui(content_scale * options.look.ui_scale, options.look.theme);
         std::vector<KeyPress> key_queue;
         glfwSetWindowUserPointer(window, &key_queue);
         glfwSetKeyCallback(window, record_key);   // before ImGui's, which chains to it
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         try {
             LabView view(find_shader_directory(options.shaders));
+            std::unique_ptr<LessonSession> lesson;
+            if (options.lesson) {
+                lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);
+                for (const std::string& assignment : options.assignments) apply_assignment(state, assignment);
+            }
+            if (options.fullscreen) toggle_fullscreen(window);
             const auto start = std::chrono::steady_clock::now();
             int frames = 0;
             while (!glfwWindowShouldClose(window)) {

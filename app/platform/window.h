@@ -2,9 +2,14 @@
 // through Dear ImGui's GLFW backend.
 #pragma once
 #include "core/lab_state.h"
+#include "lessons/lesson_session.h"
+#include "ui/theme.h"
 
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace shadelab {
 
@@ -14,6 +19,11 @@ struct WindowOptions {
     std::filesystem::path shaders;       // empty: find_shader_directory()
     std::filesystem::path screenshot;    // set: after the layout settles, save the window as PNG and exit
     std::filesystem::path save_state;    // set: write the final lab state there (key=value) on exit
+    bool fullscreen = false;             // on the primary monitor (F11 toggles it)
+    Look look;                           // multiplied by the monitor's content scale
+    std::optional<Lesson> lesson;        // opened in the lesson pane
+    LessonOptions lesson_options;
+    std::vector<std::string> assignments;   // applied over the lesson's first step (--set)
 };
 
 bool display_available();   // DISPLAY or WAYLAND_DISPLAY is set

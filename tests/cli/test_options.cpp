@@ -87,7 +87,7 @@ TEST_F(Options, UnknownOptionIsNamed) {
 
 TEST_F(Options, UnknownCommandListsTheCommands) {
     EXPECT_BAD_INPUT(shadelab({"draw", "--out", "a.png"}),
-                     "shadelab: unknown command 'draw' (accepted: render, params, check-lesson, shots, --help, --version)");
+                     "shadelab: unknown command 'draw' (accepted: render, params, check-lesson, shots, script, handout, --help, --version)");
 }
 
 }  // namespace

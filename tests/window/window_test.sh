@@ -2,7 +2,8 @@
 # The real window under Xvfb: (1) window/headless parity: a state rendered in the window equals
 # `render --ui` of the same state; (2) mouse input through the X server and GLFW: a drag on empty
 # space orbits the camera, a click on the sphere picks it, a key switches the shading, Ctrl+Q quits
-# and the state is saved.
+# and the state is saved; (3) a lesson: arrow and page keys change steps, progress is saved, and
+# the next session resumes where the student left off.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 compare=$2 work=$3
@@ -67,3 +68,24 @@ position=$(sed -n 's/^pick.position=//p' "$work/after.state")
 awk -F, -v p="$position" 'BEGIN { split(p, c, ","); r = sqrt(c[1]^2 + c[2]^2 + c[3]^2); exit !(r > 0.98 && r < 1.02) }' \
     || fail "the picked point $position is not on the unit sphere"
 echo "input: orbit moved the eye to $eye, the click picked $position, the key 1 chose flat shading"
+
+# --- 3. a lesson: steps on the keys, progress saved, and the next session resumes there ----------
+lesson="$(cd "$(dirname "$0")/../.." && pwd)/lessons/02-flat-gouraud-phong.toml"
+export XDG_DATA_HOME="$work/data"
+timeout 60 "$shadelab" --size 1000x700 --lesson "$lesson" &
+app=$!
+window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+xdotool windowmove --sync "$window" 0 0
+xdotool windowfocus --sync "$window"
+sleep 2
+for key in Right Right Next Prior Left; do xdotool key "$key"; sleep 0.3; done   # steps 2 3 4 3 2
+xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
+wait $app || fail "shadelab --lesson exited with status $?"
+grep -q '^step_reached = 1$' "$work/data/shadelab/progress.toml" ||
+    fail "the progress file does not say step 2: $(cat "$work/data/shadelab/progress.toml" 2>&1)"
+# Reopened without --step, the lesson resumes at step 2: the same pixels as that step headless.
+timeout 120 "$shadelab" --size 1000x700 --lesson "$lesson" --screenshot "$work/lesson-window.png"
+timeout 120 "$shadelab" render --ui --size 1000x700 --lesson "$lesson" --step 2 --out "$work/lesson-headless.png"
+"$compare" "$work/lesson-headless.png" "$work/lesson-window.png" "$work/lesson-diff.png" ||
+    fail "the resumed lesson differs from step 2 rendered headless (see $work)"
+echo "lesson: the arrow and page keys moved through the steps, progress was saved and resumed at step 2"
