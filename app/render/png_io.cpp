@@ -10,13 +10,19 @@ namespace shadelab {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> write_png(const fs::path& path, const Image& image) {
+std::string encode_png(const Image& image) {
     std::string png;
     const auto append = [](void* out, void* data, int size) {
         static_cast<std::string*>(out)->append(static_cast<const char*>(data), std::size_t(size));
     };
     if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4))
-        return path.string() + ": cannot encode the PNG";
+        return {};
+    return png;
+}
+
+std::optional<std::string> write_png(const fs::path& path, const Image& image) {
+    const std::string png = encode_png(image);
+    if (png.empty()) return path.string() + ": cannot encode the PNG";
     return write_file_atomically(path, png);
 }
 

@@ -1,0 +1,183 @@
+// `shadelab handout`: one self-contained HTML page per lesson, with every step's title, text (as
+// HTML), check and screenshot, the answer key at the end, teacher notes only on request; bad input
+// exits 2 with one line per problem and writes nothing.
+#include "cli/cli_fixture.h"
+#include "render/png_io.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace shadelab::test {
+
+namespace {
+
+constexpr const char* kLesson = R"toml(
+title = "Tags <b> & \"quotes\""
+summary = "A summary with <script>alert(1)</script>"
+
+[[step]]
+title = "First <step>"
+text = """
+Some *emphasis*, `n·h` code and a list:
+
+- one
+- two
+"""
+teacher_notes = "Secret note for <teachers>"
+[step.state]
+lighting = "blinn-phong"
+[step.check]
+type = "choice"
+question = "Which is right?"
+[[step.check.answer]]
+text = "Wrong one"
+explanation = "Not this."
+[[step.check.answer]]
+text = "Right one"
+correct = true
+explanation = "Because it is right."
+
+[[step]]
+title = "Second step"
+text = "Drag α′."
+[step.check]
+type = "task"
+task = "Make alpha' big."
+success = "Well done: big."
+hint = "Drag it to the right."
+[[step.check.require]]
+key = "blinn_exponent"
+min = 100
+)toml";
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+    return n;
+}
+
+std::string base64_decode(const std::string& text) {
+    const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string bytes;
+    unsigned bits = 0;
+    int count_bits = 0;
+    for (char c : text) {
+        const std::size_t value = alphabet.find(c);
+        if (value == std::string::npos) break;   // '=' padding or the end
+        bits = (bits << 6) | unsigned(value);
+        count_bits += 6;
+        if (count_bits >= 8) {
+            count_bits -= 8;
+            bytes += char((bits >> count_bits) & 0xFF);
+        }
+    }
+    return bytes;
+}
+
+}  // namespace
+
+class HandoutTest : public CliTest {
+protected:
+    std::string lesson_;
+    void SetUp() override {
+        CliTest::SetUp();
+        lesson_ = write_input("lesson.toml", kLesson).string();
+    }
+};
+
+TEST_F(HandoutTest, WritesOneHtmlFileWithEveryStepAndItsScreenshot) {
+    const auto r = shadelab({"handout", lesson_, "--out", "out", "--size", "96x64"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(outputs(), (std::set<std::string>{"out", "out/lesson.html"}));
+    const std::string html = read_file(path("out/lesson.html"));
+    EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+    EXPECT_NE(html.find("First &lt;step&gt;"), std::string::npos);
+    EXPECT_NE(html.find("Second step"), std::string::npos);
+    EXPECT_EQ(count(html, "data:image/png;base64,"), 2u);
+    EXPECT_EQ(count(html, "<script"), 0u) << "no script, not even one a lesson writes";
+    EXPECT_EQ(count(html, " src=\"http"), 0u) << "nothing outside the file";
+
+    const std::size_t data = html.find("data:image/png;base64,") + std::string("data:image/png;base64,").size();
+    const std::string png = base64_decode(html.substr(data, html.find('"', data) - data));
+    ASSERT_EQ(png.substr(1, 3), "PNG");
+    const auto decoded_path = dir() / "decoded.png";
+    { std::ofstream(decoded_path, std::ios::binary) << png; }
+    const auto image = read_png(decoded_path);
+    ASSERT_TRUE(image);
+    EXPECT_EQ(image->width, 96);
+    EXPECT_EQ(image->height, 64);
+}
+
+TEST_F(HandoutTest, MarkdownBecomesHtmlAndOtherTextIsEscaped) {
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "out", "--size", "32x24"}).exit_code, 0);
+    const std::string html = read_file(path("out/lesson.html"));
+    EXPECT_NE(html.find("<em>emphasis</em>"), std::string::npos);
+    EXPECT_NE(html.find("<code>n·h</code>"), std::string::npos);
+    EXPECT_NE(html.find("<li>one</li>"), std::string::npos);
+    EXPECT_NE(html.find("Tags &lt;b&gt; &amp; &quot;quotes&quot;"), std::string::npos);
+    EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+    EXPECT_EQ(html.find("<b>"), std::string::npos);
+    EXPECT_NE(html.find("Make alpha&#39; big."), std::string::npos);
+    EXPECT_NE(html.find("Drag it to the right."), std::string::npos) << "the hint";
+}
+
+TEST_F(HandoutTest, TheAnswerKeyComesAfterTheStepsWithTheCorrectAnswers) {
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "out", "--size", "32x24"}).exit_code, 0);
+    const std::string html = read_file(path("out/lesson.html"));
+    const std::size_t key = html.find("Answer key");
+    ASSERT_NE(key, std::string::npos);
+    EXPECT_LT(html.find("Which is right?"), key);
+    EXPECT_LT(html.find("<li>Right one</li>"), key) << "the answers are listed with the question";
+    const std::string answers = html.substr(key);
+    EXPECT_NE(answers.find("class=\"correct\"><span class=\"mark\">✓</span>B. Right one"), std::string::npos) << answers;
+    EXPECT_NE(answers.find("Because it is right."), std::string::npos);
+    EXPECT_EQ(html.find("Because it is right."), key + answers.find("Because it is right.")) << "only in the key";
+    EXPECT_NE(answers.find("Well done: big."), std::string::npos);
+    EXPECT_EQ(html.find("Well done: big."), key + answers.find("Well done: big."));
+}
+
+TEST_F(HandoutTest, TeacherNotesOnlyWithTheFlag) {
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "plain", "--size", "32x24"}).exit_code, 0);
+    EXPECT_EQ(read_file(path("plain/lesson.html")).find("Secret note"), std::string::npos);
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "notes", "--size", "32x24", "--teacher-notes"}).exit_code, 0);
+    EXPECT_NE(read_file(path("notes/lesson.html")).find("Secret note for &lt;teachers&gt;"), std::string::npos);
+}
+
+TEST_F(HandoutTest, AShippedLessonMakesAHandout) {
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/04-blinn-phong-halfway.toml";
+    const auto r = shadelab({"handout", lesson, "--out", ".", "--size", "64x48"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string html = read_file(path("04-blinn-phong-halfway.html"));
+    EXPECT_EQ(count(html, "<section class=\"step\""), 7u);
+    EXPECT_EQ(count(html, "data:image/png;base64,"), 7u);
+    EXPECT_NE(html.find("The classic mistake: h = ½(l + v)"), std::string::npos);
+    EXPECT_NE(r.out.find("04-blinn-phong-halfway.html"), std::string::npos) << r.out;
+}
+
+TEST_F(HandoutTest, BadInputExitsTwoAndWritesNothing) {
+    EXPECT_BAD_INPUT(shadelab({"handout"}), "handout needs a lesson file", "handout needs --out DIR");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_}), "handout needs --out DIR");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out"}), "--out needs a folder");
+    EXPECT_BAD_INPUT(shadelab({"handout", "missing.toml", "--out", "out"}), "missing.toml: cannot open");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--frobnicate"}),
+                     "unknown option '--frobnicate' for handout (accepted: LESSON.toml --out DIR");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size", "0x5"}),
+                     "--size '0x5' is not accepted: expected WxH, each side from 1 to 8192");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size"}), "--size needs a value");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, lesson_, "--out", "out"}), "handout takes one lesson file");
+}
+
+TEST_F(HandoutTest, EveryErrorOfABadLessonIsPrinted) {
+    const std::string bad = std::string(SHADELAB_TEST_DATA) + "/lessons/bad/several_errors.toml";
+    const auto check = shadelab({"check-lesson", bad});
+    const auto r = shadelab({"handout", bad, "--out", "out"});
+    EXPECT_EQ(r.exit_code, 2);
+    const auto lines = split_lines(r.err);
+    EXPECT_GT(lines.size(), 1u) << r.err;
+    EXPECT_EQ(lines.size(), split_lines(check.err).size()) << r.err << "\nvs check-lesson:\n" << check.err;
+    for (const auto& line : lines) EXPECT_EQ(line.rfind("shadelab handout: " + bad + ":", 0), 0u) << line;
+    EXPECT_EQ(outputs(), std::set<std::string>{});
+}
+
+}  // namespace shadelab::test
