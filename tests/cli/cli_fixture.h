@@ -1,6 +1,6 @@
 // A test fixture: a fresh temporary directory per test, and `shadelab` run inside it.
 #pragma once
-#include "cli/run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

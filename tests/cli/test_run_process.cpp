@@ -1,5 +1,5 @@
 // The process helper itself: it captures both streams and the exit status, and kills a hang.
-#include "cli/run_process.h"
+#include "support/run_process.h"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,15 @@
 // The golden images: each tests/golden/NAME.state is rendered through the same path as
 // `shadelab render --state NAME.state` and compared with tests/golden/NAME.png.
 //
-// A line "#! ARGS" in a state file adds command-line arguments (default size 320x240).
+// A line "#! ARGS" in a state file adds command-line arguments (default size 320x240); the file
+// after --lesson is relative to the repository.
 // On a failure, tests/golden-output/ in the build folder receives NAME.actual.png,
 // NAME.diff.png and NAME.side-by-side.png (expected | actual | diff).
 // `./lab update-goldens` (SHADELAB_UPDATE_GOLDENS=1) writes the renders as the new goldens:
 // look at every one before committing it.
 #include "cli/exit_codes.h"
 #include "cli/render_command.h"
-#include "golden/image_compare.h"
+#include "golden/golden_support.h"
 #include "render/png_io.h"
 
 #include <fstream>
@@ -20,9 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kTolerance = 3;                    // per channel, 0..255
-constexpr double kBudget = 0.001;                // fraction of pixels allowed to exceed it
-const fs::path kGoldenDir = fs::path(SHADELAB_SOURCE_DIR) / "tests" / "golden";
+const fs::path kGoldenDir = test::golden_directory();
 
 std::vector<std::string> golden_names() {
     std::vector<std::string> names;
@@ -38,14 +37,11 @@ std::vector<std::string> extra_arguments(const fs::path& state_file) {
     for (std::string line; std::getline(in, line);)
         if (line.rfind("#!", 0) == 0) {
             std::istringstream words(line.substr(2));
-            for (std::string word; words >> word;) args.push_back(word);
+            for (std::string word; words >> word;)
+                args.push_back(!args.empty() && args.back() == "--lesson" ? (fs::path(SHADELAB_SOURCE_DIR) / word).string()
+                                                                          : word);
         }
     return args;
-}
-
-bool updating() {
-    const char* update = std::getenv("SHADELAB_UPDATE_GOLDENS");
-    return update && std::string(update) == "1";
 }
 
 }  // namespace
@@ -70,25 +66,13 @@ TEST_P(Golden, MatchesTheReviewedImage) {
     const auto actual = read_png(actual_file);
     ASSERT_TRUE(actual) << "cannot read " << actual_file;
 
-    if (updating()) {
+    if (test::updating_goldens()) {
         ASSERT_FALSE(write_png(golden_file, *actual));
         std::cout << "updated " << golden_file << "\n";
         return;
     }
-    const auto expected = read_png(golden_file);
-    ASSERT_TRUE(expected) << "no golden image " << golden_file << ": run ./lab update-goldens and review it";
-
-    const test::ImageComparison c = test::compare_images(*expected, *actual, kTolerance);
-    ASSERT_TRUE(c.same_size) << "size " << actual->width << "x" << actual->height << " differs from the golden's "
-                             << expected->width << "x" << expected->height;
-    const int budget = int(kBudget * actual->width * actual->height);
-    if (c.differing_pixels > budget) {
-        write_png(output_dir / (name + ".diff.png"), c.diff);
-        write_png(output_dir / (name + ".side-by-side.png"), test::side_by_side(*expected, *actual, c.diff));
-    }
-    EXPECT_LE(c.differing_pixels, budget)
-        << c.differing_pixels << " pixels differ by more than " << kTolerance << "/255 (largest "
-        << c.largest_difference << "); see " << (output_dir / (name + ".side-by-side.png"));
+    const std::string problem = test::compare_with_golden(golden_file, *actual, output_dir, name);
+    EXPECT_TRUE(problem.empty()) << problem;
 }
 
 INSTANTIATE_TEST_SUITE_P(Goldens, Golden, ::testing::ValuesIn(golden_names()),

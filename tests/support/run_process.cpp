@@ -1,5 +1,5 @@
 // fork/execv with two pipes read through poll(), and a deadline enforced with SIGKILL.
-#include "cli/run_process.h"
+#include "support/run_process.h"
 
 #include <cerrno>
 #include <csignal>
