@@ -21,10 +21,15 @@ function(shadelab_test_binary name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
+# Running the real shadelab executable, for the tests that drive it as a user would.
+add_library(shadelab_test_support STATIC support/run_process.cpp)
+target_include_directories(shadelab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(shadelab_test_support PRIVATE ${SHADELAB_WARNINGS})
+
 shadelab_test_binary(core_tests core shadelab_core)
 shadelab_test_binary(render_tests render shadelab_platform)
-shadelab_test_binary(cli_tests cli shadelab_cli)
-shadelab_test_binary(golden_tests golden shadelab_cli)
+shadelab_test_binary(cli_tests cli shadelab_cli shadelab_test_support)
+shadelab_test_binary(golden_tests golden shadelab_cli shadelab_test_support)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(BENCH_SOURCES)
@@ -46,3 +51,14 @@ add_test(NAME window_under_xvfb
 set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
 
 shadelab_test_binary(lessons_tests lessons shadelab_lessons)
+
+# --- Test scripts (tests/scripts/*.script, see tests/scripts/README.md) ------------------------
+# Each script walks lessons or the view through the real input path with `shadelab script`; its
+# captures go to script-output/ in the build folder, to look at.
+file(GLOB SHADELAB_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.script)
+foreach(script ${SHADELAB_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME script_${name}
+    COMMAND $<TARGET_FILE:shadelab> script ${script} --out-dir ${CMAKE_CURRENT_BINARY_DIR}/script-output)
+  set_tests_properties(script_${name} PROPERTIES LABELS script TIMEOUT 120)
+endforeach()

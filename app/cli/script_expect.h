@@ -1,0 +1,39 @@
+// A script's `expect` lines: their syntax (after the word "expect") and whether one holds now.
+// Values are judged by evaluate_task with a one-requirement task, so a script says what differed
+// in the same words the lesson pane uses ("blinn_exponent is 40, needs 100..160").
+#pragma once
+#include "cli/script_actions.h"
+#include "core/picking.h"
+#include "lessons/lesson_player.h"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace shadelab {
+
+// A script that cannot go on (the message without "FILE:LINE: "): `step` with no lesson open,
+// `answer` on a step without a question, `expect check` on a step without a task.
+struct ScriptError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// words: the line's words after "expect". nullopt and error (what is wrong, what is accepted).
+std::optional<ScriptActionKind> parse_expectation(const std::vector<std::string>& words, std::string& error);
+
+// What the script's expectations look at, as of the last frame.
+struct ExpectContext {
+    const LabState& state;
+    const Readout& readout;        // at the pick
+    const LessonPlayer* lesson;    // nullptr: none open
+};
+
+// nullopt when the expectation holds, else what differed ("shading is gouraud, needs phong").
+// Throws ScriptError when it cannot be asked (a lesson expectation with no lesson open, ...).
+// Precondition: action holds one of the Expect* kinds.
+std::optional<std::string> check_expectation(const ScriptActionKind& action, const ExpectContext& context);
+
+bool is_expectation(const ScriptActionKind& action);
+
+}  // namespace shadelab

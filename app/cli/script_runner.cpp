@@ -1,0 +1,159 @@
+#include "cli/script_runner.h"
+
+#include "cli/exit_codes.h"
+#include "cli/script_expect.h"
+#include "cli/script_input.h"
+#include "core/params.h"
+#include "render/png_io.h"
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+class Runner {
+public:
+    Runner(const Script& script, HeadlessLab& lab, const fs::path& out_dir, std::ostream& err)
+        : script_(script), lab_(lab), out_dir_(out_dir), err_(err) {}
+
+    ScriptOutcome run();
+
+private:
+    void perform(const ScriptAction& action);
+    void expect(const ScriptAction& action);
+    void apply(const std::vector<std::string>& errors);
+    void go_to(const StepTo& to);
+    void answer(const ChooseAnswer& choose);
+    void capture(const Capture& capture);
+    LessonPlayer& player(const char* what);
+    void frame() { lab_.frame(state_); }
+
+    const Script& script_;
+    HeadlessLab& lab_;
+    const fs::path& out_dir_;
+    std::ostream& err_;
+    LabState state_;
+    ScriptOutcome outcome_;
+};
+
+ScriptOutcome Runner::run() {
+    frame();   // the first frame lays out the view, so the first click knows where it lands
+    for (const ScriptAction& action : script_.actions) {
+        try {
+            if (is_expectation(action.kind)) expect(action);
+            else perform(action);
+        } catch (const ScriptError& e) {
+            err_ << script_.file.string() << ":" << action.line << ": " << e.what() << "\n";
+            outcome_.exit_code = kExitBadInput;
+            return outcome_;
+        }
+    }
+    outcome_.exit_code = outcome_.failed > 0 ? kExitFailure : kExitOk;
+    return outcome_;
+}
+
+void Runner::expect(const ScriptAction& action) {
+    ++outcome_.expectations;
+    const ExpectContext context{state_, lab_.view().info().readout, lab_.lesson()};
+    if (const auto differed = check_expectation(action.kind, context)) {
+        ++outcome_.failed;
+        err_ << script_.file.string() << ":" << action.line << ": " << action.text << ": " << *differed << "\n";
+    }
+}
+
+// Assignments were checked when the script was read; only the relations between parameters
+// (camera.near < camera.far, ...) can still be wrong.
+void Runner::apply(const std::vector<std::string>& errors) {
+    if (!errors.empty()) throw ScriptError(errors.front());
+    if (const auto invalid = validate(state_); !invalid.empty()) throw ScriptError(invalid.front());
+    frame();
+}
+
+void Runner::perform(const ScriptAction& action) {
+    std::visit(Overloaded{
+                   [&](const OpenLesson& a) {
+                       lab_.open_lesson(a.lesson, LessonOptions{std::nullopt, a.step, false}, state_);
+                       frame();
+                   },
+                   [&](const SetValues& a) {
+                       std::vector<std::string> errors;
+                       for (const auto& assignment : a.assignments)
+                           if (auto e = apply_assignment(state_, assignment)) errors.push_back(*e);
+                       apply(errors);
+                   },
+                   [&](const LoadState& a) { apply(apply_state_text(state_, a.text, a.file.string())); },
+                   [&](const ShowPanel& a) {
+                       lab_.view().ui.show_panel = a.show;
+                       frame();
+                   },
+                   [&](const Click& a) { click(lab_, state_, a); },
+                   [&](const DragMouse& a) { drag(lab_, state_, a); },
+                   [&](const Scroll& a) { scroll(lab_, state_, a); },
+                   [&](const PressKeys& a) { press_keys(lab_, state_, a); },
+                   [&](const StepTo& a) { go_to(a); },
+                   [&](const ChooseAnswer& a) { answer(a); },
+                   [&](const RunFrames& a) {
+                       for (int i = 0; i < a.count; ++i) frame();
+                   },
+                   [&](const Capture& a) { capture(a); },
+                   [&](const auto&) {},   // expectations: expect()
+               },
+               action.kind);
+}
+
+LessonPlayer& Runner::player(const char* what) {
+    if (!lab_.lesson()) throw ScriptError(std::string(what) + " needs a lesson open first (lesson FILE)");
+    return *lab_.lesson();
+}
+
+void Runner::go_to(const StepTo& to) {
+    LessonPlayer& p = player("step");
+    switch (to.kind) {
+        case StepTo::Next: p.next(state_); break;
+        case StepTo::Previous: p.previous(state_); break;
+        case StepTo::Reset: p.reset_step(state_); break;
+        case StepTo::Number:
+            if (to.step >= p.step_count())
+                throw ScriptError("step " + std::to_string(to.step + 1) + " is not accepted: the lesson has steps 1 to " +
+                                  std::to_string(p.step_count()));
+            p.go_to(to.step, state_);
+            break;
+    }
+    frame();
+}
+
+void Runner::answer(const ChooseAnswer& choose) {
+    LessonPlayer& p = player("answer");
+    const std::string step = "step " + std::to_string(p.step() + 1);
+    const Choice* choice = p.current().check ? std::get_if<Choice>(&*p.current().check) : nullptr;
+    if (!choice) throw ScriptError("answer: " + step + " has no question");
+    if (choose.answer >= choice->answers.size())
+        throw ScriptError("answer " + std::to_string(choose.answer + 1) + " is not accepted: the question of " + step +
+                          " has answers 1 to " + std::to_string(choice->answers.size()));
+    p.answer(choose.answer);
+    frame();
+}
+
+void Runner::capture(const Capture& c) {
+    const fs::path file = out_dir_ / c.file;
+    std::error_code ignored;
+    fs::create_directories(file.parent_path(), ignored);
+    if (auto e = write_png(file, lab_.settled_frame(state_))) throw ScriptError("capture: " + *e);
+    ++outcome_.captures;
+}
+
+}  // namespace
+
+ScriptOutcome run_script(const Script& script, HeadlessLab& lab, const fs::path& out_dir, std::ostream& err) {
+    return Runner(script, lab, out_dir, err).run();
+}
+
+}  // namespace shadelab
