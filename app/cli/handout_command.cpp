@@ -76,12 +76,7 @@ int run_handout_command(const std::vector<std::string>& args) {
     if (!errors.empty()) return report(errors, kExitBadInput);
 
     std::string error;
-    std::unique_ptr<HeadlessLab> lab;
-    try {
-        lab = HeadlessLab::create(o.size, find_shader_directory(), error);
-    } catch (const ShaderError& e) {
-        error = e.what();
-    }
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
     if (!lab) return report({error}, kExitFailure);
     lab->view().ui.show_panel = false;   // the 3D view alone, as `shots` without --ui
 

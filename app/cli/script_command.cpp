@@ -59,12 +59,7 @@ int run_script_command(const std::vector<std::string>& args) {
     }
 
     std::string error;
-    std::unique_ptr<HeadlessLab> lab;
-    try {
-        lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
-    } catch (const ShaderError& e) {
-        error = e.what();
-    }
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
     if (!lab) {
         std::cerr << "shadelab script: " << error << "\n";
         return kExitFailure;

@@ -70,12 +70,7 @@ int run_shots_command(const std::vector<std::string>& args) {
     fs::create_directories(o.out_dir, ignored);
 
     std::string error;
-    std::unique_ptr<HeadlessLab> lab;
-    try {
-        lab = HeadlessLab::create(o.size, find_shader_directory(), error);
-    } catch (const ShaderError& e) {
-        error = e.what();
-    }
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
     if (!lab) {
         std::cerr << "shadelab shots: " << error << "\n";
         return kExitFailure;
@@ -87,6 +82,7 @@ int run_shots_command(const std::vector<std::string>& args) {
     for (std::size_t l = 0; l < lessons.size(); ++l)
         for (std::size_t step = 0; step < lessons[l].steps.size(); ++step) {
             LabState state = apply_step(LabState{}, lessons[l], step);
+            if (o.ui) lab->open_lesson(lessons[l], LessonOptions{std::nullopt, step, false}, state);   // its pane too
             const fs::path out = o.out_dir / shot_name(o.lessons[l], step);
             if (auto e = write_png(out, o.ui ? lab->settled_frame(state) : lab->frame(state))) {
                 std::cerr << "shadelab shots: " << *e << "\n";

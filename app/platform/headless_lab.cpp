@@ -1,6 +1,7 @@
 #include "platform/headless_lab.h"
 
 #include "render/renderer.h"
+#include "render/shader_program.h"
 
 namespace shadelab {
 
@@ -10,7 +11,12 @@ std::unique_ptr<HeadlessLab> HeadlessLab::create(glm::ivec2 size, const std::fil
     lab->context_ = HeadlessContext::create(size, error);
     if (!lab->context_) return nullptr;
     lab->imgui_ = std::make_unique<ImGuiSession>(look.ui_scale, look.theme);
-    lab->view_ = std::make_unique<LabView>(shader_directory);
+    try {
+        lab->view_ = std::make_unique<LabView>(shader_directory);
+    } catch (const ShaderError& e) {
+        error = e.what();
+        return nullptr;
+    }
     return lab;
 }
 

@@ -13,7 +13,7 @@ namespace shadelab {
 
 class HeadlessLab {
 public:
-    // nullptr and a message when no GL context can be made; throws ShaderError for bad shaders.
+    // nullptr and the message when no GL context can be made or a shader does not compile.
     static std::unique_ptr<HeadlessLab> create(glm::ivec2 size, const std::filesystem::path& shader_directory,
                                                std::string& error, Look look = {});
 
