@@ -1,5 +1,6 @@
 #include "lessons/lesson_pane.h"
 
+#include "lessons/lesson_parser.h"
 #include "ui/markdown_view.h"
 #include "ui/panel.h"
 #include "ui/theme.h"
@@ -37,7 +38,8 @@ void step_strip(LessonPlayer& player, LabState& state) {
     }
 }
 
-void navigation(LessonPlayer& player, LabState& state) {
+// Returns true when the student asks for the next lesson (Next on the last step).
+bool navigation(LessonPlayer& player, LabState& state, bool has_next_lesson) {
     const float third = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
     ImGui::BeginDisabled(player.step() == 0);
     if (ImGui::Button("◀ Previous", ImVec2(third, 0))) player.previous(state);
@@ -46,9 +48,12 @@ void navigation(LessonPlayer& player, LabState& state) {
     if (ImGui::Button("Reset this step", ImVec2(third, 0))) player.reset_step(state);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to this step's own state: camera, pick and every setting.");
     ImGui::SameLine();
-    ImGui::BeginDisabled(player.step() + 1 == player.step_count());
-    if (ImGui::Button("Next ▶", ImVec2(third, 0))) player.next(state);
+    const bool last = player.step() + 1 == player.step_count();
+    ImGui::BeginDisabled(last && !has_next_lesson);
+    const bool pressed = ImGui::Button(last && has_next_lesson ? "Next lesson ▶" : "Next ▶", ImVec2(third, 0));
     ImGui::EndDisabled();
+    if (pressed && !last) player.next(state);
+    return pressed && last;
 }
 
 void task_view(const Task& task, const CheckResult* result, bool& show_hint, const UiFonts& fonts) {
@@ -97,35 +102,79 @@ void choice_view(LessonPlayer& player, const Choice& choice, const UiFonts& font
 
 }  // namespace
 
+LessonPane::LessonPane(Lesson lesson, const LessonOptions& options, LabState& state)
+    : options_(options), shelf_(lessons_beside(lesson.source)) {
+    player_ = std::make_unique<LessonPlayer>(std::move(lesson), options_.progress_file);
+    player_->go_to(options_.step.value_or(player_->resume_step()), state);
+}
+
+const ShelfEntry* LessonPane::next_lesson() const {
+    const std::size_t at = shelf_index(shelf_, player_->lesson().source);
+    return at + 1 < shelf_.size() ? &shelf_[at + 1] : nullptr;
+}
+
+void LessonPane::open(const std::filesystem::path& file, LabState& state) {
+    LessonLoadResult loaded = load_lesson(file);
+    if (!loaded.lesson) {
+        open_error_ = loaded.errors.front();
+        return;
+    }
+    open_error_.clear();
+    player_ = std::make_unique<LessonPlayer>(std::move(*loaded.lesson), options_.progress_file);
+    player_->go_to(player_->resume_step(), state);
+}
+
+void LessonPane::lesson_chooser(LabState& state) {
+    const std::size_t at = shelf_index(shelf_, player_->lesson().source);
+    ImGui::SetNextItemWidth(-1.0f);
+    const std::string preview = at < shelf_.size() ? "Lesson " + std::to_string(at + 1) + " of " +
+                                                         std::to_string(shelf_.size()) + "  ·  choose another"
+                                                   : "Choose a lesson";
+    if (ImGui::BeginCombo("##lessons", preview.c_str())) {
+        for (std::size_t i = 0; i < shelf_.size(); ++i)
+            if (ImGui::Selectable((std::to_string(i + 1) + ". " + shelf_[i].title).c_str(), i == at) && i != at)
+                open(shelf_[i].file, state);
+        ImGui::EndCombo();
+    }
+    if (!open_error_.empty()) warning_box(open_error_.c_str());
+}
+
 void LessonPane::update(LabState& state, UiState& ui) {
     if (ui.step_request != 0) {
-        const long target = long(player_.step()) + ui.step_request;
-        player_.go_to(std::size_t(std::max(0L, target)), state);
+        const long target = long(player_->step()) + ui.step_request;
+        const ShelfEntry* next = next_lesson();
+        if (target >= long(player_->step_count()) && next) open(next->file, state);
+        else player_->go_to(std::size_t(std::max(0L, target)), state);
     }
-    ui.highlight = player_.current().highlight;
+    ui.highlight = player_->current().highlight;
 }
 
 void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFonts& fonts) {
-    if (player_.step() != drawn_step_) {
+    if (player_->step() != drawn_step_) {
         ImGui::SetScrollY(0.0f);
-        drawn_step_ = player_.step();
+        drawn_step_ = player_->step();
         show_hint_ = false;
     }
-    const CheckResult* result = player_.task_result();
+    const CheckResult* result = player_->task_result();
 
+    if (shelf_.size() > 1) lesson_chooser(state);
     ImGui::PushFont(fonts.heading);
-    ImGui::TextWrapped("%s", player_.lesson().title.c_str());
+    ImGui::TextWrapped("%s", player_->lesson().title.c_str());
     ImGui::PopFont();
-    ImGui::TextDisabled("Step %zu of %zu  ·  %zu of %zu checks passed", player_.step() + 1, player_.step_count(),
-                        player_.passed_count(), player_.check_count());
-    step_strip(player_, state);
-    navigation(player_, state);
-    if (player_.progress_problem()) warning_box(player_.progress_problem()->c_str());
+    ImGui::TextDisabled("Step %zu of %zu  ·  %zu of %zu checks passed", player_->step() + 1, player_->step_count(),
+                        player_->passed_count(), player_->check_count());
+    step_strip(*player_, state);
+    const ShelfEntry* next = next_lesson();
+    if (navigation(*player_, state, next != nullptr) && next) {
+        open(next->file, state);
+        return;   // the next frame draws the new lesson
+    }
+    if (player_->progress_problem()) warning_box(player_->progress_problem()->c_str());
     ImGui::Separator();
 
-    const Step& step = player_.current();
+    const Step& step = player_->current();
     ImGui::PushFont(fonts.heading);
-    ImGui::TextWrapped("%zu. %s", player_.step() + 1, step.title.c_str());
+    ImGui::TextWrapped("%zu. %s", player_->step() + 1, step.title.c_str());
     ImGui::PopFont();
     ImGui::Spacing();
     draw_markdown(step.text, fonts);
@@ -134,9 +183,9 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
         ImGui::Separator();
         ImGui::Spacing();
         if (const auto* task = std::get_if<Task>(&*step.check)) task_view(*task, result, show_hint_, fonts);
-        if (const auto* choice = std::get_if<Choice>(&*step.check)) choice_view(player_, *choice, fonts);
+        if (const auto* choice = std::get_if<Choice>(&*step.check)) choice_view(*player_, *choice, fonts);
     }
-    if (teacher_notes_ && !step.teacher_notes.empty()) {
+    if (options_.teacher_notes && !step.teacher_notes.empty()) {
         ImGui::Spacing();
         ImGui::Separator();
         ImGui::PushFont(fonts.bold);
@@ -144,7 +193,7 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
         ImGui::PopFont();
         note_text(step.teacher_notes.c_str());
     }
-    ui.highlight = player_.current().highlight;
+    ui.highlight = player_->current().highlight;
 }
 
 }  // namespace shadelab

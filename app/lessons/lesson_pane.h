@@ -2,25 +2,44 @@
 // title, the step strip (passed steps ticked, any step one click away), the step's Markdown text,
 // its check (a task that says which condition does not hold yet and why, or a question whose
 // answers explain themselves), "reset this step", and the teacher's notes when asked for.
-// Arrow keys and page up/down (a presenter remote) move between steps (ui.step_request).
+// Arrow keys and page up/down (a presenter remote) move between steps (ui.step_request); past
+// the last step comes the next lesson of the folder, and a list offers all of them.
 #pragma once
 #include "lessons/lesson_player.h"
+#include "lessons/lesson_shelf.h"
 #include "ui/side_pane.h"
+
+#include <memory>
 
 namespace shadelab {
 
+struct LessonOptions {
+    std::optional<std::filesystem::path> progress_file;   // nullopt: nothing is saved
+    std::optional<std::size_t> step;                      // from 0; nullopt: where the student left off
+    bool teacher_notes = false;
+};
+
 class LessonPane : public SidePane {
 public:
-    LessonPane(LessonPlayer& player, bool teacher_notes) : player_(player), teacher_notes_(teacher_notes) {}
+    // Shows the starting step: state becomes that step's state.
+    LessonPane(Lesson lesson, const LessonOptions& options, LabState& state);
+
+    LessonPlayer& player() { return *player_; }
 
     void update(LabState& state, UiState& ui) override;
-    void observe(const LabState& state, const FrameInfo& info) override { player_.update_task(state, info.readout); }
+    void observe(const LabState& state, const FrameInfo& info) override { player_->update_task(state, info.readout); }
     void draw(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts) override;
     float width_in_points() const override { return 390.0f; }
 
 private:
-    LessonPlayer& player_;
-    bool teacher_notes_;
+    void open(const std::filesystem::path& file, LabState& state);   // another lesson, where it was left
+    void lesson_chooser(LabState& state);
+    const ShelfEntry* next_lesson() const;
+
+    std::unique_ptr<LessonPlayer> player_;
+    LessonOptions options_;
+    std::vector<ShelfEntry> shelf_;   // the lessons in the same folder
+    std::string open_error_;          // the last lesson that failed to open, and why
     bool show_hint_ = false;
     std::size_t drawn_step_ = 0;   // a new step starts scrolled to the top
 };

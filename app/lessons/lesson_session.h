@@ -1,4 +1,5 @@
-// A lesson open in the lab: its player, and its pane attached to the LabView as the side pane.
+// A lesson open in the lab: its pane (which owns the player) attached to the LabView as the side
+// pane, and detached again at the end.
 // The window and the headless lab (screenshots, scripts) open lessons the same way.
 #pragma once
 #include "lessons/lesson_pane.h"
@@ -11,12 +12,6 @@
 
 namespace shadelab {
 
-struct LessonOptions {
-    std::optional<std::filesystem::path> progress_file;   // nullopt: nothing is saved
-    std::optional<std::size_t> step;                      // from 0; nullopt: where the student left off
-    bool teacher_notes = false;
-};
-
 class LessonSession {
 public:
     // Shows the starting step: state becomes that step's state.
@@ -25,11 +20,10 @@ public:
     LessonSession(const LessonSession&) = delete;
     LessonSession& operator=(const LessonSession&) = delete;
 
-    LessonPlayer& player() { return player_; }
+    LessonPlayer& player() { return pane_.player(); }   // the lesson shown now (the student may switch)
 
 private:
     LabView& view_;
-    LessonPlayer player_;
     LessonPane pane_;
 };
 

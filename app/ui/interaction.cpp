@@ -86,6 +86,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Tab", "hide / show the panels"},
         {"Esc", "clear the pick"},
         {"F1  ?", "this help"},
+        {"F11", "fullscreen (in the window)"},
         {"Ctrl+Q", "quit"},
     };
     return list;
