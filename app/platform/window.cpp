@@ -62,6 +62,7 @@ GLFWwindow* open_window(glm::ivec2 size) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);   // HiDPI: the window keeps its size in points
+    glfwWindowHint(GLFW_AUTO_ICONIFY, GLFW_FALSE);      // fullscreen on a projector stays up when focus moves
     return glfwCreateWindow(size.x, size.y, "ShadeLab", nullptr, nullptr);
 }
 
