@@ -161,19 +161,37 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
     const float points = 1.0f / info.pixels_per_point;
     const float line = fonts.text->FontSize * 1.3f;
     const bool wrong = state.normal_transform != NormalTransform::InverseTranspose;
-    const int rows = 5 + (wrong ? 1 : 0);
-    const ImVec2 origin(float(info.view.origin.x) * points + 12,
-                        float(info.framebuffer_size.y) * points - 12 - line * float(rows) - 8);
-    list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 6), ImVec2(origin.x + 230 * fonts.text->FontSize / 15, origin.y + line * float(rows) + 2),
-                        IM_COL32(20, 22, 26, 190), 4.0f);
-    const auto row = [&](int i, const VectorStyle& s) {
-        const ImVec2 at(origin.x, origin.y + line * float(i));
+    std::vector<VectorStyle> styles(vector_styles().begin(), vector_styles().begin() + 5);
+    if (wrong) styles.push_back(correct_normal_style());
+    const auto swatch = [&](ImVec2 at, const VectorStyle& s) {
         list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imgui(s.color), 2.0f);
-        const std::string text = std::string(s.label) + "  " + s.meaning;
-        list->AddText(fonts.text, fonts.text->FontSize, ImVec2(at.x + line + 2, at.y + 1), IM_COL32(230, 230, 230, 255), text.c_str());
     };
-    for (int i = 0; i < 5; ++i) row(i, vector_styles()[std::size_t(i)]);
-    if (wrong) row(5, correct_normal_style());
+    const ImU32 text_color = IM_COL32(230, 230, 230, 255), box_color = IM_COL32(20, 22, 26, 190);
+    const float left = float(info.view.origin.x) * points + 12, bottom = float(info.framebuffer_size.y) * points - 12;
+
+    // A small view (a thumbnail, a handout) gets one row of labels only, so the key covers little.
+    if (float(info.view.size.y) * points < 24.0f * line) {
+        float width = 0.0f;
+        for (const VectorStyle& s : styles) width += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
+        const ImVec2 origin(left, bottom - line - 2);
+        list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 4), ImVec2(origin.x + width - 6, origin.y + line + 2), box_color, 4.0f);
+        float x = origin.x;
+        for (const VectorStyle& s : styles) {
+            swatch(ImVec2(x, origin.y), s);
+            list->AddText(fonts.text, fonts.text->FontSize, ImVec2(x + line - 2, origin.y + 1), text_color, s.label);
+            x += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
+        }
+        return;
+    }
+    const ImVec2 origin(left, bottom - line * float(styles.size()) - 8);
+    list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 6),
+                        ImVec2(origin.x + 230 * fonts.text->FontSize / 15, origin.y + line * float(styles.size()) + 2), box_color, 4.0f);
+    for (std::size_t i = 0; i < styles.size(); ++i) {
+        const ImVec2 at(origin.x, origin.y + line * float(i));
+        swatch(at, styles[i]);
+        const std::string text = std::string(styles[i].label) + "  " + styles[i].meaning;
+        list->AddText(fonts.text, fonts.text->FontSize, ImVec2(at.x + line + 2, at.y + 1), text_color, text.c_str());
+    }
 }
 
 }  // namespace shadelab
