@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "cli/script_expect.h"
 #include "cli/script_input.h"
+#include "core/overloaded.h"
 #include "core/params.h"
 #include "render/png_io.h"
 
@@ -11,13 +12,6 @@ namespace shadelab {
 namespace fs = std::filesystem;
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 class Runner {
 public:

@@ -1,6 +1,8 @@
 // The parameter table and the text form of every value.
 #include "core/params.h"
 
+#include "core/overloaded.h"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -60,11 +62,6 @@ static std::string format_range(float min, float max) {
 }
 
 // --- Param --------------------------------------------------------------------------------------
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
 
 std::string Param::format(const LabState& state) const {
     auto& s = const_cast<LabState&>(state);   // accessors are shared by get and set; this only reads

@@ -1,5 +1,6 @@
 #include "ui/param_widgets.h"
 
+#include "core/overloaded.h"
 #include "ui/theme.h"
 
 #include <algorithm>
@@ -9,11 +10,6 @@
 namespace shadelab {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
 
 void tooltip(const Param& p) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s = %s", p.meaning.c_str(), p.name.c_str(), p.accepted().c_str());
