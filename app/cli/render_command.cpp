@@ -137,7 +137,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
     // A lesson, then state files, then --set in order, so the command line has the last word.
     if (lesson_file) {
         o.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
-        if (o.lesson) o.state = apply_step(o.state, *o.lesson, std::size_t(step - 1));
+        if (o.lesson) o.state = apply_step(LabState{}, *o.lesson, std::size_t(step - 1));   // the step alone
     }
     for (const auto& file : state_files) apply_state_file(o.state, file, step, errors);
     o.assignments = assignments;
