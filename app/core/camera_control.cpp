@@ -19,17 +19,20 @@ Camera orbit(const Camera& camera, float yaw_degrees, float pitch_degrees) {
     return moved;
 }
 
-Camera observer_camera(const Camera& eye) {
+Camera observer_camera(const Camera& eye, float aspect) {
     Camera observer = orbit(eye, 75.0f, 20.0f);
     const glm::vec3 look_at = eye.target + 0.45f * (eye.eye - eye.target);
-    observer.eye = look_at + 1.5f * (observer.eye - eye.target);
+    // The scene (the eye beside the model) is wide: framed for 4:3. The field of view spans the
+    // shorter side (projection_matrix), so a narrower view sees max(aspect, 1) times its height across.
+    const float back = std::max(1.0f, (4.0f / 3.0f) / std::max(aspect, 1.0f));
+    observer.eye = look_at + 1.5f * back * (observer.eye - eye.target);
     observer.target = look_at;
     observer.far = std::max(eye.far, 4.0f * glm::length(observer.eye - look_at));
     return observer;
 }
 
-Camera viewing_camera(const LabState& state) {
-    return state.show.observer ? observer_camera(state.camera) : state.camera;
+Camera viewing_camera(const LabState& state, float aspect) {
+    return state.show.observer ? observer_camera(state.camera, aspect) : state.camera;
 }
 
 Camera pan(const Camera& camera, float dx, float dy) {

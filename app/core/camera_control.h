@@ -10,11 +10,13 @@ namespace shadelab {
 Camera orbit(const Camera& camera, float yaw_degrees, float pitch_degrees);
 
 // A camera beside and above the eye, looking at the scene and the eye together, so that what
-// the eye cannot see of itself (v pointing at it, its position) shows.
-Camera observer_camera(const Camera& eye);
+// the eye cannot see of itself (v pointing at it, its position) shows. aspect is the view's
+// width / height: a view narrower than 4:3 gets the observer further back, so the scene still fits.
+Camera observer_camera(const Camera& eye, float aspect);
 
-// The camera the picture is drawn from: the eye, or its observer with show.observer.
-Camera viewing_camera(const LabState& state);
+// The camera the picture is drawn from (aspect: the view's width / height): the eye, or its
+// observer with show.observer.
+Camera viewing_camera(const LabState& state, float aspect);
 
 // Moves eye and target together by a fraction of the view height (dx to the right, dy up).
 Camera pan(const Camera& camera, float dx, float dy);

@@ -113,7 +113,7 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
 }
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel) {
-    const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewing_camera(state), image_size, glm::vec2(pixel)));
+    const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewing_camera(state, float(image_size.x) / float(image_size.y)), image_size, glm::vec2(pixel)));
     Readout r;
     if (hit) r = make_readout(state, mesh, image_size, *hit);
     r.pixel = pixel;

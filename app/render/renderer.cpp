@@ -56,7 +56,7 @@ void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
 void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool heatmap) {
     if (!mesh_) return;
     const glm::mat4 model = model_matrix(state);
-    const Camera viewer = viewing_camera(state);   // the lighting keeps state.camera
+    const Camera viewer = viewing_camera(state, viewport.aspect());   // the lighting keeps state.camera
     const glm::mat4 model_view_projection =
         projection_matrix(viewer, viewport.aspect()) * view_matrix(viewer) * model;
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);

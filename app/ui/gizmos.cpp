@@ -18,7 +18,7 @@ ImU32 to_imgui(glm::vec3 c, float alpha = 1.0f) {
 }
 
 glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
-    const Camera viewer = viewing_camera(state);
+    const Camera viewer = viewing_camera(state, info.view.aspect());
     return projection_matrix(viewer, info.view.aspect()) * view_matrix(viewer);
 }
 }  // namespace
@@ -115,7 +115,7 @@ void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const G
     glViewport(v.origin.x, v.origin.y, v.size.x, v.size.y);
     const glm::mat4 vp = view_projection(state, info);
     overlays.draw_lines(g.hedgehogs, vp);
-    const glm::vec3 viewer = viewing_camera(state).eye;
+    const glm::vec3 viewer = viewing_camera(state, v.aspect()).eye;
     overlays.draw_arrows(g.arrows, vp, viewer);
     if (state.show.gizmos && info.readout.hit) overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
     if (state.show.observer) overlays.draw_marker(state.camera.eye, 0.07f, vector_styles()[2].color, vp, viewer);

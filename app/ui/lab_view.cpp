@@ -63,7 +63,7 @@ bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
     const Viewport& v = info_.view;
     const float top = float(info_.framebuffer_size.y - v.origin.y - v.size.y);
     const glm::vec2 in_view(pixel.x - float(v.origin.x), pixel.y - top);
-    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(viewing_camera(state), v.size, in_view));
+    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(viewing_camera(state, v.aspect()), v.size, in_view));
     if (!hit) return false;
     state.pick = Pick{true, hit->object_position};
     return true;

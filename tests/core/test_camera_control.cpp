@@ -32,3 +32,16 @@ TEST(CameraControl, ZoomIsClamped) {
     EXPECT_NEAR(zoom(Camera{}, 1e-3f).eye.z, 0.2f, 1e-6f);
     EXPECT_NEAR(zoom(Camera{}, 1e3f).eye.z, 50.0f, 1e-4f);
 }
+
+// The observer frames the eye beside the model for 4:3; a narrower view moves it back, so the
+// scene still fits across, and a wider one changes nothing.
+TEST(CameraControl, TheObserverStepsBackForANarrowView) {
+    const Camera eye;
+    const auto distance = [&](float aspect) {
+        const Camera observer = observer_camera(eye, aspect);
+        return glm::length(observer.eye - observer.target);
+    };
+    EXPECT_FLOAT_EQ(distance(16.0f / 9.0f), distance(4.0f / 3.0f));
+    EXPECT_NEAR(distance(1.0f), distance(4.0f / 3.0f) * 4.0f / 3.0f, 1e-4f);
+    EXPECT_NEAR(distance(0.5f), distance(1.0f), 1e-4f);   // below 1 the field of view spans the width
+}
