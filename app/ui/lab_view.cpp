@@ -17,9 +17,8 @@ LabView::LabView(const std::filesystem::path& shader_directory)
     : renderer_(shader_directory), overlays_(shader_directory) {}
 
 Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
-    const auto pixels = [&](float points) { return ui.show_panel ? int(std::lround(points * pixels_per_point)) : 0; };
-    const int panel = pixels(panel_width_in_points(ui));
-    const int pane = side_pane && ui.show_side_pane ? pixels(side_pane_width_in_points(*side_pane)) : 0;
+    const PanelWidths widths = panel_widths(ui, side_pane);
+    const int panel = int(std::lround(widths.panel * pixels_per_point)), pane = int(std::lround(widths.pane * pixels_per_point));
     return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
 }
 
@@ -109,8 +108,9 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     draw_legend(state, info_, fonts);
     if (state.show.split) draw_split_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
-    if (ui.show_panel) draw_panel(state, ui, info_, fonts);
-    if (ui.show_panel && ui.show_side_pane && side_pane) draw_side_pane(*side_pane, state, ui, info_, fonts);
+    const PanelWidths widths = panel_widths(ui, side_pane);
+    if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
+    if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
 }
 

@@ -319,29 +319,40 @@ void mistakes_group(LabState& s) {
 
 }  // namespace
 
+// The panels never take more than this share of the window's width.
+constexpr float kMostOfTheWidthForPanels = 0.62f;
+
 // How much the font (the UI scale) has grown from its design size of 15 pixels.
 static float font_growth() {
     const ImGuiIO& io = ImGui::GetIO();
     return io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f;
 }
 
-float panel_width_in_points(const UiState& ui) { return ui.panel_width * font_growth(); }
+PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
+    const float growth = font_growth();
+    PanelWidths w{ui.show_panel ? ui.panel_width * growth : 0.0f,
+                  ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f};
+    const float room = kMostOfTheWidthForPanels * ImGui::GetIO().DisplaySize.x;
+    if (room > 0.0f && w.panel + w.pane > room) {   // a small window: both give way, the 3D view stays
+        const float shrink = room / (w.panel + w.pane);
+        w.panel *= shrink;
+        w.pane *= shrink;
+    }
+    return w;
+}
 
-float side_pane_width_in_points(const SidePane& pane) { return pane.width_in_points() * font_growth(); }
-
-void draw_side_pane(SidePane& pane, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(side_pane_width_in_points(pane), io.DisplaySize.y));
+    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
     ImGui::Begin("##side pane", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
     pane.draw(s, ui, info, fonts);
     ImGui::End();
 }
 
-void draw_panel(LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
     const ImGuiIO& io = ImGui::GetIO();
-    const float width = panel_width_in_points(ui);
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
     ImGui::Begin("ShadeLab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);

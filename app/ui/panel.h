@@ -12,14 +12,18 @@
 
 namespace shadelab {
 
-// The panel's width in ImGui points: its design width, grown with the font (UI scale).
-float panel_width_in_points(const UiState& ui);
+// The widths in ImGui points of the panel (right) and the side pane (left), 0 when hidden: their
+// design widths grown with the font (UI scale), both narrowed in a window too small for them.
+struct PanelWidths {
+    float panel = 0.0f;
+    float pane = 0.0f;
+};
+PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
 
-void draw_panel(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
+void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
-// A side pane docked at the left edge, as tall as the window; its width grows with the font too.
-float side_pane_width_in_points(const SidePane& pane);
-void draw_side_pane(SidePane& pane, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
+// A side pane docked at the left edge, as tall as the window.
+void draw_side_pane(SidePane& pane, float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // Shared by the panel's sections.
 void warning_box(const char* text);          // amber text in an amber frame, wrapped to the panel
