@@ -15,13 +15,14 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # LeakSanitizer cannot name (so no suppression can match them); memory errors are still checked.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
-# A private X server on a free display number.
+# A private X server on a free display number; -noreset keeps the pointer where the test puts it
+# (a reset, each time the last client leaves, would centre it over the window).
 display=""
 for n in $(seq 90 120); do
     if [[ ! -e /tmp/.X$n-lock && ! -e /tmp/.X11-unix/X$n ]]; then display=:$n; break; fi
 done
 [[ -n $display ]] || fail "no free X display number"
-Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp -noreset >"$work/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
 export DISPLAY=$display
@@ -84,6 +85,7 @@ wait $app || fail "shadelab --lesson exited with status $?"
 grep -q '^step_reached = 1$' "$work/data/shadelab/progress.toml" ||
     fail "the progress file does not say step 2: $(cat "$work/data/shadelab/progress.toml" 2>&1)"
 # Reopened without --step, the lesson resumes at step 2: the same pixels as that step headless.
+xdotool mousemove 1599 999   # off the window again: a hovered widget would differ
 timeout 120 "$shadelab" --size 1000x700 --lesson "$lesson" --screenshot "$work/lesson-window.png"
 timeout 120 "$shadelab" render --ui --size 1000x700 --lesson "$lesson" --step 2 --out "$work/lesson-headless.png"
 "$compare" "$work/lesson-headless.png" "$work/lesson-window.png" "$work/lesson-diff.png" ||
