@@ -3,7 +3,24 @@
 
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shadelab/version.h)
 
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+set(CORE_SOURCES
+  core/atomic_file.cpp
+  core/camera_control.cpp
+  core/colormap.cpp
+  core/lighting.cpp
+  core/mesh.cpp
+  core/mesh_loading.cpp
+  core/obj_loader.cpp
+  core/params.cpp
+  core/picking.cpp
+  core/read_file.cpp
+  core/shading.cpp
+  core/shapes.cpp
+  core/space_costs.cpp
+  core/spaces.cpp
+  core/teapot.cpp
+  core/teapot_patches.cpp
+  core/transforms.cpp)
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -11,7 +28,13 @@ target_link_libraries(shadelab_core PUBLIC glm::glm)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+set(RENDER_SOURCES
+  render/arrow_geometry.cpp
+  render/gpu_mesh.cpp
+  render/overlay_renderer.cpp
+  render/png_io.cpp
+  render/renderer.cpp
+  render/shader_program.cpp)
 add_library(shadelab_render STATIC ${RENDER_SOURCES})
 target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -22,7 +45,22 @@ target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 pkg_check_modules(MD4C REQUIRED IMPORTED_TARGET md4c)
 pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 
-file(GLOB UI_SOURCES CONFIGURE_DEPENDS ui/*.cpp)
+set(UI_SOURCES
+  ui/gizmos.cpp
+  ui/heatmap_legend.cpp
+  ui/help_overlay.cpp
+  ui/imgui_session.cpp
+  ui/interaction.cpp
+  ui/lab_view.cpp
+  ui/lobe_plot.cpp
+  ui/markdown_blocks.cpp
+  ui/markdown_layout.cpp
+  ui/markdown_view.cpp
+  ui/matrix_view.cpp
+  ui/panel.cpp
+  ui/param_widgets.cpp
+  ui/readout_view.cpp
+  ui/theme.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
 target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends PRIVATE PkgConfig::MD4C)
 target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
@@ -30,18 +68,48 @@ target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
 # lessons: the lesson format (TOML), its parser and validator, checks, per-user progress, and the
 # player with its pane (drawn with ui's widgets).
 find_package(tomlplusplus REQUIRED)
-file(GLOB LESSONS_SOURCES CONFIGURE_DEPENDS lessons/*.cpp)
+set(LESSONS_SOURCES
+  lessons/check.cpp
+  lessons/check_keys.cpp
+  lessons/check_parser.cpp
+  lessons/lesson.cpp
+  lessons/lesson_pane.cpp
+  lessons/lesson_parser.cpp
+  lessons/lesson_paths.cpp
+  lessons/lesson_player.cpp
+  lessons/lesson_session.cpp
+  lessons/lesson_shelf.cpp
+  lessons/progress.cpp
+  lessons/step_parser.cpp
+  lessons/step_state_parser.cpp
+  lessons/suggest.cpp
+  lessons/toml_fields.cpp)
 add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
 target_link_libraries(shadelab_lessons PUBLIC shadelab_ui PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
 
-file(GLOB PLATFORM_SOURCES CONFIGURE_DEPENDS platform/*.cpp)
+set(PLATFORM_SOURCES
+  platform/headless_context.cpp
+  platform/headless_lab.cpp
+  platform/window.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
 target_link_libraries(shadelab_platform PUBLIC shadelab_lessons PkgConfig::OSMESA glfw)
 target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+set(CLI_SOURCES
+  cli/check_lesson_command.cpp
+  cli/handout_command.cpp
+  cli/handout_html.cpp
+  cli/html_text.cpp
+  cli/params_command.cpp
+  cli/render_command.cpp
+  cli/report_json.cpp
+  cli/script_command.cpp
+  cli/script_expect.cpp
+  cli/script_input.cpp
+  cli/script_parser.cpp
+  cli/script_runner.cpp
+  cli/shots_command.cpp)
 add_library(shadelab_cli STATIC ${CLI_SOURCES})
 target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json
                                    PRIVATE PkgConfig::MD4C_HTML)

@@ -2,14 +2,12 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-# One GoogleTest binary per folder; each folder's *.cpp files are its tests.
+# One GoogleTest binary per folder: shadelab_test_binary(NAME FOLDER SOURCES... LINKS libraries...)
 function(shadelab_test_binary name folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
-  if(NOT sources)
-    return()
-  endif()
-  add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;LINKS")
+  list(TRANSFORM arg_SOURCES PREPEND ${folder}/)
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LINKS} GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${SHADELAB_WARNINGS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -26,19 +24,58 @@ add_library(shadelab_test_support STATIC support/run_process.cpp)
 target_include_directories(shadelab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(shadelab_test_support PRIVATE ${SHADELAB_WARNINGS})
 
-shadelab_test_binary(core_tests core shadelab_core)
-shadelab_test_binary(render_tests render shadelab_platform)
-shadelab_test_binary(cli_tests cli shadelab_cli shadelab_test_support)
-shadelab_test_binary(golden_tests golden shadelab_cli shadelab_test_support)
+shadelab_test_binary(core_tests core
+  SOURCES
+    test_camera_control.cpp
+    test_lighting.cpp
+    test_lobe.cpp
+    test_mesh.cpp
+    test_obj_loader.cpp
+    test_params.cpp
+    test_picking.cpp
+    test_space_costs.cpp
+    test_spaces.cpp
+    test_transforms.cpp
+  LINKS shadelab_core)
+shadelab_test_binary(render_tests render
+  SOURCES
+    test_agreement.cpp
+    test_heatmap.cpp
+    test_lab_view.cpp
+    test_markdown_blocks.cpp
+    test_markdown_view.cpp
+    test_overlays.cpp
+    test_shader_errors.cpp
+  LINKS shadelab_platform)
+shadelab_test_binary(cli_tests cli
+  SOURCES
+    cli_fixture.cpp
+    test_check_lesson.cpp
+    test_handout.cpp
+    test_lesson_options.cpp
+    test_obj_errors.cpp
+    test_options.cpp
+    test_render_output.cpp
+    test_run_process.cpp
+    test_script.cpp
+    test_set_errors.cpp
+    test_shots.cpp
+    test_state_files.cpp
+  LINKS shadelab_cli shadelab_test_support)
+shadelab_test_binary(golden_tests golden
+  SOURCES
+    golden_support.cpp
+    golden_test.cpp
+    image_compare.cpp
+    test_image_compare.cpp
+    test_lesson_goldens.cpp
+  LINKS shadelab_cli shadelab_test_support)
 
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-if(BENCH_SOURCES)
-  add_executable(shadelab_bench ${BENCH_SOURCES})
-  target_link_libraries(shadelab_bench PRIVATE shadelab_cli benchmark::benchmark)
-  target_compile_options(shadelab_bench PRIVATE ${SHADELAB_WARNINGS})
-  target_compile_definitions(shadelab_bench PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
-  add_dependencies(shadelab_bench shadelab)
-endif()
+add_executable(shadelab_bench bench/render_bench.cpp)
+target_link_libraries(shadelab_bench PRIVATE shadelab_cli benchmark::benchmark)
+target_compile_options(shadelab_bench PRIVATE ${SHADELAB_WARNINGS})
+target_compile_definitions(shadelab_bench PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
+add_dependencies(shadelab_bench shadelab)
 
 # The real window under Xvfb (parity with headless, and mouse input through GLFW).
 add_executable(compare_images window/compare_images_main.cpp golden/image_compare.cpp)
@@ -50,7 +87,18 @@ add_test(NAME window_under_xvfb
           $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
 set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
 
-shadelab_test_binary(lessons_tests lessons shadelab_lessons)
+shadelab_test_binary(lessons_tests lessons
+  SOURCES
+    test_apply_step.cpp
+    test_check.cpp
+    test_lesson_parser.cpp
+    test_lesson_paths.cpp
+    test_lesson_player.cpp
+    test_lesson_shelf.cpp
+    test_progress.cpp
+    test_progress_killed.cpp
+    test_shipped_lessons.cpp
+  LINKS shadelab_lessons)
 
 # --- Test scripts (tests/scripts/*.script, see tests/scripts/README.md) ------------------------
 # Each script walks lessons or the view through the real input path with `shadelab script`; its
