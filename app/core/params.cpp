@@ -1,6 +1,7 @@
 // The parameter table and the text form of every value.
 #include "core/params.h"
 
+#include "core/mesh.h"
 #include "core/overloaded.h"
 
 #include <charconv>
@@ -44,6 +45,19 @@ std::optional<int> parse_int(std::string_view text) {
     return value;
 }
 
+std::string format_flag(bool value) { return value ? "on" : "off"; }
+
+std::optional<bool> parse_flag(std::string_view text) {
+    text = trim(text);
+    for (const char* word : {"on", "true", "yes", "1"})
+        if (text == word) return true;
+    for (const char* word : {"off", "false", "no", "0"})
+        if (text == word) return false;
+    return std::nullopt;
+}
+
+std::string flag_accepted() { return "on or off (also true/false, yes/no, 1/0)"; }
+
 static std::optional<glm::vec3> parse_vec3(std::string_view text) {
     glm::vec3 v{};
     for (int i = 0; i < 3; ++i) {
@@ -57,6 +71,12 @@ static std::optional<glm::vec3> parse_vec3(std::string_view text) {
     return v;
 }
 
+static std::string comma_list(const std::vector<std::string>& words) {
+    std::string list;
+    for (const auto& word : words) list += (list.empty() ? "" : ", ") + word;
+    return list;
+}
+
 static std::string format_range(float min, float max) {
     return "[" + format_float(min) + ", " + format_float(max) + "]";
 }
@@ -67,46 +87,42 @@ std::string Param::format(const LabState& state) const {
     auto& s = const_cast<LabState&>(state);   // accessors are shared by get and set; this only reads
     return std::visit(
         Overloaded{
-            [&](const ChoiceAccess& a) { return choices.at(static_cast<std::size_t>(a.get(state))); },
-            [&](const BoolAccess& a) { return std::string(a(s) ? "on" : "off"); },
+            [&](const EnumAccess& a) { return words.at(static_cast<std::size_t>(a.get(state))); },
+            [&](const BoolAccess& a) { return format_flag(a(s)); },
             [&](const FloatAccess& a) { return format_float(a(s)); },
             [&](const IntAccess& a) { return std::to_string(a(s)); },
             [&](const Vec3Access& a) {
                 const glm::vec3 v = a(s);
                 return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
             },
-            [&](const TextAccess& a) { return a(s); },
+            [&](const MeshAccess& a) { return a(s); },
         },
         access);
 }
 
 std::string Param::type_name() const {
     switch (type) {
-        case ParamType::Choice: return "choice";
+        case ParamType::Enum: return "choice";
         case ParamType::Bool: return "on/off";
         case ParamType::Float: return "number";
         case ParamType::Int: return "integer";
         case ParamType::Vec3: return "x,y,z";
         case ParamType::Color: return "r,g,b";
-        case ParamType::Text: return "text";
+        case ParamType::Mesh: return "text";
     }
     return "";
 }
 
 std::string Param::accepted() const {
     switch (type) {
-        case ParamType::Choice: {
-            std::string list;
-            for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-            return "one of " + list;
-        }
-        case ParamType::Bool: return "on or off (also true/false, yes/no, 1/0)";
+        case ParamType::Enum: return "one of " + comma_list(words);
+        case ParamType::Bool: return flag_accepted();
         case ParamType::Float: return "a number in " + format_range(min, max);
         case ParamType::Int:
             return "an integer in [" + std::to_string(int(min)) + ", " + std::to_string(int(max)) + "]";
         case ParamType::Vec3: return "three numbers x,y,z, each in " + format_range(min, max);
         case ParamType::Color: return "three numbers r,g,b, each in " + format_range(min, max);
-        case ParamType::Text: return "sphere, torus, cube, plane, teapot or a path to an .obj file";
+        case ParamType::Mesh: return comma_list(builtin_mesh_names()) + " or a path to an .obj file";
     }
     return "";
 }
@@ -117,20 +133,19 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
     const auto in_range = [&](float v) { return v >= min && v <= max; };
     return std::visit(
         Overloaded{
-            [&](const ChoiceAccess& a) -> std::optional<std::string> {
-                for (std::size_t i = 0; i < choices.size(); ++i)
-                    if (choices[i] == text) {
+            [&](const EnumAccess& a) -> std::optional<std::string> {
+                for (std::size_t i = 0; i < words.size(); ++i)
+                    if (words[i] == text) {
                         a.set(state, int(i));
                         return std::nullopt;
                     }
                 return rejected;
             },
             [&](const BoolAccess& a) -> std::optional<std::string> {
-                for (const char* word : {"on", "true", "yes", "1"})
-                    if (text == word) return a(state) = true, std::nullopt;
-                for (const char* word : {"off", "false", "no", "0"})
-                    if (text == word) return a(state) = false, std::nullopt;
-                return rejected;
+                const auto v = parse_flag(text);
+                if (!v) return rejected;
+                a(state) = *v;
+                return std::nullopt;
             },
             [&](const FloatAccess& a) -> std::optional<std::string> {
                 const auto v = parse_float(text);
@@ -150,7 +165,7 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
                 a(state) = *v;
                 return std::nullopt;
             },
-            [&](const TextAccess& a) -> std::optional<std::string> {
+            [&](const MeshAccess& a) -> std::optional<std::string> {
                 if (text.empty()) return rejected;
                 a(state) = std::string(text);
                 return std::nullopt;
@@ -162,12 +177,12 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
 // --- the table ----------------------------------------------------------------------------------
 
 template <class Enum, class Field>
-static Param choice(std::string name, std::string meaning, std::vector<std::string> words, Field field) {
-    ChoiceAccess access{
+static Param one_of(std::string name, std::string meaning, std::vector<std::string> words, Field field) {
+    EnumAccess access{
         [field](const LabState& s) { return int(field(const_cast<LabState&>(s))); },
         [field](LabState& s, int i) { field(s) = Enum(i); },
     };
-    return Param{std::move(name), ParamType::Choice, std::move(meaning), std::move(words), 0, 0, access};
+    return Param{std::move(name), ParamType::Enum, std::move(meaning), std::move(words), 0, 0, access};
 }
 
 static Param number(std::string name, std::string meaning, float min, float max, FloatAccess field) {
@@ -190,9 +205,9 @@ static Param color(std::string name, std::string meaning, Vec3Access field) {
 static std::vector<Param> make_params() {
     using S = LabState;
     return {
-        choice<Shading>("shading", "where lighting is evaluated: once per triangle, per vertex, or per pixel",
+        one_of<Shading>("shading", "where lighting is evaluated: once per triangle, per vertex, or per pixel",
                         {"flat", "gouraud", "phong"}, [](S& s) -> Shading& { return s.shading; }),
-        choice<Lighting>("lighting", "specular model: Phong (r.v)^alpha or Blinn-Phong (n.h)^alpha'",
+        one_of<Lighting>("lighting", "specular model: Phong (r.v)^alpha or Blinn-Phong (n.h)^alpha'",
                          {"phong", "blinn-phong"}, [](S& s) -> Lighting& { return s.lighting; }),
         number("exponent", "Phong shininess alpha in (r.v)^alpha", 1, 2048,
                [](S& s) -> float& { return s.exponent; }),
@@ -200,11 +215,11 @@ static std::vector<Param> make_params() {
                1, 8192, [](S& s) -> float& { return s.blinn_exponent; }),
         flag("blinn_match", "keep alpha' = 4 alpha, so Blinn-Phong's highlight matches Phong's size",
              [](S& s) -> bool& { return s.blinn_match; }),
-        choice<Viewer>("viewer", "infinite: one v = -look for the frame; local: v = (e - p)/|e - p|",
+        one_of<Viewer>("viewer", "infinite: one v = -look for the frame; local: v = (e - p)/|e - p|",
                        {"infinite", "local"}, [](S& s) -> Viewer& { return s.viewer; }),
-        choice<Space>("space", "coordinate system the lighting is computed in",
+        one_of<Space>("space", "coordinate system the lighting is computed in",
                       {"object", "world", "eye", "clip"}, [](S& s) -> Space& { return s.space; }),
-        choice<NormalTransform>("normal_transform",
+        one_of<NormalTransform>("normal_transform",
                                 "how normals are transformed: inverse-transpose (correct), model (the classic bug), cofactor",
                                 {"inverse-transpose", "model", "cofactor"},
                                 [](S& s) -> NormalTransform& { return s.normal_transform; }),
@@ -214,13 +229,13 @@ static std::vector<Param> make_params() {
              [](S& s) -> glm::vec3& { return s.rotate; }),
         vec3("translate", "model translation T (M = T R S)", -10, 10,
              [](S& s) -> glm::vec3& { return s.translate; }),
-        Param{"mesh", ParamType::Text, "the surface: a built-in shape or an .obj file", {}, 0, 0,
-              TextAccess([](S& s) -> std::string& { return s.mesh; })},
+        Param{"mesh", ParamType::Mesh, "the surface: a built-in shape or an .obj file", {}, 0, 0,
+              MeshAccess([](S& s) -> std::string& { return s.mesh; })},
         Param{"tessellation", ParamType::Int, "how finely built-in shapes are divided", {}, 3, 512,
               IntAccess([](S& s) -> int& { return s.tessellation; })},
         vec3("light.position", "light position in the frame it is attached to", -100, 100,
              [](S& s) -> glm::vec3& { return s.light.position; }),
-        choice<LightAttach>("light.attach",
+        one_of<LightAttach>("light.attach",
                             "where the light lives: world (street light), object (headlight), camera (flashlight)",
                             {"world", "object", "camera"}, [](S& s) -> LightAttach& { return s.light.attach; }),
         color("light.color", "light colour Lc (linear RGB)", [](S& s) -> glm::vec3& { return s.light.color; }),
@@ -275,6 +290,12 @@ const Param* find_param(std::string_view name) {
     for (const auto& p : params())
         if (p.name == name) return &p;
     return nullptr;
+}
+
+std::vector<std::string> param_names() {
+    std::vector<std::string> names;
+    for (const Param& p : params()) names.push_back(p.name);
+    return names;
 }
 
 // --- assignments and state files ----------------------------------------------------------------

@@ -13,9 +13,10 @@
 
 namespace shadelab {
 
-enum class ParamType { Choice, Bool, Float, Int, Vec3, Color, Text };
+// Enum: one of a list of words (an enum of LabState); Mesh: a built-in mesh name or an OBJ path.
+enum class ParamType { Enum, Bool, Float, Int, Vec3, Color, Mesh };
 
-struct ChoiceAccess {
+struct EnumAccess {
     std::function<int(const LabState&)> get;
     std::function<void(LabState&, int)> set;
 };
@@ -23,14 +24,14 @@ using BoolAccess = std::function<bool&(LabState&)>;
 using FloatAccess = std::function<float&(LabState&)>;
 using IntAccess = std::function<int&(LabState&)>;
 using Vec3Access = std::function<glm::vec3&(LabState&)>;   // Vec3 and Color
-using TextAccess = std::function<std::string&(LabState&)>;
-using ParamAccess = std::variant<ChoiceAccess, BoolAccess, FloatAccess, IntAccess, Vec3Access, TextAccess>;
+using MeshAccess = std::function<std::string&(LabState&)>;
+using ParamAccess = std::variant<EnumAccess, BoolAccess, FloatAccess, IntAccess, Vec3Access, MeshAccess>;
 
 struct Param {
     std::string name;
     ParamType type;
     std::string meaning;                 // one line
-    std::vector<std::string> choices;    // Choice: the accepted words, in enum order
+    std::vector<std::string> words;      // Enum: the accepted words, in enum order
     float min = 0.0f;                    // Float, Int, and each component of Vec3/Color
     float max = 0.0f;
     ParamAccess access;
@@ -44,6 +45,8 @@ struct Param {
 
 const std::vector<Param>& params();
 const Param* find_param(std::string_view name);
+// The names of the table, in table order.
+std::vector<std::string> param_names();
 
 // "key=value" -> sets it, or returns one message naming the key and what is accepted.
 std::optional<std::string> apply_assignment(LabState& state, std::string_view assignment);
@@ -56,6 +59,12 @@ std::vector<std::string> apply_state_text(LabState& state, std::string_view text
 
 // All parameters as "key=value" lines, in table order; apply_state_text reads it back exactly.
 std::string format_state(const LabState& state);
+
+// A flag's text: format_flag writes "on" or "off"; parse_flag also reads true/false, yes/no,
+// 1/0 (nullopt for anything else); flag_accepted() says so.
+std::string format_flag(bool value);
+std::optional<bool> parse_flag(std::string_view text);
+std::string flag_accepted();
 
 // Text helpers shared by the parsers (exact round-trip float formatting).
 std::string format_float(float value);

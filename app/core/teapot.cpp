@@ -39,12 +39,13 @@ CurveSample bezier(const glm::vec3 (&c)[4], float t) {
     return {lerp(abc, bcd, t), 3.0f * (bcd - abc)};
 }
 
-struct SurfaceSample {
+// A point of a Bezier patch at (u, v), with the patch's partial derivatives there.
+struct PatchPoint {
     glm::vec3 point;
     glm::vec3 du, dv;
 };
 
-SurfaceSample evaluate(const Patch& patch, float u, float v) {
+PatchPoint evaluate(const Patch& patch, float u, float v) {
     glm::vec3 across_u[4];  // the curve in v at this u
     glm::vec3 across_v[4];  // the curve in u at this v
     for (int k = 0; k < 4; ++k) {
@@ -60,7 +61,7 @@ SurfaceSample evaluate(const Patch& patch, float u, float v) {
 // normal there is the limit of the normals next to it: take it a little way into the patch.
 glm::vec3 outward_normal(const Patch& patch, float u, float v) {
     const auto inward = [](float t) { return t + 1e-3f * (0.5f - t); };
-    SurfaceSample s = evaluate(patch, u, v);
+    PatchPoint s = evaluate(patch, u, v);
     glm::vec3 n = glm::cross(s.dv, s.du);
     const float scale = std::max(glm::length(s.du), glm::length(s.dv));
     if (glm::length(n) <= 1e-6f * scale * scale) {

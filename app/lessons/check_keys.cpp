@@ -1,7 +1,5 @@
 #include "lessons/check_keys.h"
 
-#include "lessons/suggest.h"
-
 namespace shadelab {
 
 const std::vector<ReadoutKey>& readout_keys() {
@@ -58,25 +56,20 @@ bool CheckKey::allows_equals() const {
 float CheckKey::min() const { return param_ ? param_->min : readout_->min; }
 float CheckKey::max() const { return param_ ? param_->max : readout_->max; }
 
-static std::string flag_text(bool value) { return value ? "on" : "off"; }
-
 std::optional<std::string> CheckKey::text_form(std::string_view text) const {
     if (param_) {
         LabState scratch;
         if (param_->parse(scratch, text)) return std::nullopt;
         return param_->format(scratch);
     }
-    text = trim(text);
-    for (const char* word : {"on", "true", "yes", "1"})
-        if (text == word) return flag_text(true);
-    for (const char* word : {"off", "false", "no", "0"})
-        if (text == word) return flag_text(false);
-    return std::nullopt;
+    const auto flag = parse_flag(text);
+    if (!flag) return std::nullopt;
+    return format_flag(*flag);
 }
 
 std::string CheckKey::accepted() const {
     if (param_) return param_->accepted();
-    return is_number() ? "a number" : "on or off (also true/false, yes/no, 1/0)";
+    return is_number() ? "a number" : flag_accepted();
 }
 
 bool CheckKey::undefined(const Readout& readout) const {
@@ -87,7 +80,7 @@ std::optional<std::string> CheckKey::current_text(const LabState& state, const R
     if (param_) return param_->format(state);
     if (undefined(readout)) return std::nullopt;
     if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) return format_float((*number)(readout));
-    return flag_text(std::get<ReadoutFlag>(readout_->get)(readout));
+    return format_flag(std::get<ReadoutFlag>(readout_->get)(readout));
 }
 
 std::optional<float> CheckKey::current_number(const LabState& state, const Readout& readout) const {

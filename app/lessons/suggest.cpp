@@ -1,7 +1,5 @@
 #include "lessons/suggest.h"
 
-#include "core/params.h"
-
 #include <algorithm>
 #include <numeric>
 
@@ -35,12 +33,6 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
         }
     }
     return best ? "did you mean '" + *best + "'? " : "";
-}
-
-std::vector<std::string> param_names() {
-    std::vector<std::string> names;
-    for (const Param& p : params()) names.push_back(p.name);
-    return names;
 }
 
 }  // namespace shadelab

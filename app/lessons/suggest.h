@@ -10,7 +10,4 @@ namespace shadelab {
 // first of equals), else "". Meant to open the parenthesis of a message: "(did you mean ...? accepted: ...)".
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 
-// The names of the parameter table (core/params.h), in table order.
-std::vector<std::string> param_names();
-
 }  // namespace shadelab

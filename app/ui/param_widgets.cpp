@@ -32,14 +32,14 @@ bool param_widget(LabState& state, const char* name, const char* label) {
     ImGui::BeginGroup();
     bool changed = std::visit(
         Overloaded{
-            [&](const ChoiceAccess& a) {
+            [&](const EnumAccess& a) {
                 int value = a.get(state);
                 bool any = false;
                 ImGui::TextUnformatted(shown);
                 tooltip(*p);
-                for (std::size_t i = 0; i < p->choices.size(); ++i) {
+                for (std::size_t i = 0; i < p->words.size(); ++i) {
                     if (i > 0) ImGui::SameLine();
-                    if (ImGui::RadioButton(p->choices[i].c_str(), &value, int(i))) any = true;
+                    if (ImGui::RadioButton(p->words[i].c_str(), &value, int(i))) any = true;
                     tooltip(*p);
                 }
                 if (any) a.set(state, value);
@@ -72,7 +72,7 @@ bool param_widget(LabState& state, const char* name, const char* label) {
                 tooltip(*p);
                 return c;
             },
-            [&](const TextAccess& a) {
+            [&](const MeshAccess& a) {
                 ImGui::Text("%s: %s", shown, a(state).c_str());
                 tooltip(*p);
                 return false;

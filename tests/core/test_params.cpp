@@ -1,5 +1,7 @@
 #include "core/params.h"
 
+#include "core/mesh.h"
+
 #include <gtest/gtest.h>
 
 using namespace shadelab;
@@ -12,13 +14,41 @@ TEST(Params, EveryNameIsUniqueAndFindable) {
     EXPECT_EQ(find_param("no.such.key"), nullptr);
 }
 
-TEST(Params, TheIssueKeysExist) {
+TEST(Params, TheLightingModelSceneAndCameraKeysExist) {
     for (const char* key : {"shading", "lighting", "exponent", "blinn_exponent", "viewer", "space", "normal_transform",
                             "scale", "rotate", "translate", "mesh", "tessellation", "light.position", "light.attach",
                             "light.color", "material.color", "material.ka", "material.kd", "material.ks",
                             "camera.eye", "camera.target", "camera.up", "camera.fov", "camera.near", "camera.far",
                             "background"})
         EXPECT_NE(find_param(key), nullptr) << key;
+}
+
+TEST(Params, NamesAreTheTableInOrder) {
+    const std::vector<std::string> names = param_names();
+    ASSERT_EQ(names.size(), params().size());
+    for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(names[i], params()[i].name);
+}
+
+TEST(Params, FlagWordsAreReadAndWrittenInOnePlace) {
+    for (const char* word : {"on", "true", "yes", "1", " on "}) EXPECT_EQ(parse_flag(word), true) << word;
+    for (const char* word : {"off", "false", "no", "0"}) EXPECT_EQ(parse_flag(word), false) << word;
+    for (const char* word : {"", "On", "2", "onn"}) EXPECT_EQ(parse_flag(word), std::nullopt) << word;
+    EXPECT_EQ(format_flag(true), "on");
+    EXPECT_EQ(format_flag(false), "off");
+    EXPECT_EQ(find_param("show.split")->accepted(), flag_accepted());
+    EXPECT_EQ(flag_accepted(), "on or off (also true/false, yes/no, 1/0)");
+}
+
+TEST(Params, MeshAcceptsEveryBuiltinMeshByName) {
+    const Param& mesh = *find_param("mesh");
+    EXPECT_EQ(mesh.type, ParamType::Mesh);
+    EXPECT_EQ(mesh.accepted(), "sphere, torus, cube, plane, teapot or a path to an .obj file");
+    for (const std::string& name : builtin_mesh_names()) {
+        EXPECT_NE(mesh.accepted().find(name), std::string::npos) << name;
+        LabState s;
+        EXPECT_FALSE(mesh.parse(s, name)) << name;
+        EXPECT_EQ(s.mesh, name);
+    }
 }
 
 TEST(Params, SetsEachType) {
