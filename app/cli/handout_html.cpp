@@ -92,10 +92,10 @@ void append_check(std::string& html, const Check& check) {
         html += "</div>\n";
         return;
     }
-    const Choice& choice = std::get<Choice>(check);
-    html += "<div class=\"check question\"><p class=\"label\">Question</p>\n<p>" + html_escape(choice.question) +
+    const Question& question = std::get<Question>(check);
+    html += "<div class=\"check question\"><p class=\"label\">Question</p>\n<p>" + html_escape(question.question) +
             "</p>\n<ol class=\"answers\">\n";
-    for (const Answer& answer : choice.answers) html += "<li>" + html_escape(answer.text) + "</li>\n";
+    for (const Answer& answer : question.answers) html += "<li>" + html_escape(answer.text) + "</li>\n";
     html += "</ol></div>\n";
 }
 
@@ -135,10 +135,10 @@ void append_answer_key(std::string& html, const Lesson& lesson) {
             html += "<p>" + html_escape(task->success.empty() ? "The task is done when every condition holds."
                                                               : task->success) + "</p>\n";
         } else {
-            const Choice& choice = std::get<Choice>(*step.check);
+            const Question& question = std::get<Question>(*step.check);
             html += "<ol>\n";
-            for (std::size_t a = 0; a < choice.answers.size(); ++a) {
-                const Answer& answer = choice.answers[a];
+            for (std::size_t a = 0; a < question.answers.size(); ++a) {
+                const Answer& answer = question.answers[a];
                 html += std::string("<li class=\"") + (answer.correct ? "correct" : "wrong") + "\"><span class=\"mark\">" +
                         (answer.correct ? "✓" : "✗") + "</span>" + answer_letter(a) + ". " + html_escape(answer.text) +
                         (answer.correct ? " <span class=\"explanation\">(correct)</span>" : "");

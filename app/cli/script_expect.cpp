@@ -109,11 +109,11 @@ std::optional<std::string> check_task(const ExpectCheck& e, const ExpectContext&
 
 std::optional<std::string> check_answer(const ExpectAnswer& e, const ExpectContext& c) {
     const LessonPlayer& lesson = open_lesson(c, "expect answer");
-    const Choice* choice = lesson.current().check ? std::get_if<Choice>(&*lesson.current().check) : nullptr;
-    if (!choice) throw ScriptError("expect answer: " + step_name(lesson) + " has no question");
+    const Question* question = lesson.current().check ? std::get_if<Question>(&*lesson.current().check) : nullptr;
+    if (!question) throw ScriptError("expect answer: " + step_name(lesson) + " has no question");
     const auto chosen = lesson.chosen_answer();
     if (!chosen) return "no answer is chosen on " + step_name(lesson);
-    const bool right = choice->answers[*chosen].correct;
+    const bool right = question->answers[*chosen].correct;
     if (right == e.right) return std::nullopt;
     return "answer " + std::to_string(*chosen + 1) + " is " + (right ? "right" : "wrong");
 }

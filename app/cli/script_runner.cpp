@@ -127,11 +127,11 @@ void Runner::go_to(const StepTo& to) {
 void Runner::answer(const ChooseAnswer& choose) {
     LessonPlayer& p = player("answer");
     const std::string step = "step " + std::to_string(p.step() + 1);
-    const Choice* choice = p.current().check ? std::get_if<Choice>(&*p.current().check) : nullptr;
-    if (!choice) throw ScriptError("answer: " + step + " has no question");
-    if (choose.answer >= choice->answers.size())
+    const Question* question = p.current().check ? std::get_if<Question>(&*p.current().check) : nullptr;
+    if (!question) throw ScriptError("answer: " + step + " has no question");
+    if (choose.answer >= question->answers.size())
         throw ScriptError("answer " + std::to_string(choose.answer + 1) + " is not accepted: the question of " + step +
-                          " has answers 1 to " + std::to_string(choice->answers.size()));
+                          " has answers 1 to " + std::to_string(question->answers.size()));
     p.answer(choose.answer);
     frame();
 }

@@ -53,8 +53,8 @@ CheckResult evaluate_task(const Task& task, const LabState& state, const Readout
     return result;
 }
 
-ChoiceResult evaluate_choice(const Choice& choice, std::size_t answer) {
-    const Answer& chosen = choice.answers.at(answer);
+QuestionResult evaluate_question(const Question& question, std::size_t answer) {
+    const Answer& chosen = question.answers.at(answer);
     return {chosen.correct, chosen.explanation};
 }
 

@@ -27,12 +27,12 @@ struct CheckResult {
 // lesson has none).
 CheckResult evaluate_task(const Task& task, const LabState& state, const Readout& readout);
 
-struct ChoiceResult {
+struct QuestionResult {
     bool correct = false;
     std::string explanation;
 };
 
 // Throws std::out_of_range for an answer index past the end.
-ChoiceResult evaluate_choice(const Choice& choice, std::size_t answer);
+QuestionResult evaluate_question(const Question& question, std::size_t answer);
 
 }  // namespace shadelab

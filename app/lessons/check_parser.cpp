@@ -126,25 +126,26 @@ std::optional<Answer> parse_answer(const toml::table& table, const std::string& 
     return answer;
 }
 
-std::optional<Check> parse_choice(const toml::table& table, const std::string& step, ErrorList& errors) {
+// type = "choice": a multiple-choice question.
+std::optional<Check> parse_question(const toml::table& table, const std::string& step, ErrorList& errors) {
     const std::size_t errors_before = errors.count();
     const std::string where = "in the check of " + step;
     check_fields(table, {"type", "question", "answer"}, where, errors);
-    Choice choice;
-    choice.question = string_field(table, "question", true, where, errors).value_or("");
+    Question question;
+    question.question = string_field(table, "question", true, where, errors).value_or("");
     const auto answers = table_list(table, "answer", "[[step.check.answer]]", where, errors);
     for (std::size_t i = 0; answers && i < answers->size(); ++i)
         if (auto a = parse_answer(*(*answers)[i], "in answer " + std::to_string(i + 1) + " of " + step, errors))
-            choice.answers.push_back(std::move(*a));
+            question.answers.push_back(std::move(*a));
     if (answers && answers->size() < 2)
         errors.add(table.source(), "the choice check of " + step + " needs at least 2 answers (got " +
                                        std::to_string(answers->size()) + ")");
     // Only once the answers are right, so a typo in `correct` is not reported twice.
     if (errors.count() == errors_before &&
-        std::none_of(choice.answers.begin(), choice.answers.end(), [](const Answer& a) { return a.correct; }))
+        std::none_of(question.answers.begin(), question.answers.end(), [](const Answer& a) { return a.correct; }))
         errors.add(table.source(), "the choice check of " + step + " has no correct answer (mark one with correct = true)");
     if (errors.count() != errors_before) return std::nullopt;
-    return choice;
+    return question;
 }
 
 }  // namespace
@@ -158,7 +159,7 @@ std::optional<Check> parse_check(const toml::table& table, std::size_t step_numb
     }
     const auto type = string_field(table, "type", true, where, errors);
     if (type == "task") return parse_task(table, step, errors);
-    if (type == "choice") return parse_choice(table, step, errors);
+    if (type == "choice") return parse_question(table, step, errors);
     if (type)
         errors.add(table.get("type")->source(),
                    "unknown check type '" + *type + "' " + where + " (accepted: task, choice)");

@@ -82,13 +82,14 @@ struct Answer {
     bool operator==(const Answer&) const = default;
 };
 
-struct Choice {
+// A multiple-choice question (type = "choice" in the file).
+struct Question {
     std::string question;
     std::vector<Answer> answers;   // at least 2, at least one correct
-    bool operator==(const Choice&) const = default;
+    bool operator==(const Question&) const = default;
 };
 
-using Check = std::variant<Task, Choice>;
+using Check = std::variant<Task, Question>;
 
 struct Step {
     std::string title;

@@ -77,15 +77,15 @@ void task_view(const Task& task, const CheckResult* result, bool& show_hint, con
     }
 }
 
-void choice_view(LessonPlayer& player, const Choice& choice, const UiFonts& fonts) {
+void question_view(LessonPlayer& player, const Question& question, const UiFonts& fonts) {
     ImGui::PushFont(fonts.bold);
     ImGui::TextUnformatted("Question");
     ImGui::PopFont();
-    ImGui::TextWrapped("%s", choice.question.c_str());
+    ImGui::TextWrapped("%s", question.question.c_str());
     ImGui::Spacing();
     const auto chosen = player.chosen_answer();
-    for (std::size_t i = 0; i < choice.answers.size(); ++i) {
-        const Answer& a = choice.answers[i];
+    for (std::size_t i = 0; i < question.answers.size(); ++i) {
+        const Answer& a = question.answers[i];
         const std::string letter(1, char('A' + i));
         ImGui::PushID(int(i));
         if (ImGui::RadioButton((letter + ". ").c_str(), chosen == i)) player.answer(i);
@@ -183,7 +183,7 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
         ImGui::Separator();
         ImGui::Spacing();
         if (const auto* task = std::get_if<Task>(&*step.check)) task_view(*task, result, show_hint_, fonts);
-        if (const auto* choice = std::get_if<Choice>(&*step.check)) choice_view(*player_, *choice, fonts);
+        if (const auto* question = std::get_if<Question>(&*step.check)) question_view(*player_, *question, fonts);
     }
     if (options_.teacher_notes && !step.teacher_notes.empty()) {
         ImGui::Spacing();

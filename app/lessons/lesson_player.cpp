@@ -43,10 +43,10 @@ const CheckResult* LessonPlayer::update_task(const LabState& state, const Readou
     return &*task_result_;
 }
 
-ChoiceResult LessonPlayer::answer(std::size_t index) {
-    const auto* choice = current().check ? std::get_if<Choice>(&*current().check) : nullptr;
-    if (!choice) throw std::logic_error("step " + std::to_string(step_ + 1) + " has no question to answer");
-    ChoiceResult result = evaluate_choice(*choice, index);   // throws for a bad index
+QuestionResult LessonPlayer::answer(std::size_t index) {
+    const auto* question = current().check ? std::get_if<Question>(&*current().check) : nullptr;
+    if (!question) throw std::logic_error("step " + std::to_string(step_ + 1) + " has no question to answer");
+    QuestionResult result = evaluate_question(*question, index);   // throws for a bad index
     chosen_answer_ = index;
     if (result.correct) mark_passed();
     return result;

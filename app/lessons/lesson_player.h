@@ -42,7 +42,7 @@ public:
 
     // A question: choosing a correct answer marks the step passed. Throws std::out_of_range for an
     // index past the answers, std::logic_error when the current step has no question.
-    ChoiceResult answer(std::size_t index);
+    QuestionResult answer(std::size_t index);
     std::optional<std::size_t> chosen_answer() const { return chosen_answer_; }
 
     bool passed(std::size_t step) const;

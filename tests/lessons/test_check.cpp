@@ -145,15 +145,15 @@ TEST(CheckKeys, TextFormsFollowTheParameter) {
     EXPECT_FALSE(CheckKey::find("readout.n_dot_h")->allows_equals());
 }
 
-TEST(EvaluateChoice, SaysWhetherCorrectWithTheExplanation) {
-    const Choice choice{"Which matrix transforms normals correctly?",
-                        {{"M", false, "M tilts normals under a nonuniform scale."},
-                         {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
-    const ChoiceResult wrong = evaluate_choice(choice, 0);
+TEST(EvaluateQuestion, SaysWhetherCorrectWithTheExplanation) {
+    const Question question{"Which matrix transforms normals correctly?",
+                              {{"M", false, "M tilts normals under a nonuniform scale."},
+                               {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
+    const QuestionResult wrong = evaluate_question(question, 0);
     EXPECT_FALSE(wrong.correct);
     EXPECT_EQ(wrong.explanation, "M tilts normals under a nonuniform scale.");
-    const ChoiceResult right = evaluate_choice(choice, 1);
+    const QuestionResult right = evaluate_question(question, 1);
     EXPECT_TRUE(right.correct);
     EXPECT_EQ(right.explanation, "It keeps normals perpendicular to transformed tangents.");
-    EXPECT_THROW(evaluate_choice(choice, 2), std::out_of_range);
+    EXPECT_THROW(evaluate_question(question, 2), std::out_of_range);
 }

@@ -138,11 +138,11 @@ TEST(LessonParser, GoodLessonParsesWithEveryField) {
     const Step& second = lesson.steps[1];
     EXPECT_EQ(second.state, (std::vector<Assignment>{{"scale", "1,0.5,1"}, {"normal_transform", "model"}}));
     EXPECT_FALSE(second.pick);
-    ASSERT_TRUE(second.check && std::holds_alternative<Choice>(*second.check));
-    const Choice expected_choice{"Which matrix transforms normals correctly?",
-                                 {{"M", false, "M tilts normals under a nonuniform scale."},
-                                  {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
-    EXPECT_EQ(std::get<Choice>(*second.check), expected_choice);
+    ASSERT_TRUE(second.check && std::holds_alternative<Question>(*second.check));
+    const Question expected_question{"Which matrix transforms normals correctly?",
+                                     {{"M", false, "M tilts normals under a nonuniform scale."},
+                                      {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
+    EXPECT_EQ(std::get<Question>(*second.check), expected_question);
 
     const Step& third = lesson.steps[2];
     EXPECT_EQ(third.title, "Over to you");

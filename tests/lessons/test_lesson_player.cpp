@@ -114,7 +114,7 @@ TEST(LessonPlayer, AnswersSayWhetherTheyAreRightAndWhy) {
     player.go_to(0, state);
     EXPECT_THROW(player.answer(0), std::logic_error);   // step 1 is a task
     player.go_to(2, state);
-    const ChoiceResult wrong = player.answer(0);
+    const QuestionResult wrong = player.answer(0);
     EXPECT_FALSE(wrong.correct);
     EXPECT_EQ(wrong.explanation, "Not under a nonuniform scale.");
     EXPECT_EQ(player.chosen_answer(), 0u);
