@@ -1,6 +1,8 @@
 #include "core/atomic_file.h"
 
 #include <cerrno>
+#include <charconv>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
@@ -25,6 +27,10 @@ bool write_all(int fd, std::string_view contents) {
     return true;
 }
 
+std::filesystem::path folder_of(const std::filesystem::path& file) {
+    return file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+}
+
 // Flushes the folder's entries (the rename) to disk.
 bool sync_folder(const std::filesystem::path& folder) {
     const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -36,14 +42,44 @@ bool sync_folder(const std::filesystem::path& folder) {
     return synced;
 }
 
+// The temporary files of NAME are "NAME.tmp-PID-XXXXXX": the writer's process id, then mkstemp's
+// six random characters.
+std::string temporary_name_start(const std::filesystem::path& file) { return file.filename().string() + ".tmp-"; }
+constexpr std::string_view kRandomEnd = "-XXXXXX";
+
+// The writer's process id in the name of one of file's temporary files, else 0.
+pid_t temporary_writer(std::string_view name, const std::filesystem::path& file) {
+    const std::string start = temporary_name_start(file);
+    if (!name.starts_with(start)) return 0;
+    name.remove_prefix(start.size());   // "PID-XXXXXX"
+    pid_t pid = 0;
+    const auto [end, error] = std::from_chars(name.data(), name.data() + name.size(), pid);
+    const std::string_view rest = name.substr(static_cast<std::size_t>(end - name.data()));
+    return error == std::errc{} && pid > 0 && rest.size() == kRandomEnd.size() && rest.front() == '-' ? pid : 0;
+}
+
+bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }   // EPERM: another user's
+
 }  // namespace
 
+void remove_stale_temporaries(const std::filesystem::path& file) {
+    std::error_code error;
+    for (std::filesystem::directory_iterator it(folder_of(file), error), end; !error && it != end; it.increment(error)) {
+        const pid_t writer = temporary_writer(it->path().filename().string(), file);
+        if (writer != 0 && writer != ::getpid() && !process_exists(writer)) {
+            std::error_code ignored;
+            std::filesystem::remove(it->path(), ignored);
+        }
+    }
+}
+
 std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents) {
-    const std::filesystem::path folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    const std::filesystem::path folder = folder_of(file);
     std::error_code ignored;
     if (!std::filesystem::is_directory(folder, ignored))
         return file.string() + ": cannot write: the folder " + folder.string() + " does not exist";
-    std::string temp = (folder / (file.filename().string() + ".tmp-XXXXXX")).string();
+    remove_stale_temporaries(file);
+    std::string temp = (folder / (temporary_name_start(file) + std::to_string(::getpid()))).string() + std::string(kRandomEnd);
     const int fd = ::mkstemp(temp.data());
     if (fd < 0) return failure(file, "create a temporary file", errno);
     const mode_t umask_now = ::umask(0);   // mkstemp makes 0600; give it the usual permissions

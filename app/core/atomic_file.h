@@ -2,7 +2,8 @@
 // contents go to a temporary file in the same folder, which is flushed to disk (fsync), renamed
 // over the old file (atomic on POSIX), and then the folder is flushed too, so the rename survives
 // a power cut. Until the rename the old file is untouched; after it the new one is complete. A kill
-// in between leaves only a stray "NAME.tmp-XXXXXX" file next to it.
+// in between leaves only a stray "NAME.tmp-PID-XXXXXX" file next to it (PID: the writer's process
+// id), which the next write of NAME removes, since its writer is dead.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -15,5 +16,12 @@ namespace shadelab {
 // only the final folder flush failed). The folder must exist. The new file gets the permissions
 // of any new file (0666 less the umask).
 std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents);
+
+// Removes the temporary files of earlier writes of file whose writer process no longer exists
+// (killed mid-write). A live writer's is left alone, and so is one whose PID was since reused,
+// until that process ends too; so is anything not named like a temporary. Best effort: a file
+// that cannot be removed stays. write_file_atomically calls it first. (A writer in another PID
+// namespace, e.g. a container sharing the folder, looks dead: its write then fails cleanly.)
+void remove_stale_temporaries(const std::filesystem::path& file);
 
 }  // namespace shadelab

@@ -1,13 +1,11 @@
 #include "lessons/progress.h"
 
 #include "core/atomic_file.h"
+#include "core/read_file.h"
 
 #include <toml++/toml.h>
 
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace shadelab {
@@ -91,6 +89,7 @@ std::optional<fs::path> default_progress_file() {
 }
 
 ProgressLoadResult load_progress(const fs::path& file) {
+    remove_stale_temporaries(file);
     const std::string name = file.string();
     const std::string ignoring = " (ignoring it: progress starts afresh)";
     std::error_code error;
@@ -98,14 +97,13 @@ ProgressLoadResult load_progress(const fs::path& file) {
     if (status.type() == fs::file_type::not_found) return {};
     if (error) return {{}, name + ": cannot read progress: " + error.message() + ignoring};
     if (status.type() != fs::file_type::regular) return {{}, name + ": cannot read progress: not a file" + ignoring};
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    if (in) text << in.rdbuf();
-    if (!in) return {{}, name + ": cannot read progress: " + std::strerror(errno) + ignoring};
+    std::string unreadable;
+    const std::optional<std::string> text = read_whole_file(file, "a progress file", unreadable);
+    if (!text) return {{}, unreadable + ignoring};
 
     ProgressLoadResult result;
     try {
-        const toml::table root = toml::parse(text.str(), std::string_view(name));
+        const toml::table root = toml::parse(*text, std::string_view(name));
         if (auto corrupt = read_progress(root, result.progress))
             return {{}, at(name, corrupt->at->source()) + ": progress file is corrupt: " + corrupt->what + ignoring};
     } catch (const toml::parse_error& e) {

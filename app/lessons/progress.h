@@ -1,15 +1,9 @@
 // Per-user progress through the lessons: for each lesson (keyed by its file's canonical path) the
-// step the student reached and the steps whose checks were passed. Stored as TOML in
-// $XDG_DATA_HOME/shadelab/progress.toml (default ~/.local/share/shadelab/progress.toml) and
-// replaced atomically on every save (atomic_file.h), so a crash or a full disk never loses or
-// corrupts it. A missing file is empty progress; a corrupt or unreadable one is reported in one
-// line and treated as empty, never a crash.
-//
-//   version = 1
-//   [[lesson]]
-//   path = "/home/ann/lessons/blinn_phong.toml"
-//   step_reached = 2            # step index, from 0
-//   passed_checks = [0, 2]      # step indices, from 0
+// step the student reached and the steps whose checks were passed, kept in
+// $XDG_DATA_HOME/shadelab/progress.toml. The file and its format: lessons/FORMAT.md, "Progress".
+// Every save replaces it atomically (atomic_file.h), so a crash or a full disk never loses or
+// corrupts it; load and save first remove the temporary files of killed saves. A missing file is
+// empty progress; a corrupt or unreadable one is reported in one line and treated as empty.
 #pragma once
 #include <cstddef>
 #include <filesystem>

@@ -1,12 +1,14 @@
 // A fresh folder under the system's temporary directory, removed with everything in it at the end
-// of the test.
+// of the test; and the names of the files in a folder.
 #pragma once
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 class TempFolder {
 public:
@@ -35,3 +37,11 @@ public:
 private:
     std::filesystem::path path_;
 };
+
+// The names of the entries of folder, sorted.
+inline std::vector<std::string> file_names_in(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}

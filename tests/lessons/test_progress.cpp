@@ -1,5 +1,6 @@
 // Per-user progress: where it lives, round trips, atomic replacement (a leftover temporary file
-// from a crash never hides the old progress), and corrupt or unreadable files reported and ignored.
+// from a crash never hides the old progress, and the next load or save removes it), and corrupt or
+// unreadable files reported and ignored.
 #include "core/atomic_file.h"
 #include "lessons/progress.h"
 
@@ -7,9 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace shadelab;
 namespace fs = std::filesystem;
@@ -32,11 +36,19 @@ std::string read(const fs::path& file) {
     return text.str();
 }
 
-std::vector<fs::path> files_in(const fs::path& folder) {
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(folder)) files.push_back(entry.path().filename());
-    return files;
+// The id of a process that has ended: forked, exited and reaped.
+pid_t ended_process() {
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return child;
 }
+
+// The name write_file_atomically gives its temporary file for progress.toml in process writer.
+std::string temporary_of(pid_t writer) { return "progress.toml.tmp-" + std::to_string(writer) + "-Ab12Cd"; }
+
+const std::string kHalfSaved = "version = 1\n[[lesson]]\npath = \"/x.toml\"\nstep_rea";
 
 }  // namespace
 
@@ -75,7 +87,7 @@ TEST(Progress, RoundTrips) {
     const ProgressLoadResult loaded = load_progress(file);
     EXPECT_EQ(loaded.problem, std::nullopt);
     EXPECT_EQ(loaded.progress, progress);
-    EXPECT_EQ(files_in(file.parent_path()), std::vector<fs::path>{"progress.toml"});   // no temporary left
+    EXPECT_EQ(file_names_in(file.parent_path()), std::vector<std::string>{"progress.toml"});   // no temporary left
 
     ASSERT_EQ(save_progress(Progress{}, file), std::nullopt);
     EXPECT_EQ(load_progress(file).progress, Progress{});
@@ -88,21 +100,51 @@ TEST(Progress, MissingFileIsEmptyProgressWithoutAProblem) {
     EXPECT_EQ(loaded.progress, Progress{});
 }
 
-TEST(Progress, ALeftoverTemporaryFromACrashLeavesTheOldProgress) {
+TEST(Progress, ALeftoverTemporaryFromACrashLeavesTheOldProgressAndTheNextLoadRemovesIt) {
     TempFolder folder;
     const fs::path file = folder.path() / "progress.toml";
     const Progress old = sample_progress();
     ASSERT_EQ(save_progress(old, file), std::nullopt);
     // A save killed half-way: its temporary file holds half of the new contents.
-    folder.write("progress.toml.tmp-Ab12Cd", "version = 1\n[[lesson]]\npath = \"/x.toml\"\nstep_rea");
+    folder.write(temporary_of(ended_process()), kHalfSaved);
     const ProgressLoadResult loaded = load_progress(file);
     EXPECT_EQ(loaded.problem, std::nullopt);
     EXPECT_EQ(loaded.progress, old);
+    EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"progress.toml"});
     // The next save goes through.
     Progress newer = old;
     newer.lessons["/x.toml"] = {5, {1}};
     ASSERT_EQ(save_progress(newer, file), std::nullopt);
     EXPECT_EQ(load_progress(file).progress, newer);
+}
+
+TEST(Progress, TheNextSaveRemovesALeftoverTemporary) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    folder.write(temporary_of(ended_process()), kHalfSaved);
+    ASSERT_EQ(save_progress(sample_progress(), file), std::nullopt);
+    EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"progress.toml"});
+}
+
+TEST(Progress, ALiveWritersTemporaryAndOtherFilesAreLeftAlone) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    const pid_t ended = ended_process();
+    std::vector<std::string> kept = {
+        temporary_of(::getppid()),   // a live writer (the test runner) may be saving right now
+        temporary_of(::getpid()),    // so may another thread of this process
+        "progress.toml.tmp-Ab12Cd",  // not named by a writer's process id
+        "progress.toml.tmp-" + std::to_string(ended) + "-Ab12Cd7",
+        "progress.toml.tmp--" + std::to_string(ended) + "-Ab12Cd",
+        "other.toml.tmp-" + std::to_string(ended) + "-Ab12Cd",   // another file's
+    };
+    for (const std::string& name : kept) folder.write(name, kHalfSaved);
+    ASSERT_EQ(load_progress(file).problem, std::nullopt);
+    ASSERT_EQ(save_progress(sample_progress(), file), std::nullopt);
+    ASSERT_EQ(load_progress(file).progress, sample_progress());
+    kept.push_back("progress.toml");
+    std::sort(kept.begin(), kept.end());
+    EXPECT_EQ(file_names_in(folder.path()), kept);
 }
 
 TEST(Progress, SavingReplacesTheFileInsteadOfRewritingIt) {
@@ -125,7 +167,7 @@ TEST(Progress, AFailedSaveReportsAndLeavesNoTemporary) {
     const auto problem = save_progress(sample_progress(), file);
     ASSERT_TRUE(problem);
     EXPECT_EQ(*problem, file.string() + ": cannot write (replace): Is a directory");
-    EXPECT_EQ(files_in(folder.path()), std::vector<fs::path>{"progress.toml"});
+    EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"progress.toml"});
     EXPECT_EQ(write_file_atomically(folder.path() / "no_folder" / "f", "x"),
               (folder.path() / "no_folder" / "f").string() + ": cannot write: the folder " +
                   (folder.path() / "no_folder").string() + " does not exist");

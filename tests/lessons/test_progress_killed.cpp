@@ -1,6 +1,8 @@
-// Progress survives a killed process: a child saves progress over and over and is killed with
-// SIGKILL at a random moment, many times; after each kill the file must still load cleanly and
-// hold one complete snapshot, at least as new as the last save the child reported finished.
+// Progress survives a killed process. A child saves progress over and over and is killed with
+// SIGKILL, many times, at moments spread over a save (before, inside, between saves). Wherever the
+// kill lands: the file holds one complete snapshot, at least as new as the last save the child
+// reported finished; and the next start, whether it loads or saves first, leaves no temporary
+// file of the dead writer behind.
 #include "lessons/progress.h"
 
 #include "temp_folder.h"
@@ -9,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <iostream>
 #include <random>
 #include <signal.h>
 #include <sys/wait.h>
@@ -42,9 +45,12 @@ Progress snapshot(std::size_t generation) {
 
 }  // namespace
 
-TEST(ProgressKilled, EverySavedFileParsesAfterAKill) {
+TEST(ProgressKilled, AKilledSaveLeavesCompleteProgressAndTheNextStartNoTemporary) {
     TempFolder folder;
     const fs::path file = folder.path() / "progress.toml";
+    const fs::path copy = folder.path() / "copy" / "progress.toml";
+    fs::create_directory(copy.parent_path());
+    // The duration of one save only spreads the kills over it; no assertion depends on it.
     constexpr int kTimedSaves = 3;
     const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < kTimedSaves; ++i) ASSERT_EQ(save_progress(snapshot(0), file), std::nullopt);
@@ -52,12 +58,12 @@ TEST(ProgressKilled, EverySavedFileParsesAfterAKill) {
         std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count() /
         kTimedSaves;
 
-    // Each round waits for 0, 1 or 2 finished saves, then kills after up to 1.5 save durations:
-    // mostly inside the next save, sometimes between saves.
     std::mt19937 random(20240601);
     std::uniform_int_distribution<std::int64_t> delay_us(0, save_us * 3 / 2 + 50);
     constexpr int kRounds = 60;
+    int inside_a_save = 0;   // kills that left a temporary file: told, not asserted (it depends on timing)
     for (int round = 0; round < kRounds; ++round) {
+        SCOPED_TRACE("round " + std::to_string(round));
         int done[2];
         ASSERT_EQ(::pipe(done), 0);
         const pid_t child = ::fork();
@@ -79,17 +85,27 @@ TEST(ProgressKilled, EverySavedFileParsesAfterAKill) {
         ::close(done[0]);
         ASSERT_TRUE(WIFSIGNALED(status)) << "the saving child stopped by itself: a save failed";
 
-        const ProgressLoadResult loaded = load_progress(file);
-        ASSERT_EQ(loaded.problem, std::nullopt) << "round " << round;
-        ASSERT_FALSE(loaded.progress.lessons.empty()) << "round " << round;
-        const std::size_t generation = loaded.progress.lessons.begin()->second.step_reached;
-        ASSERT_EQ(loaded.progress, snapshot(generation)) << "round " << round << ": not one complete snapshot";
-        ASSERT_GE(generation, finished) << "round " << round << ": a finished save was lost";
-    }
+        // What the kill left, read from a copy so that reading it cleans up nothing here.
+        fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+        const ProgressLoadResult left = load_progress(copy);
+        ASSERT_EQ(left.problem, std::nullopt);
+        ASSERT_FALSE(left.progress.lessons.empty());
+        const std::size_t generation = left.progress.lessons.begin()->second.step_reached;
+        ASSERT_EQ(left.progress, snapshot(generation)) << "not one complete snapshot";
+        ASSERT_GE(generation, finished) << "a finished save was lost";
 
-    // Some kills landed inside saves: those leave their temporary files behind.
-    std::size_t leftovers = 0;
-    for (const auto& entry : fs::directory_iterator(folder.path()))
-        leftovers += entry.path().filename().string().rfind("progress.toml.tmp-", 0) == 0;
-    EXPECT_GT(leftovers, 0u);
+        inside_a_save += file_names_in(folder.path()).size() > 2;
+
+        // The next start: a load in even rounds, a save in odd ones.
+        if (round % 2 == 0) {
+            const ProgressLoadResult loaded = load_progress(file);
+            ASSERT_EQ(loaded.problem, std::nullopt);
+            ASSERT_EQ(loaded.progress, left.progress);
+        } else {
+            ASSERT_EQ(save_progress(snapshot(generation), file), std::nullopt);
+        }
+        ASSERT_EQ(file_names_in(folder.path()), (std::vector<std::string>{"copy", "progress.toml"}))
+            << "a temporary file of the killed save is left";
+    }
+    std::cout << inside_a_save << " of " << kRounds << " kills landed inside a save\n";
 }
