@@ -1,5 +1,6 @@
-# The layers of DESIGN.md, each a library that links only the ones below it:
-# core -> render -> ui -> lessons -> platform -> cli and the shadelab executable.
+# The layers of app/README.md, each a library that links only the layers it builds on:
+# core; render (core); lessons (core and toml++: no GL, no ImGui); ui (render and lessons);
+# platform (ui); cli (platform) and the shadelab executable.
 
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shadelab/version.h)
 
@@ -40,11 +41,33 @@ target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 
+# lessons: the lesson format (TOML), its parser and validator, checks, per-user progress and the
+# player, without any drawing (its pane is in ui).
+find_package(tomlplusplus REQUIRED)
+set(LESSONS_SOURCES
+  lessons/check.cpp
+  lessons/check_keys.cpp
+  lessons/check_parser.cpp
+  lessons/lesson.cpp
+  lessons/lesson_parser.cpp
+  lessons/lesson_paths.cpp
+  lessons/lesson_player.cpp
+  lessons/lesson_shelf.cpp
+  lessons/progress.cpp
+  lessons/step_parser.cpp
+  lessons/step_state_parser.cpp
+  lessons/suggest.cpp
+  lessons/toml_fields.cpp)
+add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
+target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
+target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
+
 # md4c parses lesson Markdown (ui) and turns it into HTML for handouts (cli). Its CMake config is
 # unreliable on Debian, pkg-config is not.
 pkg_check_modules(MD4C REQUIRED IMPORTED_TARGET md4c)
 pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 
+# ui: Dear ImGui over render, with the lesson pane and session over lessons.
 set(UI_SOURCES
   ui/gizmos.cpp
   ui/heatmap_legend.cpp
@@ -52,6 +75,8 @@ set(UI_SOURCES
   ui/imgui_session.cpp
   ui/interaction.cpp
   ui/lab_view.cpp
+  ui/lesson_pane.cpp
+  ui/lesson_session.cpp
   ui/lobe_plot.cpp
   ui/markdown_blocks.cpp
   ui/markdown_layout.cpp
@@ -62,38 +87,15 @@ set(UI_SOURCES
   ui/readout_view.cpp
   ui/theme.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
-target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends PRIVATE PkgConfig::MD4C)
+target_link_libraries(shadelab_ui PUBLIC shadelab_render shadelab_lessons imgui_backends PRIVATE PkgConfig::MD4C)
 target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
-
-# lessons: the lesson format (TOML), its parser and validator, checks, per-user progress, and the
-# player with its pane (drawn with ui's widgets).
-find_package(tomlplusplus REQUIRED)
-set(LESSONS_SOURCES
-  lessons/check.cpp
-  lessons/check_keys.cpp
-  lessons/check_parser.cpp
-  lessons/lesson.cpp
-  lessons/lesson_pane.cpp
-  lessons/lesson_parser.cpp
-  lessons/lesson_paths.cpp
-  lessons/lesson_player.cpp
-  lessons/lesson_session.cpp
-  lessons/lesson_shelf.cpp
-  lessons/progress.cpp
-  lessons/step_parser.cpp
-  lessons/step_state_parser.cpp
-  lessons/suggest.cpp
-  lessons/toml_fields.cpp)
-add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
-target_link_libraries(shadelab_lessons PUBLIC shadelab_ui PRIVATE tomlplusplus::tomlplusplus)
-target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
 
 set(PLATFORM_SOURCES
   platform/headless_context.cpp
   platform/headless_lab.cpp
   platform/window.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
-target_link_libraries(shadelab_platform PUBLIC shadelab_lessons PkgConfig::OSMESA glfw)
+target_link_libraries(shadelab_platform PUBLIC shadelab_ui PkgConfig::OSMESA glfw)
 target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 
 set(CLI_SOURCES
@@ -111,7 +113,7 @@ set(CLI_SOURCES
   cli/script_runner.cpp
   cli/shots_command.cpp)
 add_library(shadelab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json
+target_link_libraries(shadelab_cli PUBLIC shadelab_platform nlohmann_json::nlohmann_json
                                    PRIVATE PkgConfig::MD4C_HTML)
 target_compile_options(shadelab_cli PRIVATE ${SHADELAB_WARNINGS})
 

@@ -1,7 +1,7 @@
 // The lesson a student is working through, without any drawing: the current step (applied to the
 // lab state), "reset this step", the step's check (a task evaluated against the state and the
 // readout every frame, or the chosen answer of a question), and the progress, saved as it changes.
-// The lesson pane (lesson_pane.h) draws it; scripts drive it directly.
+// The lesson pane (ui/lesson_pane.h) draws it; scripts drive it directly.
 #pragma once
 #include "lessons/check.h"
 #include "lessons/lesson.h"

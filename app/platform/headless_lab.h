@@ -2,10 +2,10 @@
 // uses, so `render --ui` and scripted screenshots show exactly what the window shows.
 #pragma once
 #include "core/image.h"
-#include "lessons/lesson_session.h"
 #include "platform/headless_context.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
+#include "ui/lesson_session.h"
 
 #include <memory>
 

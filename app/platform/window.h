@@ -2,7 +2,7 @@
 // through Dear ImGui's GLFW backend.
 #pragma once
 #include "core/lab_state.h"
-#include "lessons/lesson_session.h"
+#include "ui/lesson_session.h"
 #include "ui/theme.h"
 
 #include <filesystem>

@@ -2,9 +2,9 @@
 // pane, and detached again at the end.
 // The window and the headless lab (screenshots, scripts) open lessons the same way.
 #pragma once
-#include "lessons/lesson_pane.h"
 #include "lessons/lesson_player.h"
 #include "ui/lab_view.h"
+#include "ui/lesson_pane.h"
 
 #include <cstddef>
 #include <filesystem>

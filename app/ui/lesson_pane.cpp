@@ -1,4 +1,4 @@
-#include "lessons/lesson_pane.h"
+#include "ui/lesson_pane.h"
 
 #include "lessons/lesson_parser.h"
 #include "ui/markdown_view.h"

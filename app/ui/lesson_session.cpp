@@ -1,4 +1,4 @@
-#include "lessons/lesson_session.h"
+#include "ui/lesson_session.h"
 
 namespace shadelab {
 
