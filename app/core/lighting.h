@@ -1,4 +1,4 @@
-// The one lighting equation of ShadeLab (DESIGN.md), on the CPU. shaders/lighting.glsl is the
+// The one lighting equation of ShadeLab (app/README.md), on the CPU. shaders/lighting.glsl is the
 // same code in GLSL, term by term; tests/render/test_agreement.cpp proves they agree per pixel.
 //
 //   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  each channel clamped to [0,1]

@@ -1,4 +1,4 @@
-// The lighting spaces (DESIGN.md, "Per space"): everything the lighting needs - how points and
+// The lighting spaces (app/README.md): everything the lighting needs - how points and
 // normals get into the space, where the eye and the light are there, and the infinite-viewer v.
 // The shaders receive exactly these values as uniforms, and the CPU reference uses them too.
 //

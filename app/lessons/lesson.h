@@ -1,43 +1,6 @@
 // A lesson: plain data read from a TOML file a teacher writes (lesson_parser.h), and apply_step,
 // which turns one of its steps into a lab state. Nothing in a lesson is executed: its checks are
-// declarative data, evaluated by check.h. lessons/FORMAT.md is the teacher's guide to the format.
-//
-//   title = "Blinn-Phong and the halfway vector"        # required
-//   summary = "Why h = (l+v)/|l+v|, and why alpha' is about 4 alpha."
-//
-//   [[step]]                                            # at least one
-//   title = "The halfway vector"                        # required
-//   text = """Markdown: headings, *emphasis*, lists, `code`, Unicode formulas."""   # required
-//   teacher_notes = "Ask the class first where they expect the highlight."
-//   highlight = ["lighting", "blinn_exponent"]         # parameter names (`shadelab params`)
-//   pick = [0.35, 0.45, 0.82]                           # object coordinates: sets pick.active, pick.position
-//   [step.state]                                        # the same keys as --set, dotted or quoted;
-//   lighting = "blinn-phong"                            #   strings, numbers, booleans and lists of
-//   camera.eye = "0,0,3"                                #   numbers ([0, 0, 3]) are accepted
-//   show.lobe_plot = true
-//   mesh = "models/bunny.obj"                           # relative to the lesson's folder, inside it
-//
-//   [step.check]                                        # optional: a task ...
-//   type = "task"
-//   task = "Make the Blinn-Phong highlight as small as the Phong one."   # required
-//   success = "Yes: with alpha' near 4 alpha the two lobes match."
-//   hint = "Drag alpha' up; compare with the lobe plot."
-//   [[step.check.require]]                              # at least one; all must hold
-//   key = "blinn_exponent"                              # a state key or a readout key (check_keys.h)
-//   min = 100                                           # min and/or max for numbers, or equals alone
-//   max = 160                                           #   (in the key's text form: "blinn-phong", true)
-//
-//   # ... or a multiple-choice question (at least 2 answers, at least one correct):
-//   # [step.check]
-//   # type = "choice"
-//   # question = "Which matrix transforms normals correctly?"
-//   # [[step.check.answer]]
-//   # text = "M^-T"                                     # required
-//   # correct = true                                    # default false
-//   # explanation = "It keeps normals perpendicular to transformed tangents."
-//
-// Each step is self-contained: its state is the defaults plus that step's assignments, never the
-// steps before it, so "reset this step" and jumping to any step are well defined.
+// declarative data, evaluated by check.h. The file format: lessons/FORMAT.md.
 #pragma once
 #include "core/lab_state.h"
 
@@ -91,6 +54,7 @@ struct Question {
 
 using Check = std::variant<Task, Question>;
 
+// Self-contained: its state is the defaults plus its own assignments, never an earlier step's.
 struct Step {
     std::string title;
     std::string text;            // Markdown

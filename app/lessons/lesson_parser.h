@@ -1,8 +1,7 @@
-// Reading lesson files (the format is described in lesson.h and lessons/FORMAT.md). Everything is
-// validated and every problem is collected, each as "FILE:LINE:COLUMN: what is wrong (what is
-// accepted)": TOML syntax, unknown or missing fields (typos included), state keys and values
-// (through core's parameter table), highlight names, picks, checks, and OBJ paths (which must exist
-// inside the lesson's folder).
+// Reading lesson files (the format: lessons/FORMAT.md). Everything is validated and every problem
+// is collected, each as "FILE:LINE:COLUMN: what is wrong (what is accepted)": TOML syntax, unknown
+// or missing fields (typos included), state keys and values (through core's parameter table),
+// highlight names, picks, checks, and OBJ paths (which must exist inside the lesson's folder).
 #pragma once
 #include "lessons/lesson.h"
 

@@ -1,5 +1,5 @@
 // Object, world and eye space give the same lighting under similarity transforms, and differ
-// exactly where DESIGN.md says they must.
+// exactly where app/README.md says they must.
 #include "core/shading.h"
 #include "core/spaces.h"
 
