@@ -71,7 +71,7 @@ static std::optional<glm::vec3> parse_vec3(std::string_view text) {
     return v;
 }
 
-static std::string comma_list(const std::vector<std::string>& words) {
+std::string comma_list(const std::vector<std::string>& words) {
     std::string list;
     for (const auto& word : words) list += (list.empty() ? "" : ", ") + word;
     return list;

@@ -71,5 +71,6 @@ std::string format_float(float value);
 std::optional<float> parse_float(std::string_view text);
 std::optional<int> parse_int(std::string_view text);
 std::string_view trim(std::string_view text);
+std::string comma_list(const std::vector<std::string>& words);   // "a, b, c"
 
 }  // namespace shadelab

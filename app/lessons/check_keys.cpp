@@ -23,9 +23,9 @@ const std::vector<ReadoutKey>& readout_keys() {
 }
 
 std::string check_keys_accepted() {
-    std::string list;
-    for (const ReadoutKey& k : readout_keys()) list += (list.empty() ? "" : ", ") + k.name;
-    return "a parameter name (see `shadelab params`) or one of " + list;
+    std::vector<std::string> names;
+    for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
+    return "a parameter name (see `shadelab params`) or one of " + comma_list(names);
 }
 
 std::vector<std::string> check_key_names() {

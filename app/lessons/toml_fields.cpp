@@ -1,5 +1,6 @@
 #include "lessons/toml_fields.h"
 
+#include "core/params.h"
 #include "lessons/suggest.h"
 
 #include <algorithm>
@@ -45,8 +46,7 @@ std::string type_phrase(const toml::node& node) {
 void check_fields(const toml::table& table, std::initializer_list<std::string_view> accepted,
                   const std::string& where, ErrorList& errors) {
     const std::vector<std::string> names(accepted.begin(), accepted.end());
-    std::string list;
-    for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+    const std::string list = comma_list(names);
     for (auto&& [key, node] : table)
         if (std::find(names.begin(), names.end(), key.str()) == names.end())
             errors.add(key.source(), "unknown field '" + std::string(key.str()) + "' " + where + " (" +

@@ -138,3 +138,9 @@ TEST(Params, FloatTextIsShortestExact) {
     EXPECT_FALSE(parse_float("1.0x"));
     EXPECT_EQ(parse_float(" +2.5 ").value(), 2.5f);
 }
+
+TEST(Params, CommaListJoinsWords) {
+    EXPECT_EQ(comma_list({}), "");
+    EXPECT_EQ(comma_list({"flat"}), "flat");
+    EXPECT_EQ(comma_list({"flat", "gouraud", "phong"}), "flat, gouraud, phong");
+}
