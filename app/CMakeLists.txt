@@ -96,11 +96,15 @@ add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
 target_link_libraries(shadelab_platform PUBLIC shadelab_lessons PkgConfig::OSMESA glfw)
 target_compile_options(shadelab_platform PRIVATE ${SHADELAB_WARNINGS})
 
+# cli: the command line, parsed by CLI11 (header-only, from Debian).
+find_package(CLI11 CONFIG REQUIRED)
 set(CLI_SOURCES
   cli/check_lesson_command.cpp
+  cli/command_line.cpp
   cli/handout_command.cpp
   cli/handout_html.cpp
   cli/html_text.cpp
+  cli/lab_options.cpp
   cli/params_command.cpp
   cli/render_command.cpp
   cli/report_json.cpp
@@ -109,9 +113,10 @@ set(CLI_SOURCES
   cli/script_input.cpp
   cli/script_parser.cpp
   cli/script_runner.cpp
-  cli/shots_command.cpp)
+  cli/shots_command.cpp
+  cli/window_command.cpp)
 add_library(shadelab_cli STATIC ${CLI_SOURCES})
-target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json
+target_link_libraries(shadelab_cli PUBLIC shadelab_platform shadelab_lessons nlohmann_json::nlohmann_json CLI11::CLI11
                                    PRIVATE PkgConfig::MD4C_HTML)
 target_compile_options(shadelab_cli PRIVATE ${SHADELAB_WARNINGS})
 

@@ -51,6 +51,7 @@ shadelab_test_binary(cli_tests cli
   SOURCES
     cli_fixture.cpp
     test_check_lesson.cpp
+    test_command_line.cpp
     test_handout.cpp
     test_lesson_options.cpp
     test_obj_errors.cpp
@@ -61,6 +62,7 @@ shadelab_test_binary(cli_tests cli
     test_set_errors.cpp
     test_shots.cpp
     test_state_files.cpp
+    test_window_options.cpp
   LINKS shadelab_cli shadelab_test_support)
 shadelab_test_binary(golden_tests golden
   SOURCES

@@ -1,10 +1,9 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli/command_line.h"
 
 namespace shadelab {
 
 // `shadelab check-lesson FILE...`: validates lessons; every problem is one "FILE:LINE:COLUMN:" line.
-int run_check_lesson_command(const std::vector<std::string>& files);
+Subcommand add_check_lesson_command(CLI::App& shadelab);
 
 }  // namespace shadelab

@@ -2,12 +2,13 @@
 
 #include "cli/exit_codes.h"
 #include "cli/handout_html.h"
-#include "cli/render_command.h"
+#include "cli/lab_options.h"
 #include "core/atomic_file.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
 #include "render/png_io.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 namespace shadelab {
@@ -16,8 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kAccepted = "accepted: LESSON.toml --out DIR [--size WxH] [--teacher-notes]";
-
 struct HandoutOptions {
     fs::path lesson;
     fs::path out_dir;
@@ -25,64 +24,50 @@ struct HandoutOptions {
     bool teacher_notes = false;
 };
 
-HandoutOptions parse_handout_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
-    HandoutOptions o;
-    bool out_given = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        const bool has_value = i + 1 < args.size();
-        if (arg == "--teacher-notes") {
-            o.teacher_notes = true;
-        } else if (arg == "--out") {
-            out_given = true;
-            if (has_value && !args[i + 1].empty()) o.out_dir = args[++i];
-            else errors.push_back("--out needs a folder (--out DIR)");
-        } else if (arg == "--size") {
-            if (!has_value) errors.push_back("--size needs a value: WxH, each side from 1 to " + std::to_string(kMaxImageSide));
-            else if (auto size = parse_size(args[++i])) o.size = *size;
-            else errors.push_back("--size '" + args[i] + "' is not accepted: expected WxH, each side from 1 to " +
-                                  std::to_string(kMaxImageSide));
-        } else if (arg.rfind("--", 0) == 0) {
-            errors.push_back("unknown option '" + arg + "' for handout (" + kAccepted + ")");
-        } else if (!o.lesson.empty()) {
-            errors.push_back("handout takes one lesson file, got another: '" + arg + "' (" + kAccepted + ")");
-        } else {
-            o.lesson = arg;
-        }
+// What CLI11 fills for `handout`, and how it becomes HandoutOptions.
+class HandoutArguments {
+public:
+    void add_to(CLI::App& app) {
+        app.add_option("LESSON", lesson_, "the lesson file (.toml)")->type_name("FILE.toml");
+        out_dir_.add_to(app, "the folder to write LESSON.html to (needed)", "Options");
+        size_.add_to(app, "the size of each step's picture", "Options");
+        add_teacher_notes_flag(app, teacher_notes_);
     }
-    if (o.lesson.empty()) errors.push_back(std::string("handout needs a lesson file (") + kAccepted + ")");
-    if (!out_given)
-        errors.push_back("handout needs --out DIR");
-    return o;
-}
+    HandoutOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
+        report_left_over(app, "handout takes one lesson file (see shadelab handout --help)", errors);
+        HandoutOptions o{lesson_, {}, size_.read(errors), teacher_notes_};
+        if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
+        if (o.lesson.empty()) errors.push_back("handout needs a lesson file (LESSON.toml)");
+        if (!out_dir_.given()) errors.push_back("handout needs --out DIR");
+        return o;
+    }
+
+private:
+    std::string lesson_;
+    TextOption out_dir_{"--out", "DIR", "a folder for the handout (DIR)"};
+    SizeOption size_{{800, 600}};
+    bool teacher_notes_ = false;
+};
 
 int report(const std::vector<std::string>& errors, int status) {
     for (const auto& e : errors) std::cerr << "shadelab handout: " << e << "\n";
     return status;
 }
 
-}  // namespace
-
-int run_handout_command(const std::vector<std::string>& args) {
-    std::vector<std::string> errors;
-    const HandoutOptions o = parse_handout_options(args, errors);
+int run_handout(const HandoutOptions& o) {
     // The lesson is read and checked before anything is rendered, so bad input writes nothing.
-    std::optional<Lesson> lesson;
-    if (!o.lesson.empty()) {
-        LessonLoadResult result = load_lesson(o.lesson);
-        for (auto& e : result.errors) errors.push_back(std::move(e));
-        lesson = std::move(result.lesson);
-    }
-    if (!errors.empty()) return report(errors, kExitBadInput);
+    const LessonLoadResult loaded = load_lesson(o.lesson);
+    if (!loaded.lesson) return report(loaded.errors, kExitBadInput);
+    const Lesson& lesson = *loaded.lesson;
 
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
     if (!lab) return report({error}, kExitFailure);
     lab->view().ui.show_panel = false;   // the 3D view alone, as `shots` without --ui
 
-    HandoutContent content{*lesson, {}, o.size, o.teacher_notes};
-    for (std::size_t step = 0; step < lesson->steps.size(); ++step) {
-        LabState state = apply_step(LabState{}, *lesson, step);
+    HandoutContent content{lesson, {}, o.size, o.teacher_notes};
+    for (std::size_t step = 0; step < lesson.steps.size(); ++step) {
+        LabState state = apply_step(LabState{}, lesson, step);
         std::string png = encode_png(lab->frame(state));
         if (png.empty()) return report({"cannot encode the PNG of step " + std::to_string(step + 1)}, kExitFailure);
         content.step_pngs.push_back(std::move(png));
@@ -93,9 +78,17 @@ int run_handout_command(const std::vector<std::string>& args) {
     const fs::path out = o.out_dir / (o.lesson.stem().string() + ".html");
     const std::string html = handout_html(content);
     if (auto e = write_file_atomically(out, html)) return report({*e}, kExitBadInput);
-    std::cout << "wrote " << out.string() << ": " << lesson->steps.size() << " steps, " << html.size() / 1024
+    std::cout << "wrote " << out.string() << ": " << lesson.steps.size() << " steps, " << html.size() / 1024
               << " KiB" << (o.teacher_notes ? ", with teacher notes" : "") << "\n";
     return kExitOk;
+}
+
+}  // namespace
+
+Subcommand add_handout_command(CLI::App& shadelab) {
+    return add_subcommand<HandoutArguments>(shadelab, "handout",
+                                            "write DIR/LESSON.html: each step's text beside its picture, for print",
+                                            run_handout);
 }
 
 }  // namespace shadelab

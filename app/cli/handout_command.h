@@ -2,11 +2,10 @@
 // self-contained, printable HTML page, DIR/<lesson file stem>.html (cli/handout_html.h), with each
 // step's 3D view rendered headless, as `shadelab shots` renders it. Bad input writes nothing.
 #pragma once
-#include <string>
-#include <vector>
+#include "cli/command_line.h"
 
 namespace shadelab {
 
-int run_handout_command(const std::vector<std::string>& args);
+Subcommand add_handout_command(CLI::App& shadelab);
 
 }  // namespace shadelab

@@ -1,8 +1,9 @@
 #pragma once
+#include "cli/command_line.h"
 
 namespace shadelab {
 
 // `shadelab params`: the parameter table, one parameter a line.
-int run_params_command();
+Subcommand add_params_command(CLI::App& shadelab);
 
 }  // namespace shadelab

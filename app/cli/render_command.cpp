@@ -5,31 +5,23 @@
 #include "core/mesh_loading.h"
 #include "core/params.h"
 #include "core/picking.h"
-#include "core/read_file.h"
-#include "lessons/lesson_parser.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
-#include <algorithm>
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 namespace shadelab {
 
 namespace fs = std::filesystem;
 
-std::optional<glm::ivec2> parse_size(const std::string& text) {
-    const auto x = text.find('x');
-    if (x == std::string::npos) return std::nullopt;
-    const auto w = parse_int(text.substr(0, x)), h = parse_int(text.substr(x + 1));
-    if (!w || !h) return std::nullopt;
-    const glm::ivec2 size{*w, *h};
-    if (size.x < 1 || size.y < 1 || size.x > kMaxImageSide || size.y > kMaxImageSide) return std::nullopt;
-    return size;
-}
+namespace {
 
-static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
+const std::string kImageGroup = "Image";
+
+std::optional<glm::ivec2> parse_pixel(const std::string& text) {
     const auto comma = text.find(',');
     if (comma == std::string::npos) return std::nullopt;
     const auto x = parse_int(text.substr(0, comma)), y = parse_int(text.substr(comma + 1));
@@ -37,131 +29,86 @@ static std::optional<glm::ivec2> parse_pixel(const std::string& text) {
     return glm::ivec2{*x, *y};
 }
 
-// A lesson with step (from 1) checked against its steps; nullopt after saying what is wrong.
-static std::optional<Lesson> load_lesson_at(const fs::path& path, int step, const std::string& option,
-                                            std::vector<std::string>& errors) {
-    LessonLoadResult lesson = load_lesson(path);
-    for (const auto& e : lesson.errors) errors.push_back(option + " " + e);
-    if (!lesson.lesson) return std::nullopt;
-    const int steps = int(lesson.lesson->steps.size());
-    if (step < 1 || step > steps) {
-        errors.push_back("--step " + std::to_string(step) + " is not accepted: " + path.string() + " has steps 1 to " +
-                         std::to_string(steps));
-        return std::nullopt;
-    }
-    return std::move(lesson.lesson);
+// What CLI11 fills for `render`, and how it becomes RenderOptions.
+class RenderArguments {
+public:
+    void add_to(CLI::App& app);
+    RenderOptions read(const CLI::App& app, std::vector<std::string>& errors) const;
+
+private:
+    void read_pick(RenderOptions& o, std::vector<std::string>& errors) const;
+    void read_files(RenderOptions& o, std::vector<std::string>& errors) const;
+
+    LabOptions lab_;
+    SizeOption size_{{800, 600}};
+    bool plain_ = false, ui_ = false;
+    TextOption pick_{"--pick", "X,Y", "X,Y, the column and row from the top-left"};
+    TextOption report_{"--report", "FILE.json", "a file for the readout (FILE.json)"};
+    TextOption out_{"--out", "FILE.png", "the image file to write (FILE.png)"};
+};
+
+void RenderArguments::add_to(CLI::App& app) {
+    lab_.add_to(app);
+    size_.add_to(app, "image size", kImageGroup);
+    app.add_flag("--plain", plain_, "only the lit surface over the background, no overlays")->group(kImageGroup);
+    app.add_flag("--ui", ui_, "also draw the panels and readout, exactly as the window shows them")->group(kImageGroup);
+    pick_.add_to(app, "pick the pixel at column X, row Y (origin top-left)", kImageGroup);
+    report_.add_to(app, "write the readout at the pick as JSON (needs --pick)", kImageGroup);
+    out_.add_to(app, "where to write the image (needed)", kImageGroup);
 }
 
-// A lesson (.toml) gives the state of one of its steps; any other file is KEY=VALUE lines.
-static void apply_state_file(LabState& state, const fs::path& path, int step, std::vector<std::string>& errors) {
-    if (path.extension() == ".toml") {
-        if (const auto lesson = load_lesson_at(path, step, "--state", errors))
-            state = apply_step(state, *lesson, std::size_t(step - 1));
-        return;
-    }
-    std::string error;
-    const auto text = read_whole_file(path, "a state file", error);
-    if (!text) {
-        errors.push_back("--state " + error);
-        return;
-    }
-    for (auto& e : apply_state_text(state, *text, path.string())) errors.push_back(std::move(e));
-}
-
-RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors,
-                                   const LabState& base) {
+RenderOptions RenderArguments::read(const CLI::App& app, std::vector<std::string>& errors) const {
+    report_left_over(app, "render takes options only (see shadelab render --help)", errors);
     RenderOptions o;
-    o.state = base;
-    std::vector<std::string> assignments;
-    std::vector<fs::path> state_files;
-    std::optional<std::string> pick_text;
-    std::optional<fs::path> lesson_file;
-    std::optional<float> ui_scale;
-    int step = 1;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        const auto value = [&]() -> std::optional<std::string> {
-            if (i + 1 < args.size()) return args[++i];
-            errors.push_back(arg + " needs a value");
-            return std::nullopt;
-        };
-        if (arg == "--plain") {
-            o.plain = true;
-        } else if (arg == "--ui") {
-            o.ui = true;
-        } else if (arg == "--set") {
-            if (auto v = value()) assignments.push_back(*v);
-        } else if (arg == "--state") {
-            if (auto v = value()) state_files.emplace_back(*v);
-        } else if (arg == "--step") {
-            if (auto v = value()) {
-                if (auto n = parse_int(*v)) step = *n;
-                else errors.push_back("--step '" + *v + "' is not accepted: expected a step number (1 is the first)");
-                o.step = std::size_t(std::max(step - 1, 0));
-            }
-        } else if (arg == "--lesson") {
-            if (auto v = value()) lesson_file = *v;
-        } else if (arg == "--present") {
-            o.present = true;
-        } else if (arg == "--high-contrast") {
-            o.look.theme = Theme::HighContrast;
-        } else if (arg == "--teacher-notes") {
-            o.teacher_notes = true;
-        } else if (arg == "--ui-scale") {
-            if (auto v = value()) {
-                ui_scale = parse_float(*v);
-                if (!ui_scale || *ui_scale < kMinUiScale || *ui_scale > kMaxUiScale)
-                    errors.push_back("--ui-scale '" + *v + "' is not accepted: expected a number from " +
-                                     format_float(kMinUiScale) + " to " + format_float(kMaxUiScale));
-            }
-        } else if (arg == "--size") {
-            if (auto v = value()) {
-                if (auto size = parse_size(*v)) o.size = *size;
-                else errors.push_back("--size '" + *v + "' is not accepted: expected WxH, each side from 1 to " +
-                                      std::to_string(kMaxImageSide) + " (for example 800x600)");
-            }
-        } else if (arg == "--pick") {
-            pick_text = value();
-        } else if (arg == "--report") {
-            if (auto v = value()) o.report = *v;
-        } else if (arg == "--out") {
-            if (auto v = value()) o.out = *v;
-        } else if (arg == "--shaders") {
-            if (auto v = value()) o.shaders = *v;
-        } else {
-            errors.push_back("unknown option '" + arg + "' for render (see shadelab --help)");
-        }
-    }
-    if (o.present) o.look = Look{kPresenterUiScale, Theme::HighContrast};
-    if (ui_scale) o.look.ui_scale = *ui_scale;
-    // A lesson, then state files, then --set in order, so the command line has the last word.
-    if (lesson_file) {
-        o.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
-        if (o.lesson) o.state = apply_step(LabState{}, *o.lesson, std::size_t(step - 1));   // the step alone
-    }
-    for (const auto& file : state_files) apply_state_file(o.state, file, step, errors);
-    o.assignments = assignments;
-    const bool lesson_state = std::any_of(state_files.begin(), state_files.end(),
-                                          [](const fs::path& f) { return f.extension() == ".toml"; });
-    if (o.step && !lesson_file && !lesson_state)
-        errors.push_back("--step needs a lesson: --lesson FILE.toml or --state FILE.toml");
-    for (const auto& assignment : assignments)
-        if (auto error = apply_assignment(o.state, assignment)) errors.push_back("--set " + *error);
-    for (auto& e : validate(o.state)) errors.push_back(std::move(e));
-
-    if (pick_text) {
-        const auto pixel = parse_pixel(*pick_text);
-        if (!pixel || pixel->x < 0 || pixel->y < 0 || pixel->x >= o.size.x || pixel->y >= o.size.y)
-            errors.push_back("--pick '" + *pick_text + "' is not accepted: expected X,Y with 0 <= X < " +
-                             std::to_string(o.size.x) + " and 0 <= Y < " + std::to_string(o.size.y) +
-                             " (column, row from the top-left)");
-        else o.pick = pixel;
-    }
-    if (!o.report.empty() && !pick_text) errors.push_back("--report needs --pick X,Y (the pixel to report on)");
+    o.size = size_.read(errors);
+    o.lab = lab_.read(LabState{}, errors);
+    o.plain = plain_;
+    o.ui = ui_;
+    read_pick(o, errors);
+    read_files(o, errors);
     if (o.plain && o.ui) errors.push_back("--plain and --ui exclude each other (--plain draws only the lit surface)");
-    if (o.out.empty()) errors.push_back("render needs --out FILE.png");
-    else if (o.out.extension() != ".png") errors.push_back("--out '" + o.out.string() + "' must end in .png");
     return o;
+}
+
+void RenderArguments::read_pick(RenderOptions& o, std::vector<std::string>& errors) const {
+    const auto text = pick_.value(errors);
+    if (!text) return;
+    const auto pixel = parse_pixel(*text);
+    if (!pixel || pixel->x < 0 || pixel->y < 0 || pixel->x >= o.size.x || pixel->y >= o.size.y)
+        errors.push_back("--pick '" + *text + "' is not accepted: expected X,Y with 0 <= X < " + std::to_string(o.size.x) +
+                         " and 0 <= Y < " + std::to_string(o.size.y) + " (column, row from the top-left)");
+    else o.pick = pixel;
+}
+
+void RenderArguments::read_files(RenderOptions& o, std::vector<std::string>& errors) const {
+    if (const auto report = report_.value(errors)) o.report = *report;
+    if (report_.given() && !pick_.given()) errors.push_back("--report needs --pick X,Y (the pixel to report on)");
+    const auto out = out_.value(errors);
+    if (!out_.given()) errors.push_back("render needs --out FILE.png");
+    else if (out && fs::path(*out).extension() != ".png") errors.push_back("--out '" + *out + "' must end in .png");
+    if (out) o.out = *out;
+}
+
+}  // namespace
+
+Subcommand add_render_command(CLI::App& shadelab) {
+    return add_subcommand<RenderArguments>(shadelab, "render", "draw one state to a PNG, headless (no display needed)",
+                                           render_to_files);
+}
+
+RenderOptions parse_render_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
+    CLI::App app{"", "render"};
+    app.allow_extras();
+    RenderArguments arguments;
+    arguments.add_to(app);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes them last first
+    try {
+        app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        errors.push_back(e.what());
+        return {};
+    }
+    return arguments.read(app, errors);
 }
 
 namespace {
@@ -175,7 +122,7 @@ struct Rendered {
 // Whether anything is drawn over the surface: a pick's gizmos, hedgehogs, the heatmap's colour
 // bar, the lobe plot or the panel need the lab's ImGui frame; the rest the renderer alone draws.
 bool needs_lab_frame(const RenderOptions& o) {
-    const Overlays& show = o.state.show;
+    const Overlays& show = o.lab.state.show;
     return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split || show.lobe_plot ||
                           show.observer);
 }
@@ -185,12 +132,12 @@ bool needs_lab_frame(const RenderOptions& o) {
 Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& error) {
     auto context = HeadlessContext::create(o.size, error);
     if (!context) return {};
-    Renderer renderer(find_shader_directory(o.shaders));
+    Renderer renderer(find_shader_directory(o.lab.shaders));
     renderer.set_mesh(mesh);
-    renderer.draw_surface(o.state, o.size);
+    renderer.draw_surface(o.lab.state, o.size);
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
-        r.readout = make_readout(o.state, mesh, o.size, *o.pick);
+        r.readout = make_readout(o.lab.state, mesh, o.size, *o.pick);
         if (r.readout.hit) r.pixel_color = r.image.color(o.pick->x, o.pick->y);
     }
     return r;
@@ -198,14 +145,14 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
 
 // The lab's own frame, as the window draws it (with the panel if --ui).
 Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error) {
-    auto lab = HeadlessLab::create(o.size, find_shader_directory(o.shaders), error, o.look);
+    auto lab = HeadlessLab::create(o.size, find_shader_directory(o.lab.shaders), error, o.lab.look);
     if (!lab) return {};
     lab->view().ui.show_panel = o.ui;
-    lab->view().use_mesh(o.state, mesh);
-    LabState state = o.state;
-    if (o.lesson) {   // the lesson pane, at the step whose state o.state already holds
-        lab->open_lesson(*o.lesson, LessonOptions{std::nullopt, o.step.value_or(0), o.teacher_notes}, state);
-        state = o.state;
+    lab->view().use_mesh(o.lab.state, mesh);
+    LabState state = o.lab.state;
+    if (o.lab.lesson) {   // the lesson pane, at the step whose state o.lab.state already holds
+        lab->open_lesson(*o.lab.lesson, LessonOptions{std::nullopt, o.lab.step.value_or(0), o.lab.teacher_notes}, state);
+        state = o.lab.state;
     }
     lab->frame(state);   // lays out the view, so the pick knows where the 3D view is
     const bool hit = o.pick && lab->view().pick_pixel(state, glm::vec2(*o.pick));
@@ -223,12 +170,12 @@ Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error
 }  // namespace
 
 int render_to_files(const RenderOptions& o) {
-    const ObjLoadResult mesh = load_state_mesh(o.state);
+    const ObjLoadResult mesh = load_state_mesh(o.lab.state);
     if (!mesh.mesh) {
         for (const auto& e : mesh.errors) std::cerr << "shadelab: " << e << "\n";
         return kExitBadInput;
     }
-    const LightingFrame frame = make_lighting_frame(o.state, float(o.size.x) / float(o.size.y));
+    const LightingFrame frame = make_lighting_frame(o.lab.state, float(o.size.x) / float(o.size.y));
     for (const auto& w : frame.warnings) std::cerr << "shadelab: warning: " << w << "\n";
 
     std::string error;
@@ -249,7 +196,7 @@ int render_to_files(const RenderOptions& o) {
         return kExitBadInput;
     }
     if (o.pick && !o.report.empty()) {
-        if (auto e = write_text_file(o.report, report_json(o.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
+        if (auto e = write_text_file(o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
             std::error_code ignored;
             fs::remove(o.out, ignored);
             std::cerr << "shadelab: " << *e << "\n";
@@ -257,16 +204,6 @@ int render_to_files(const RenderOptions& o) {
         }
     }
     return kExitOk;
-}
-
-int run_render_command(const std::vector<std::string>& args) {
-    std::vector<std::string> errors;
-    const RenderOptions options = parse_render_options(args, errors);
-    if (!errors.empty()) {
-        for (const auto& e : errors) std::cerr << "shadelab render: " << e << "\n";
-        return kExitBadInput;
-    }
-    return render_to_files(options);
 }
 
 }  // namespace shadelab

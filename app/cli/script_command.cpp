@@ -5,6 +5,7 @@
 #include "cli/script_runner.h"
 #include "render/shader_program.h"
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 namespace shadelab {
@@ -18,22 +19,25 @@ struct ScriptOptions {
     fs::path out_dir = ".";
 };
 
-ScriptOptions parse_script_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
-    ScriptOptions o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--out-dir" && i + 1 < args.size()) {
-            o.out_dir = args[++i];
-        } else if (args[i].rfind("--", 0) == 0) {
-            errors.push_back("unknown option '" + args[i] + "' for script (accepted: --out-dir DIR)");
-        } else if (o.script.empty()) {
-            o.script = args[i];
-        } else {
-            errors.push_back("script takes one script file, not also '" + args[i] + "'");
-        }
+// What CLI11 fills for `script`, and how it becomes ScriptOptions.
+class ScriptArguments {
+public:
+    void add_to(CLI::App& app) {
+        app.add_option("FILE", script_, "the script (see tests/scripts/README.md)")->type_name("FILE.script");
+        out_dir_.add_to(app, "the folder for the captures, default the current one", "Options");
     }
-    if (o.script.empty()) errors.push_back("script needs a script file (see tests/scripts/README.md)");
-    return o;
-}
+    ScriptOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
+        report_left_over(app, "script takes one script file (see shadelab script --help)", errors);
+        ScriptOptions o{script_, "."};
+        if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
+        if (o.script.empty()) errors.push_back("script needs a script file (see tests/scripts/README.md)");
+        return o;
+    }
+
+private:
+    std::string script_;
+    TextOption out_dir_{"--out-dir", "DIR", "a folder for the captures (DIR)"};
+};
 
 std::string summary(const ScriptOutcome& outcome, const ScriptOptions& o) {
     std::string text = o.script.string() + ": ";
@@ -43,20 +47,9 @@ std::string summary(const ScriptOutcome& outcome, const ScriptOptions& o) {
     return text;
 }
 
-}  // namespace
-
-int run_script_command(const std::vector<std::string>& args) {
-    std::vector<std::string> errors;
-    const ScriptOptions o = parse_script_options(args, errors);
-    if (!errors.empty()) {
-        for (const auto& e : errors) std::cerr << "shadelab script: " << e << "\n";
-        return kExitBadInput;
-    }
+int run_script_file(const ScriptOptions& o) {
     const ScriptParseResult parsed = load_script(o.script);
-    if (!parsed.script) {
-        for (const auto& e : parsed.errors) std::cerr << e << "\n";
-        return kExitBadInput;
-    }
+    if (!parsed.script) return report_bad_input("", parsed.errors);   // each one "FILE:LINE: ..."
 
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
@@ -70,6 +63,13 @@ int run_script_command(const std::vector<std::string>& args) {
     if (outcome.exit_code == kExitBadInput) return outcome.exit_code;
     (outcome.failed > 0 ? std::cerr : std::cout) << summary(outcome, o) << "\n";
     return outcome.exit_code;
+}
+
+}  // namespace
+
+Subcommand add_script_command(CLI::App& shadelab) {
+    return add_subcommand<ScriptArguments>(shadelab, "script",
+                                           "run a test script: actions, input, captures, expectations", run_script_file);
 }
 
 }  // namespace shadelab

@@ -1,6 +1,6 @@
 #include "cli/script_parser.h"
 
-#include "cli/render_command.h"
+#include "cli/lab_options.h"
 #include "cli/script_expect.h"
 #include "core/mesh.h"
 #include "core/params.h"

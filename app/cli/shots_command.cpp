@@ -1,11 +1,12 @@
 #include "cli/shots_command.h"
 
 #include "cli/exit_codes.h"
-#include "cli/render_command.h"
+#include "cli/lab_options.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
 #include "render/png_io.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
 
@@ -22,39 +23,38 @@ struct ShotsOptions {
     bool ui = false;
 };
 
-ShotsOptions parse_shots_options(const std::vector<std::string>& args, std::vector<std::string>& errors) {
-    ShotsOptions o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const bool has_value = i + 1 < args.size();
-        if (args[i] == "--ui") {
-            o.ui = true;
-        } else if (args[i] == "--out-dir" && has_value) {
-            o.out_dir = args[++i];
-        } else if (args[i] == "--size" && has_value) {
-            if (auto size = parse_size(args[++i])) o.size = *size;
-            else errors.push_back("--size '" + args[i] + "' is not accepted: expected WxH, each side from 1 to " +
-                                  std::to_string(kMaxImageSide));
-        } else if (args[i].rfind("--", 0) == 0) {
-            errors.push_back("unknown option '" + args[i] + "' for shots (accepted: --out-dir DIR, --size WxH, --ui)");
-        } else {
-            o.lessons.emplace_back(args[i]);
-        }
+// What CLI11 fills for `shots`, and how it becomes ShotsOptions.
+class ShotsArguments {
+public:
+    void add_to(CLI::App& app) {
+        app.add_option("LESSON", lessons_, "the lesson files (.toml)")->type_name("FILE.toml");
+        out_dir_.add_to(app, "the folder for the PNGs (needed)", "Options");
+        size_.add_to(app, "image size", "Options");
+        app.add_flag("--ui", ui_, "also draw both panels: the lesson pane at that step, and the controls");
     }
-    if (o.lessons.empty()) errors.push_back("shots needs at least one lesson file (.toml)");
-    if (o.out_dir.empty()) errors.push_back("shots needs --out-dir DIR");
-    return o;
-}
+    ShotsOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
+        report_left_over(app, "shots takes lesson files and options", errors);
+        ShotsOptions o{{lessons_.begin(), lessons_.end()}, {}, size_.read(errors), ui_};
+        if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
+        if (o.lessons.empty()) errors.push_back("shots needs at least one lesson file (.toml)");
+        if (!out_dir_.given()) errors.push_back("shots needs --out-dir DIR");
+        return o;
+    }
+
+private:
+    std::vector<std::string> lessons_;
+    TextOption out_dir_{"--out-dir", "DIR", "a folder for the PNGs (DIR)"};
+    SizeOption size_{{800, 600}};
+    bool ui_ = false;
+};
 
 std::string shot_name(const fs::path& lesson, std::size_t step) {
     const std::string number = std::to_string(step + 1);
     return lesson.stem().string() + "-step" + (number.size() < 2 ? "0" : "") + number + ".png";
 }
 
-}  // namespace
-
-int run_shots_command(const std::vector<std::string>& args) {
+int run_shots(const ShotsOptions& o) {
     std::vector<std::string> errors;
-    const ShotsOptions o = parse_shots_options(args, errors);
     // Every lesson is read and checked before the first shot, so bad input writes nothing.
     std::vector<Lesson> lessons;
     for (const fs::path& file : o.lessons) {
@@ -62,10 +62,7 @@ int run_shots_command(const std::vector<std::string>& args) {
         for (auto& e : result.errors) errors.push_back(std::move(e));
         if (result.lesson) lessons.push_back(std::move(*result.lesson));
     }
-    if (!errors.empty()) {
-        for (const auto& e : errors) std::cerr << "shadelab shots: " << e << "\n";
-        return kExitBadInput;
-    }
+    if (!errors.empty()) return report_bad_input("shadelab shots: ", errors);
     std::error_code ignored;
     fs::create_directories(o.out_dir, ignored);
 
@@ -95,6 +92,13 @@ int run_shots_command(const std::vector<std::string>& args) {
               << " s, " << 1000.0 * seconds / std::max(shots, 1) << " ms a shot at " << o.size.x << "x" << o.size.y
               << "\n";
     return kExitOk;
+}
+
+}  // namespace
+
+Subcommand add_shots_command(CLI::App& shadelab) {
+    return add_subcommand<ShotsArguments>(shadelab, "shots", "render every step of each lesson to DIR/LESSON-stepNN.png",
+                                          run_shots);
 }
 
 }  // namespace shadelab

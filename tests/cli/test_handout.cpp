@@ -158,10 +158,10 @@ TEST_F(HandoutTest, AShippedLessonMakesAHandout) {
 TEST_F(HandoutTest, BadInputExitsTwoAndWritesNothing) {
     EXPECT_BAD_INPUT(shadelab({"handout"}), "handout needs a lesson file", "handout needs --out DIR");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_}), "handout needs --out DIR");
-    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out"}), "--out needs a folder");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out"}), "--out needs a value: a folder for the handout (DIR)");
     EXPECT_BAD_INPUT(shadelab({"handout", "missing.toml", "--out", "out"}), "missing.toml: cannot open");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--frobnicate"}),
-                     "unknown option '--frobnicate' for handout (accepted: LESSON.toml --out DIR");
+                     "unknown option '--frobnicate' for handout (accepted: --out DIR, --size WxH, --teacher-notes)");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size", "0x5"}),
                      "--size '0x5' is not accepted: expected WxH, each side from 1 to 8192");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size"}), "--size needs a value");

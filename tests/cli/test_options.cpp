@@ -79,10 +79,12 @@ TEST_F(Options, ReportWithoutPickIsRefused) {
                      "shadelab render: --report needs --pick X,Y (the pixel to report on)");
 }
 
-TEST_F(Options, UnknownOptionIsNamed) {
+TEST_F(Options, UnknownOptionIsNamedWithTheAcceptedOnes) {
+    // 'red' is taken as the value of --colour, not reported as a second problem.
     EXPECT_BAD_INPUT(shadelab({"render", "--colour", "red", "--out", "a.png"}),
-                     "shadelab render: unknown option '--colour' for render (see shadelab --help)",
-                     "shadelab render: unknown option 'red' for render (see shadelab --help)");
+                     "shadelab render: unknown option '--colour' for render (accepted: --lesson FILE, --step N, "
+                     "--state FILE, --set KEY=VALUE, --present, --ui-scale F, --high-contrast, --teacher-notes, "
+                     "--shaders DIR, --size WxH, --plain, --ui, --pick X,Y, --report FILE.json, --out FILE.png)");
 }
 
 TEST_F(Options, UnknownCommandListsTheCommands) {

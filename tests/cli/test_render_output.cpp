@@ -106,8 +106,8 @@ TEST_F(RenderOutput, ParamsListsEveryKey) {
 TEST_F(RenderOutput, HelpAndVersionExitZero) {
     const auto help = shadelab({"--help"});
     EXPECT_EQ(help.exit_code, 0);
-    EXPECT_NE(help.out.find("Usage:"), std::string::npos);
-    EXPECT_NE(help.out.find("--out FILE.png"), std::string::npos);
+    EXPECT_NE(help.out.find("Usage: shadelab [OPTIONS] [SUBCOMMAND]"), std::string::npos) << help.out;
+    EXPECT_NE(help.out.find("--lesson FILE"), std::string::npos) << help.out;
     EXPECT_EQ(help.err, "");
     const auto version = shadelab({"--version"});
     EXPECT_EQ(version.exit_code, 0);

@@ -1,0 +1,152 @@
+#include "cli/lab_options.h"
+
+#include "core/params.h"
+#include "core/read_file.h"
+#include "lessons/lesson_parser.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kLessonGroup = "Lesson", kStateGroup = "State", kPresentationGroup = "Presentation";
+
+// A lesson with step (from 1) checked against its steps; nullopt after saying what is wrong.
+std::optional<Lesson> load_lesson_at(const fs::path& path, int step, const std::string& option,
+                                     std::vector<std::string>& errors) {
+    LessonLoadResult lesson = load_lesson(path);
+    for (const auto& e : lesson.errors) errors.push_back(option + " " + e);
+    if (!lesson.lesson) return std::nullopt;
+    const int steps = int(lesson.lesson->steps.size());
+    if (step < 1 || step > steps) {
+        errors.push_back("--step " + std::to_string(step) + " is not accepted: " + path.string() + " has steps 1 to " +
+                         std::to_string(steps));
+        return std::nullopt;
+    }
+    return std::move(lesson.lesson);
+}
+
+// A lesson (.toml) gives the state of one of its steps; any other file is KEY=VALUE lines.
+void apply_state_file(LabState& state, const fs::path& path, int step, std::vector<std::string>& errors) {
+    if (path.extension() == ".toml") {
+        if (const auto lesson = load_lesson_at(path, step, "--state", errors))
+            state = apply_step(state, *lesson, std::size_t(step - 1));
+        return;
+    }
+    std::string error;
+    const auto text = read_whole_file(path, "a state file", error);
+    if (!text) {
+        errors.push_back("--state " + error);
+        return;
+    }
+    for (auto& e : apply_state_text(state, *text, path.string())) errors.push_back(std::move(e));
+}
+
+}  // namespace
+
+std::optional<glm::ivec2> parse_size(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    const auto w = parse_int(text.substr(0, x)), h = parse_int(text.substr(x + 1));
+    if (!w || !h) return std::nullopt;
+    const glm::ivec2 size{*w, *h};
+    if (size.x < 1 || size.y < 1 || size.x > kMaxImageSide || size.y > kMaxImageSide) return std::nullopt;
+    return size;
+}
+
+SizeOption::SizeOption(glm::ivec2 fallback)
+    : text_("--size", "WxH",
+            "WxH, each side from 1 to " + std::to_string(kMaxImageSide) + " (for example " + std::to_string(fallback.x) +
+                "x" + std::to_string(fallback.y) + ")"),
+      fallback_(fallback) {}
+
+void SizeOption::add_to(CLI::App& app, const std::string& description, const std::string& group) {
+    text_.add_to(app, description + ", default " + std::to_string(fallback_.x) + "x" + std::to_string(fallback_.y) +
+                          ", at most " + std::to_string(kMaxImageSide) + " on a side",
+                 group);
+}
+
+glm::ivec2 SizeOption::read(std::vector<std::string>& errors) const {
+    const auto text = text_.value(errors);
+    if (!text) return fallback_;
+    if (const auto size = parse_size(*text)) return *size;
+    errors.push_back(text_.not_accepted(*text));
+    return fallback_;
+}
+
+void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes) {
+    app.add_flag("--teacher-notes", teacher_notes, "show each lesson step's notes for the teacher")
+        ->group(kPresentationGroup);
+}
+
+LabOptions::LabOptions()
+    : lesson_("--lesson", "FILE", "a lesson file (.toml)"),
+      step_("--step", "N", "a step number (1 is the first)"),
+      state_("--state", "FILE", "a file of KEY=VALUE lines, or a lesson (.toml)"),
+      set_("--set", "KEY=VALUE", "KEY=VALUE (shadelab params lists the keys)"),
+      ui_scale_("--ui-scale", "F", "a number from " + format_float(kMinUiScale) + " to " + format_float(kMaxUiScale)),
+      shaders_("--shaders", "DIR", "a folder of GLSL files") {}
+
+void LabOptions::add_to(CLI::App& app) {
+    lesson_.add_to(app, "a lesson (.toml): the state of its step N, and its pane", kLessonGroup);
+    step_.add_to(app, "with a lesson: its step N (default 1; in the window: where you left off)", kLessonGroup);
+    state_.add_to(app, "a file of KEY=VALUE lines ('#' starts a comment), or a lesson (.toml) at --step N", kStateGroup);
+    set_.add_to(app, "set one parameter (repeatable; applied last; shadelab params lists them)", kStateGroup);
+    app.add_flag("--present", present_, "classroom mode: high contrast, UI scale 1.5, fullscreen in the window")
+        ->group(kPresentationGroup);
+    ui_scale_.add_to(app, "fonts and panels F times larger (0.5 to 4)", kPresentationGroup);
+    app.add_flag("--high-contrast", high_contrast_, "white on black, bright frames")->group(kPresentationGroup);
+    add_teacher_notes_flag(app, teacher_notes_);
+    shaders_.add_to(app, "load the GLSL files from DIR (also: SHADELAB_SHADERS)", kPresentationGroup);
+}
+
+LabSetup LabOptions::read(const LabState& base, std::vector<std::string>& errors) const {
+    LabSetup setup;
+    setup.state = base;
+    int step = 1;
+    if (const auto text = step_.value(errors)) {
+        if (const auto n = parse_int(*text)) step = *n;
+        else errors.push_back(step_.not_accepted(*text));
+        setup.step = std::size_t(std::max(step - 1, 0));
+    }
+    read_look(setup, errors);
+    if (const auto shaders = shaders_.value(errors)) setup.shaders = *shaders;
+    read_state(setup, step, errors);
+    return setup;
+}
+
+void LabOptions::read_look(LabSetup& setup, std::vector<std::string>& errors) const {
+    setup.present = present_;
+    setup.teacher_notes = teacher_notes_;
+    if (high_contrast_) setup.look.theme = Theme::HighContrast;
+    if (present_) setup.look = Look{kPresenterUiScale, Theme::HighContrast};
+    if (const auto text = ui_scale_.value(errors)) {
+        const auto scale = parse_float(*text);
+        if (scale && *scale >= kMinUiScale && *scale <= kMaxUiScale) setup.look.ui_scale = *scale;
+        else errors.push_back(ui_scale_.not_accepted(*text));
+    }
+}
+
+void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>& errors) const {
+    const auto lesson_file = lesson_.value(errors);
+    if (lesson_file) {
+        setup.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
+        if (setup.lesson) setup.state = apply_step(LabState{}, *setup.lesson, std::size_t(step - 1));   // the step alone
+    }
+    const std::vector<std::string> state_files = state_.values(errors);
+    for (const auto& file : state_files) apply_state_file(setup.state, file, step, errors);
+    const bool lesson_state = std::any_of(state_files.begin(), state_files.end(),
+                                          [](const std::string& f) { return fs::path(f).extension() == ".toml"; });
+    if (setup.step && !lesson_file && !lesson_state)
+        errors.push_back("--step needs a lesson: --lesson FILE.toml or --state FILE.toml");
+    setup.assignments = set_.values(errors);
+    for (const auto& assignment : setup.assignments)
+        if (auto error = apply_assignment(setup.state, assignment)) errors.push_back("--set " + *error);
+    for (auto& e : validate(setup.state)) errors.push_back(std::move(e));
+}
+
+}  // namespace shadelab

@@ -1,0 +1,38 @@
+// The window's command line, `shadelab [options]`: its bad input is refused before any window
+// opens, with the same messages as the subcommands'.
+#include "cli/cli_fixture.h"
+
+namespace shadelab::test {
+namespace {
+
+using WindowOptions = CliTest;
+
+TEST_F(WindowOptions, ALessonWithoutAFileNeedsAValue) {
+    EXPECT_BAD_INPUT(shadelab({"--lesson"}), "shadelab: --lesson needs a value: a lesson file (.toml)");
+    EXPECT_BAD_INPUT(shadelab({"--lesson", "--present"}), "shadelab: --lesson needs a value: a lesson file (.toml)");
+}
+
+TEST_F(WindowOptions, AMissingLessonIsNamed) {
+    EXPECT_BAD_INPUT(shadelab({"--lesson", "no-such.toml"}), "shadelab: --lesson no-such.toml: cannot open");
+}
+
+TEST_F(WindowOptions, EveryBadValueIsALine) {
+    EXPECT_BAD_INPUT(shadelab({"--size", "abc", "--benchmark-frames", "0", "--screenshot", "shot.jpg", "--set", "colour=1"}),
+                     "shadelab: --size 'abc' is not accepted: expected WxH, each side from 1 to 8192 (for example 1440x900)",
+                     "shadelab: --benchmark-frames '0' is not accepted: expected a positive integer",
+                     "shadelab: --screenshot 'shot.jpg' must end in .png", "shadelab: --set unknown key 'colour'");
+}
+
+TEST_F(WindowOptions, AnUnknownOptionGetsTheLikelySpelling) {
+    EXPECT_BAD_INPUT(shadelab({"--save-sate", "after.state"}),
+                     "shadelab: unknown option '--save-sate' (did you mean '--save-state'? accepted: --lesson FILE, ");
+}
+
+TEST_F(WindowOptions, ALessonFileWithoutTheOptionSaysHowToOpenIt) {
+    EXPECT_BAD_INPUT(shadelab({"welcome.toml"}),
+                     "shadelab: unknown command 'welcome.toml' (a lesson opens with --lesson welcome.toml; accepted: "
+                     "render, params, check-lesson, shots, script, handout, --help, --version)");
+}
+
+}  // namespace
+}  // namespace shadelab::test
