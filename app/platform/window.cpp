@@ -14,6 +14,7 @@
 #include <imgui_impl_glfw.h>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 namespace shadelab {
 
@@ -27,43 +28,153 @@ namespace {
 
 constexpr int kSettleFrames = 3;   // ImGui sizes auto-fitting windows over the first frames (as headless)
 
-// Between fullscreen on the monitor the window is on (or the primary one) and the window size.
-void toggle_fullscreen(GLFWwindow* window) {
-    static int x = 100, y = 100, width = 1440, height = 900;   // the windowed placement to go back to
-    if (glfwGetWindowMonitor(window)) {
-        glfwSetWindowMonitor(window, nullptr, x, y, width, height, GLFW_DONT_CARE);
-        return;
-    }
-    glfwGetWindowPos(window, &x, &y);
-    glfwGetWindowSize(window, &width, &height);
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    if (!monitor) return;
-    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-    glfwSetWindowMonitor(window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
-}
-
-// Every key press goes to the lab's queue as it happens (ImGui's backend passes keys on to this),
-// so even a tap shorter than a frame counts. Ctrl+Q quits; F11 toggles fullscreen.
-void record_key(GLFWwindow* window, int key, int, int action, int mods) {
-    if (action != GLFW_PRESS) return;
-    if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
-    if (key == GLFW_KEY_F11) toggle_fullscreen(window);
-    auto* queue = static_cast<std::vector<KeyPress>*>(glfwGetWindowUserPointer(window));
-    if (queue) queue->push_back({key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
-}
-
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
 }
 
-GLFWwindow* open_window(glm::ivec2 size) {
+// The GLFW window with its OpenGL 3.3 core context, and what belongs to it: the key presses the
+// lab has not seen yet, and the windowed placement to go back to from fullscreen.
+class LabWindow {
+public:
+    // Opens it and makes its context current with the GL functions loaded; nullptr after a message.
+    static std::unique_ptr<LabWindow> open(glm::ivec2 size, bool vsync);
+    ~LabWindow() { glfwDestroyWindow(window_); }
+    LabWindow(const LabWindow&) = delete;
+    LabWindow& operator=(const LabWindow&) = delete;
+
+    GLFWwindow* glfw() const { return window_; }
+    // Between fullscreen on the primary monitor and the window's last placement.
+    void toggle_fullscreen();
+    // The presses since the last call, in order.
+    std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
+
+private:
+    LabWindow(GLFWwindow* window, glm::ivec2 size);
+    static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
+
+    GLFWwindow* window_;
+    std::vector<KeyPress> key_presses_;
+    glm::ivec2 windowed_position_{100, 100};
+    glm::ivec2 windowed_size_;
+};
+
+std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);   // HiDPI: the window keeps its size in points
     glfwWindowHint(GLFW_AUTO_ICONIFY, GLFW_FALSE);      // fullscreen on a projector stays up when focus moves
-    return glfwCreateWindow(size.x, size.y, "ShadeLab", nullptr, nullptr);
+    GLFWwindow* window = glfwCreateWindow(size.x, size.y, "ShadeLab", nullptr, nullptr);
+    if (!window) {
+        std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
+        return nullptr;
+    }
+    std::unique_ptr<LabWindow> lab_window(new LabWindow(window, size));
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(vsync ? 1 : 0);
+    if (!gladLoadGL(glfwGetProcAddress)) {
+        std::cerr << "shadelab: cannot load OpenGL 3.3 core functions\n";
+        return nullptr;
+    }
+    return lab_window;
+}
+
+LabWindow::LabWindow(GLFWwindow* window, glm::ivec2 size) : window_(window), windowed_size_(size) {
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, record_key);   // before ImGui's backend is installed, which chains to it
+}
+
+void LabWindow::toggle_fullscreen() {
+    if (glfwGetWindowMonitor(window_)) {
+        glfwSetWindowMonitor(window_, nullptr, windowed_position_.x, windowed_position_.y, windowed_size_.x,
+                             windowed_size_.y, GLFW_DONT_CARE);
+        return;
+    }
+    glfwGetWindowPos(window_, &windowed_position_.x, &windowed_position_.y);
+    glfwGetWindowSize(window_, &windowed_size_.x, &windowed_size_.y);
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!monitor) return;
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+}
+
+// Every key press goes to the queue as it happens (ImGui's backend passes keys on to this), so
+// even a tap shorter than a frame counts. Ctrl+Q quits; F11 toggles fullscreen.
+void LabWindow::record_key(GLFWwindow* window, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(window));
+    if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    if (key == GLFW_KEY_F11) self->toggle_fullscreen();
+    self->key_presses_.push_back({key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
+}
+
+// One frame of the lab into the window's framebuffer (not yet shown).
+void draw_frame(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, glm::ivec2 framebuffer) {
+    ImGui_ImplGlfw_NewFrame();
+    imgui.new_frame();
+    const std::vector<KeyPress> presses = window.take_key_presses();
+    view.ui.keys_pressed.insert(view.ui.keys_pressed.end(), presses.begin(), presses.end());
+    view.frame(state, framebuffer, imgui.fonts());
+    imgui.render();
+}
+
+void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, glm::ivec2 framebuffer) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << frames << " frames in " << seconds << " s: " << double(frames) / seconds << " frames per second at "
+              << framebuffer.x << "x" << framebuffer.y << "\n";
+}
+
+// Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
+int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, const WindowOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    int frames = 0;
+    while (!glfwWindowShouldClose(window.glfw())) {
+        glfwPollEvents();
+        glm::ivec2 framebuffer;
+        glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
+        if (framebuffer.x == 0 || framebuffer.y == 0) {   // minimised
+            glfwWaitEvents();
+            continue;
+        }
+        draw_frame(window, imgui, view, state, framebuffer);
+        ++frames;
+        if (!options.screenshot.empty() && frames == kSettleFrames) {
+            const auto error = write_png(options.screenshot, Renderer::read_pixels(framebuffer));
+            if (error) std::cerr << "shadelab: " << *error << "\n";
+            return error ? 2 : 0;
+        }
+        glfwSwapBuffers(window.glfw());
+        if (options.benchmark_frames > 0 && frames == options.benchmark_frames) {
+            print_frame_rate(frames, start, framebuffer);
+            return 0;
+        }
+    }
+    return 0;
+}
+
+// The lab in the open window: ImGui on it, the view, the lesson if there is one; the exit status.
+int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
+    float content_scale = 1.0f;
+    glfwGetWindowContentScale(window.glfw(), &content_scale, nullptr);
+    ImGuiSession imgui(content_scale * options.look.ui_scale, options.look.theme);
+    ImGui_ImplGlfw_InitForOpenGL(window.glfw(), true);
+    int status = 0;
+    try {
+        LabView view(find_shader_directory(options.shaders));
+        std::unique_ptr<LessonSession> lesson;
+        if (options.lesson) {
+            lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);
+            for (const std::string& assignment : options.assignments) apply_assignment(state, assignment);
+        }
+        if (options.fullscreen) window.toggle_fullscreen();
+        status = run_frames(window, imgui, view, state, options);
+    } catch (const ShaderError& e) {
+        std::cerr << "shadelab: " << e.what() << "\n";
+        status = 1;
+    }
+    ImGui_ImplGlfw_Shutdown();
+    return status;
 }
 
 }  // namespace
@@ -71,82 +182,15 @@ GLFWwindow* open_window(glm::ivec2 size) {
 int run_window(LabState state, const WindowOptions& options) {
     glfwSetErrorCallback(report_glfw_error);
     if (!glfwInit()) return 1;
-    GLFWwindow* window = open_window(options.size);
-    if (!window) {
-        std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
-        glfwTerminate();
-        return 1;
-    }
-    glfwMakeContextCurrent(window);
-    glfwSwapInterval(options.benchmark_frames > 0 ? 0 : 1);
-    if (!gladLoadGL(glfwGetProcAddress)) {
-        std::cerr << "shadelab: cannot load OpenGL 3.3 core functions\n";
-        glfwDestroyWindow(window);
-        glfwTerminate();
-        return 1;
-    }
-
-    int status = 0;
-    {
-        float content_scale = 1.0f;
-        glfwGetWindowContentScale(window, &content_scale, nullptr);
-        ImGuiSession imgui(content_scale * options.look.ui_scale, options.look.theme);
-        std::vector<KeyPress> key_queue;
-        glfwSetWindowUserPointer(window, &key_queue);
-        glfwSetKeyCallback(window, record_key);   // before ImGui's, which chains to it
-        ImGui_ImplGlfw_InitForOpenGL(window, true);
-        try {
-            LabView view(find_shader_directory(options.shaders));
-            std::unique_ptr<LessonSession> lesson;
-            if (options.lesson) {
-                lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);
-                for (const std::string& assignment : options.assignments) apply_assignment(state, assignment);
+    int status = 1;
+    if (const auto window = LabWindow::open(options.size, options.benchmark_frames == 0)) {
+        status = run_lab(*window, state, options);
+        if (!options.save_state.empty())
+            if (auto e = write_text_file(options.save_state, format_state(state))) {
+                std::cerr << "shadelab: " << *e << "\n";
+                status = 2;
             }
-            if (options.fullscreen) toggle_fullscreen(window);
-            const auto start = std::chrono::steady_clock::now();
-            int frames = 0;
-            while (!glfwWindowShouldClose(window)) {
-                glfwPollEvents();
-                glm::ivec2 framebuffer;
-                glfwGetFramebufferSize(window, &framebuffer.x, &framebuffer.y);
-                if (framebuffer.x == 0 || framebuffer.y == 0) {   // minimised
-                    glfwWaitEvents();
-                    continue;
-                }
-                ImGui_ImplGlfw_NewFrame();
-                imgui.new_frame();
-                view.ui.keys_pressed.insert(view.ui.keys_pressed.end(), key_queue.begin(), key_queue.end());
-                key_queue.clear();
-                view.frame(state, framebuffer, imgui.fonts());
-                imgui.render();
-                if (!options.screenshot.empty() && ++frames == kSettleFrames) {
-                    if (auto e = write_png(options.screenshot, Renderer::read_pixels(framebuffer))) {
-                        std::cerr << "shadelab: " << *e << "\n";
-                        status = 2;
-                    }
-                    break;
-                }
-                glfwSwapBuffers(window);
-                if (options.benchmark_frames > 0 && ++frames == options.benchmark_frames) {
-                    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                    std::cout << frames << " frames in " << seconds << " s: " << double(frames) / seconds
-                              << " frames per second at " << framebuffer.x << "x" << framebuffer.y << "\n";
-                    break;
-                }
-            }
-        } catch (const ShaderError& e) {
-            std::cerr << "shadelab: " << e.what() << "\n";
-            status = 1;
-        }
-        ImGui_ImplGlfw_Shutdown();
-        glfwSetWindowUserPointer(window, nullptr);
     }
-    if (!options.save_state.empty())
-        if (auto e = write_text_file(options.save_state, format_state(state))) {
-            std::cerr << "shadelab: " << *e << "\n";
-            status = 2;
-        }
-    glfwDestroyWindow(window);
     glfwTerminate();
     return status;
 }
