@@ -1,5 +1,6 @@
-// A test script as data: what script_parser.h reads from a .script file and script_runner.h runs.
-// Each action keeps its line, so every message at run time can say "FILE:LINE: ...".
+// A test script as data (the format: tests/scripts/README.md): what script_parser.h reads from a
+// .script file and script_runner.h runs. Each action keeps its line, so every message at run time
+// can say "FILE:LINE: ...".
 #pragma once
 #include "lessons/lesson.h"
 #include "ui/ui_state.h"
@@ -62,7 +63,7 @@ struct Capture {
     std::filesystem::path file;   // relative to the output folder
 };
 
-// expect KEY=VALUE | KEY != VALUE | KEY MIN..MAX | KEY >= X | KEY <= X (a state or readout key).
+// An expectation on the value of a state or readout key.
 struct ExpectValue {
     Requirement requirement;
     bool differs = false;   // KEY != VALUE: requirement.equals must not hold
@@ -80,20 +81,21 @@ struct ExpectAnswer {
     bool right = true;
 };
 
-using ScriptActionKind = std::variant<OpenLesson, SetValues, LoadState, ShowPanel, Click, DragMouse, Scroll, PressKeys,
-                                      StepTo, ChooseAnswer, RunFrames, Capture, ExpectValue, ExpectPicked, ExpectStep,
-                                      ExpectCheck, ExpectAnswer>;
+// What one line of a script does, with everything it needs.
+using ScriptAction = std::variant<OpenLesson, SetValues, LoadState, ShowPanel, Click, DragMouse, Scroll, PressKeys,
+                                  StepTo, ChooseAnswer, RunFrames, Capture, ExpectValue, ExpectPicked, ExpectStep,
+                                  ExpectCheck, ExpectAnswer>;
 
-struct ScriptAction {
+struct ScriptLine {
     int line = 0;
     std::string text;   // the line as written (without its comment), for messages
-    ScriptActionKind kind;
+    ScriptAction action;
 };
 
 struct Script {
     std::filesystem::path file;
     glm::ivec2 size{1280, 800};
-    std::vector<ScriptAction> actions;
+    std::vector<ScriptLine> lines;   // the lines with an action, in order
 };
 
 }  // namespace shadelab

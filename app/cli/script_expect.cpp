@@ -19,7 +19,7 @@ std::string join(const std::vector<std::string>& words) {
 }
 
 // "KEY=VALUE", "KEY != VALUE", "KEY MIN..MAX", "KEY >= X", "KEY <= X".
-std::optional<ScriptActionKind> parse_value(const std::string& text, std::string& error) {
+std::optional<ScriptAction> parse_value(const std::string& text, std::string& error) {
     ExpectValue expect;
     Requirement& r = expect.requirement;
     std::string op;
@@ -56,7 +56,7 @@ std::optional<ScriptActionKind> parse_value(const std::string& text, std::string
         r.equals = key->text_form(value);
         if (!r.equals) error = "expect: " + r.key + " '" + value + "' is not accepted (" + key->accepted() + ")";
         expect.differs = op == "!=";
-        return r.equals ? std::optional<ScriptActionKind>(expect) : std::nullopt;
+        return r.equals ? std::optional<ScriptAction>(expect) : std::nullopt;
     }
     if (!key->is_number()) {
         error = "expect: " + r.key + " is not a number (accepted: " + r.key + "=VALUE or " + r.key + " != VALUE)";
@@ -78,7 +78,7 @@ std::optional<ScriptActionKind> parse_value(const std::string& text, std::string
     return expect;
 }
 
-const LessonPlayer& open_lesson(const ExpectContext& c, const char* what) {
+const LessonPlayer& require_open_lesson(const ExpectContext& c, const char* what) {
     if (!c.lesson) throw ScriptError(std::string(what) + " needs a lesson open (lesson FILE)");
     return *c.lesson;
 }
@@ -95,7 +95,7 @@ std::optional<std::string> check_value(const ExpectValue& e, const ExpectContext
 }
 
 std::optional<std::string> check_task(const ExpectCheck& e, const ExpectContext& c) {
-    const LessonPlayer& lesson = open_lesson(c, "expect check");
+    const LessonPlayer& lesson = require_open_lesson(c, "expect check");
     if (!lesson.current().check || !std::holds_alternative<Task>(*lesson.current().check))
         throw ScriptError("expect check: " + step_name(lesson) + " has no task");
     const CheckResult* result = lesson.task_result();
@@ -108,7 +108,7 @@ std::optional<std::string> check_task(const ExpectCheck& e, const ExpectContext&
 }
 
 std::optional<std::string> check_answer(const ExpectAnswer& e, const ExpectContext& c) {
-    const LessonPlayer& lesson = open_lesson(c, "expect answer");
+    const LessonPlayer& lesson = require_open_lesson(c, "expect answer");
     const Choice* choice = lesson.current().check ? std::get_if<Choice>(&*lesson.current().check) : nullptr;
     if (!choice) throw ScriptError("expect answer: " + step_name(lesson) + " has no question");
     const auto chosen = lesson.chosen_answer();
@@ -120,7 +120,7 @@ std::optional<std::string> check_answer(const ExpectAnswer& e, const ExpectConte
 
 }  // namespace
 
-std::optional<ScriptActionKind> parse_expectation(const std::vector<std::string>& words, std::string& error) {
+std::optional<ScriptAction> parse_expectation(const std::vector<std::string>& words, std::string& error) {
     const std::size_t n = words.size();
     const std::string first = n > 0 ? words[0] : "";
     const std::string second = n > 1 ? words[1] : "";
@@ -149,18 +149,18 @@ std::optional<ScriptActionKind> parse_expectation(const std::vector<std::string>
     return parse_value(join(words), error);
 }
 
-bool is_expectation(const ScriptActionKind& a) {
+bool is_expectation(const ScriptAction& a) {
     return std::holds_alternative<ExpectValue>(a) || std::holds_alternative<ExpectPicked>(a) ||
            std::holds_alternative<ExpectStep>(a) || std::holds_alternative<ExpectCheck>(a) ||
            std::holds_alternative<ExpectAnswer>(a);
 }
 
-std::optional<std::string> check_expectation(const ScriptActionKind& action, const ExpectContext& c) {
+std::optional<std::string> check_expectation(const ScriptAction& action, const ExpectContext& c) {
     if (const auto* e = std::get_if<ExpectValue>(&action)) return check_value(*e, c);
     if (const auto* e = std::get_if<ExpectCheck>(&action)) return check_task(*e, c);
     if (const auto* e = std::get_if<ExpectAnswer>(&action)) return check_answer(*e, c);
     if (const auto* e = std::get_if<ExpectStep>(&action)) {
-        const LessonPlayer& lesson = open_lesson(c, "expect step");
+        const LessonPlayer& lesson = require_open_lesson(c, "expect step");
         if (lesson.step() == e->step) return std::nullopt;
         return "the lesson shows " + step_name(lesson) + ", not step " + std::to_string(e->step + 1);
     }

@@ -1,4 +1,5 @@
-// A script's `expect` lines: their syntax (after the word "expect") and whether one holds now.
+// A script's `expect` lines (tests/scripts/README.md): reading one (after the word "expect") and
+// whether it holds now.
 // Values are judged by evaluate_task with a one-requirement task, so a script says what differed
 // in the same words the lesson pane uses ("blinn_exponent is 40, needs 100..160").
 #pragma once
@@ -20,7 +21,7 @@ struct ScriptError : std::runtime_error {
 };
 
 // words: the line's words after "expect". nullopt and error (what is wrong, what is accepted).
-std::optional<ScriptActionKind> parse_expectation(const std::vector<std::string>& words, std::string& error);
+std::optional<ScriptAction> parse_expectation(const std::vector<std::string>& words, std::string& error);
 
 // What the script's expectations look at, as of the last frame.
 struct ExpectContext {
@@ -32,8 +33,8 @@ struct ExpectContext {
 // nullopt when the expectation holds, else what differed ("shading is gouraud, needs phong").
 // Throws ScriptError when it cannot be asked (a lesson expectation with no lesson open, ...).
 // Precondition: action holds one of the Expect* kinds.
-std::optional<std::string> check_expectation(const ScriptActionKind& action, const ExpectContext& context);
+std::optional<std::string> check_expectation(const ScriptAction& action, const ExpectContext& context);
 
-bool is_expectation(const ScriptActionKind& action);
+bool is_expectation(const ScriptAction& action);
 
 }  // namespace shadelab

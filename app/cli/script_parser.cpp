@@ -78,23 +78,23 @@ public:
     LineParser(const fs::path& script, glm::ivec2 size, std::vector<std::string> words)
         : script_(script), size_(size), words_(std::move(words)) {}
 
-    std::optional<ScriptActionKind> parse(std::string& error);
+    std::optional<ScriptAction> parse(std::string& error);
 
 private:
-    std::optional<ScriptActionKind> fail(std::string message) {
+    std::optional<ScriptAction> fail(std::string message) {
         error_ = std::move(message);
         return std::nullopt;
     }
     std::optional<glm::vec2> pixel(std::size_t at);
-    std::optional<ScriptActionKind> lesson();
-    std::optional<ScriptActionKind> set();
-    std::optional<ScriptActionKind> state();
-    std::optional<ScriptActionKind> click();
-    std::optional<ScriptActionKind> drag();
-    std::optional<ScriptActionKind> scroll();
-    std::optional<ScriptActionKind> key();
-    std::optional<ScriptActionKind> step();
-    std::optional<ScriptActionKind> capture();
+    std::optional<ScriptAction> lesson();
+    std::optional<ScriptAction> set();
+    std::optional<ScriptAction> state();
+    std::optional<ScriptAction> click();
+    std::optional<ScriptAction> drag();
+    std::optional<ScriptAction> scroll();
+    std::optional<ScriptAction> key();
+    std::optional<ScriptAction> step();
+    std::optional<ScriptAction> capture();
     fs::path relative(const std::string& path) const { return lesson_folder(script_) / path; }
 
     const fs::path& script_;
@@ -103,10 +103,10 @@ private:
     std::string error_;
 };
 
-std::optional<ScriptActionKind> LineParser::parse(std::string& error) {
+std::optional<ScriptAction> LineParser::parse(std::string& error) {
     const std::string& action = words_[0];
     const std::size_t n = words_.size();
-    std::optional<ScriptActionKind> result;
+    std::optional<ScriptAction> result;
     if (action == "lesson") result = lesson();
     else if (action == "set") result = set();
     else if (action == "state") result = state();
@@ -151,7 +151,7 @@ std::optional<glm::vec2> LineParser::pixel(std::size_t at) {
     return std::nullopt;
 }
 
-std::optional<ScriptActionKind> LineParser::lesson() {
+std::optional<ScriptAction> LineParser::lesson() {
     const std::size_t n = words_.size();
     if (n != 2 && !(n == 4 && words_[2] == "step")) return fail("lesson needs a file and optionally a step: lesson FILE [step N]");
     const auto step = n == 4 ? parse_count(words_[3], 100000) : std::optional<int>(1);
@@ -170,7 +170,7 @@ std::optional<ScriptActionKind> LineParser::lesson() {
     return open;
 }
 
-std::optional<ScriptActionKind> LineParser::set() {
+std::optional<ScriptAction> LineParser::set() {
     if (words_.size() < 2) return fail("set needs at least one KEY=VALUE (as --set takes it)");
     SetValues values;
     LabState scratch;
@@ -189,7 +189,7 @@ std::optional<ScriptActionKind> LineParser::set() {
     return values;
 }
 
-std::optional<ScriptActionKind> LineParser::state() {
+std::optional<ScriptAction> LineParser::state() {
     if (words_.size() != 2) return fail("state needs one file of KEY=VALUE lines (state FILE)");
     LoadState load{relative(words_[1]), {}};
     std::string error;
@@ -202,7 +202,7 @@ std::optional<ScriptActionKind> LineParser::state() {
     return load;
 }
 
-std::optional<ScriptActionKind> LineParser::click() {
+std::optional<ScriptAction> LineParser::click() {
     const std::size_t n = words_.size();
     if (n != 3 && !(n == 4 && words_[3] == "right")) return fail("click needs a pixel and optionally right: click X Y [right]");
     const auto at = pixel(1);
@@ -210,7 +210,7 @@ std::optional<ScriptActionKind> LineParser::click() {
     return Click{*at, n == 4 ? MouseButton::Right : MouseButton::Left};
 }
 
-std::optional<ScriptActionKind> LineParser::drag() {
+std::optional<ScriptAction> LineParser::drag() {
     constexpr const char* usage = "drag X1 Y1 X2 Y2 [right|shift] [steps N]";
     if (words_.size() < 5) return fail(std::string("drag needs two pixels: ") + usage);
     const auto from = pixel(1);
@@ -234,7 +234,7 @@ std::optional<ScriptActionKind> LineParser::drag() {
     return d;
 }
 
-std::optional<ScriptActionKind> LineParser::scroll() {
+std::optional<ScriptAction> LineParser::scroll() {
     const std::size_t n = words_.size();
     if (n != 2 && !(n == 5 && words_[2] == "at")) return fail("scroll needs a number of notches: scroll N [at X Y]");
     const auto wheel = parse_float(words_[1]);
@@ -248,7 +248,7 @@ std::optional<ScriptActionKind> LineParser::scroll() {
     return s;
 }
 
-std::optional<ScriptActionKind> LineParser::key() {
+std::optional<ScriptAction> LineParser::key() {
     if (words_.size() < 2) return fail("key needs at least one key name");
     PressKeys presses;
     for (std::size_t i = 1; i < words_.size(); ++i) {
@@ -261,7 +261,7 @@ std::optional<ScriptActionKind> LineParser::key() {
     return presses;
 }
 
-std::optional<ScriptActionKind> LineParser::step() {
+std::optional<ScriptAction> LineParser::step() {
     if (words_.size() != 2) return fail("step needs one of next, previous, reset or a step number");
     const std::string& to = words_[1];
     if (to == "next") return StepTo{StepTo::Next, 0};
@@ -271,7 +271,7 @@ std::optional<ScriptActionKind> LineParser::step() {
     return fail("step '" + to + "' is not accepted (accepted: next, previous, reset, or a step number from 1)");
 }
 
-std::optional<ScriptActionKind> LineParser::capture() {
+std::optional<ScriptAction> LineParser::capture() {
     if (words_.size() != 2) return fail("capture needs one file name (capture FILE.png)");
     const fs::path file = words_[1];
     if (file.extension() != ".png") return fail("capture '" + words_[1] + "' must end in .png");
@@ -307,7 +307,7 @@ ScriptParseResult parse_script(std::string_view text, const fs::path& file) {
         size_allowed = false;
         std::string error;
         auto action = LineParser(file, script.size, std::move(words)).parse(error);
-        if (action) script.actions.push_back({line_number, content, std::move(*action)});
+        if (action) script.lines.push_back({line_number, content, std::move(*action)});
         else result.errors.push_back(where + error);
     }
     if (result.errors.empty()) result.script = std::move(script);

@@ -22,12 +22,12 @@ public:
 
 private:
     void perform(const ScriptAction& action);
-    void expect(const ScriptAction& action);
+    void expect(const ScriptLine& line);
     void apply(const std::vector<std::string>& errors);
     void go_to(const StepTo& to);
     void answer(const ChooseAnswer& choose);
     void capture(const Capture& capture);
-    LessonPlayer& player(const char* what);
+    LessonPlayer& require_lesson(const char* what);
     void frame() { lab_.frame(state_); }
 
     const Script& script_;
@@ -40,12 +40,12 @@ private:
 
 ScriptOutcome Runner::run() {
     frame();   // the first frame lays out the view, so the first click knows where it lands
-    for (const ScriptAction& action : script_.actions) {
+    for (const ScriptLine& line : script_.lines) {
         try {
-            if (is_expectation(action.kind)) expect(action);
-            else perform(action);
+            if (is_expectation(line.action)) expect(line);
+            else perform(line.action);
         } catch (const ScriptError& e) {
-            err_ << script_.file.string() << ":" << action.line << ": " << e.what() << "\n";
+            err_ << script_.file.string() << ":" << line.line << ": " << e.what() << "\n";
             outcome_.exit_code = kExitBadInput;
             return outcome_;
         }
@@ -54,12 +54,12 @@ ScriptOutcome Runner::run() {
     return outcome_;
 }
 
-void Runner::expect(const ScriptAction& action) {
+void Runner::expect(const ScriptLine& line) {
     ++outcome_.expectations;
     const ExpectContext context{state_, lab_.view().info().readout, lab_.lesson()};
-    if (const auto differed = check_expectation(action.kind, context)) {
+    if (const auto differed = check_expectation(line.action, context)) {
         ++outcome_.failed;
-        err_ << script_.file.string() << ":" << action.line << ": " << action.text << ": " << *differed << "\n";
+        err_ << script_.file.string() << ":" << line.line << ": " << line.text << ": " << *differed << "\n";
     }
 }
 
@@ -100,16 +100,16 @@ void Runner::perform(const ScriptAction& action) {
                    [&](const Capture& a) { capture(a); },
                    [&](const auto&) {},   // expectations: expect()
                },
-               action.kind);
+               action);
 }
 
-LessonPlayer& Runner::player(const char* what) {
+LessonPlayer& Runner::require_lesson(const char* what) {
     if (!lab_.lesson()) throw ScriptError(std::string(what) + " needs a lesson open first (lesson FILE)");
     return *lab_.lesson();
 }
 
 void Runner::go_to(const StepTo& to) {
-    LessonPlayer& p = player("step");
+    LessonPlayer& p = require_lesson("step");
     switch (to.kind) {
         case StepTo::Next: p.next(state_); break;
         case StepTo::Previous: p.previous(state_); break;
@@ -125,7 +125,7 @@ void Runner::go_to(const StepTo& to) {
 }
 
 void Runner::answer(const ChooseAnswer& choose) {
-    LessonPlayer& p = player("answer");
+    LessonPlayer& p = require_lesson("answer");
     const std::string step = "step " + std::to_string(p.step() + 1);
     const Choice* choice = p.current().check ? std::get_if<Choice>(&*p.current().check) : nullptr;
     if (!choice) throw ScriptError("answer: " + step + " has no question");
