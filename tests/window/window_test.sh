@@ -3,7 +3,8 @@
 # `render --ui` of the same state; (2) mouse input through the X server and GLFW: a drag on empty
 # space orbits the camera, a click on the sphere picks it, a key switches the shading, Ctrl+Q quits
 # and the state is saved; (3) a lesson: arrow and page keys change steps, progress is saved, and
-# the next session resumes where the student left off.
+# the next session resumes where the student left off. Every step waits on a condition (the
+# window's pixels on the X server's screen, the progress file), for a bounded time; none sleeps.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 compare=$2 work=$3
@@ -15,19 +16,46 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # LeakSanitizer cannot name (so no suppression can match them); memory errors are still checked.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
+# poll SECONDS CMD...: runs CMD until it succeeds, for at most SECONDS; its status says which.
+poll() {
+    local deadline=$((SECONDS + $1))
+    shift
+    until "$@"; do
+        ((SECONDS < deadline)) || return 1
+        sleep 0.02   # between tries, to leave the CPU to the program under test
+    done
+}
+# wait_for SECONDS CMD...: the same, and after SECONDS the test fails naming what it waited for.
+wait_for() {
+    local seconds=$1
+    shift
+    poll "$seconds" "$@" || fail "waited ${seconds} s for: $*"
+}
+
 # A private X server on a free display number; -noreset keeps the pointer where the test puts it
-# (a reset, each time the last client leaves, would centre it over the window).
+# (a reset, each time the last client leaves, would centre it over the window). The screen is
+# also a file (-fbdir, in XWD format) whose pixels say what the window shows; -nocursor keeps the
+# pointer out of them.
 display=""
 for n in $(seq 90 120); do
     if [[ ! -e /tmp/.X$n-lock && ! -e /tmp/.X11-unix/X$n ]]; then display=:$n; break; fi
 done
 [[ -n $display ]] || fail "no free X display number"
-Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp -noreset >"$work/xvfb.log" 2>&1 &
+mkdir -p "$work/screen"
+Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp -noreset -nocursor -fbdir "$work/screen" >"$work/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
 export DISPLAY=$display
-for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+wait_for 30 xdotool getmouselocation
 xdotool mousemove 1599 999   # keep the pointer off the window: hover highlights would differ
+
+# pixel X Y: the colour on the screen there, as rrggbb. The XWD header gives where the pixels start
+# (after itself and the colour map) and the bytes a row; each pixel is 4 bytes, blue first.
+screen=$work/screen/Xvfb_screen0
+read -r header_size row_bytes colours < <(od -An -tu4 --endian=big -N80 "$screen" | xargs | awk '{print $1, $13, $20}')
+pixel() { od -An -tx1 -j $((header_size + 12 * colours + $2 * row_bytes + 4 * $1)) -N3 "$screen" | awk '{print $3 $2 $1}'; }
+pixel_is() { [[ $(pixel "$1" "$2") == "$3" ]]; }
+pixel_is_not() { [[ $(pixel "$1" "$2") != "$3" ]]; }
 
 state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gouraud --set tessellation=24
        --set show.lobe_plot=on)
@@ -39,25 +67,41 @@ timeout 120 "$shadelab" render --ui --size 1000x700 "${state[@]}" --out "$work/h
 echo "parity: window and headless frames match"
 
 # --- 2. mouse input through the window ---------------------------------------------------------
-timeout 60 "$shadelab" --size 1000x700 --set pick.active=off --save-state "$work/after.state" &
+# ImGui samples the mouse once a frame, so each step waits until the window shows its effect: a
+# press, moves and a release sent faster than a frame would read as one click. The 3D view is the
+# left 620 pixels, its background magenta here; the unit sphere sits in its middle (x 310, y 350).
+magenta=ff00ff
+timeout 60 "$shadelab" --size 1000x700 --set pick.active=off --set background=1,0,1 --save-state "$work/after.state" &
 app=$!
 window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
 xdotool windowmove --sync "$window" 0 0
 xdotool windowfocus --sync "$window"
-sleep 2   # the first frames compile shaders; ImGui samples the mouse once a frame, so go slowly
-# The 3D view is the left 620 pixels; the unit sphere sits in its middle (about x 310, y 350).
-xdotool mousemove 40 60 mousedown 1
-sleep 0.3
-for x in 60 80 100 120 140 160; do xdotool mousemove "$x" 60; sleep 0.1; done
-sleep 0.3
+wait_for 60 pixel_is 5 5 $magenta   # the first frame is drawn (its shaders compiled)
+centre() { pixel 310 350; }
+# Tab hides both panels and shows them again: a frame that shows each has read every event before it.
+all_events_read() {
+    xdotool key Tab
+    wait_for 30 pixel_is 990 350 $magenta
+    xdotool key Tab
+    wait_for 30 pixel_is_not 990 350 $magenta
+}
+# A left drag on empty space orbits: the sphere's centre changes colour. The press may reach ImGui in
+# the frame of the first moves (the drag then starts there), so move on until the orbit shows.
+before=$(centre)
+xdotool mousemove 200 60 mousedown 1
+for x in 180 160 140 120 100 80 60 40; do
+    xdotool mousemove "$x" 60
+    poll 5 pixel_is_not 310 350 "$before" && break
+done
 xdotool mouseup 1
-sleep 0.3
-xdotool mousemove 310 350 mousedown 1
-sleep 0.3
-xdotool mouseup 1
-sleep 0.5
+all_events_read   # the release too, or the click below would extend the drag
+orbited=$(centre)
+[[ $orbited != "$before" ]] || fail "the drag did not change the view"
 xdotool key 1   # a shortcut: flat shading (a quick tap, shorter than a frame, must count)
-sleep 0.3
+wait_for 30 pixel_is_not 310 350 "$orbited"
+flat=$(centre)
+xdotool mousemove 310 350 click 1   # a pick there: its gizmos cover the centre
+wait_for 30 pixel_is_not 310 350 "$flat"
 xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab exited with status $?"
 
@@ -78,12 +122,16 @@ app=$!
 window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
 xdotool windowmove --sync "$window" 0 0
 xdotool windowfocus --sync "$window"
-sleep 2
-for key in Right Right Next Prior Left; do xdotool key "$key"; sleep 0.3; done   # steps 2 3 4 3 2
+# Each step is saved as it is shown: wait for it before the next key (steps count from 0 there).
+progress=$work/data/shadelab/progress.toml
+at_step() { grep -qx "step_reached = $1" "$progress" 2>/dev/null; }
+for key_and_step in Right:1 Right:2 Next:3 Prior:2 Left:1; do   # steps 2 3 4 3 2
+    xdotool key "${key_and_step%:*}"
+    wait_for 30 at_step "${key_and_step#*:}"
+done
 xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab --lesson exited with status $?"
-grep -q '^step_reached = 1$' "$work/data/shadelab/progress.toml" ||
-    fail "the progress file does not say step 2: $(cat "$work/data/shadelab/progress.toml" 2>&1)"
+at_step 1 || fail "the progress file does not say step 2 after quitting: $(cat "$progress" 2>&1)"
 # Reopened without --step, the lesson resumes at step 2: the same pixels as that step headless.
 xdotool mousemove 1599 999   # off the window again: a hovered widget would differ
 timeout 120 "$shadelab" --size 1000x700 --lesson "$lesson" --screenshot "$work/lesson-window.png"
