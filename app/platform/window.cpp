@@ -43,19 +43,18 @@ public:
     LabWindow& operator=(const LabWindow&) = delete;
 
     GLFWwindow* glfw() const { return window_; }
-    // Between fullscreen on the primary monitor and the window's last placement.
+    // Between fullscreen on the primary monitor and the window's placement before it.
     void toggle_fullscreen();
     // The presses since the last call, in order.
     std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
 
 private:
-    LabWindow(GLFWwindow* window, glm::ivec2 size);
+    explicit LabWindow(GLFWwindow* window);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
 
     GLFWwindow* window_;
     std::vector<KeyPress> key_presses_;
-    glm::ivec2 windowed_position_{100, 100};
-    glm::ivec2 windowed_size_;
+    glm::ivec2 windowed_position_{0}, windowed_size_{0};   // kept on the way to fullscreen
 };
 
 std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
@@ -70,7 +69,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
         std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
         return nullptr;
     }
-    std::unique_ptr<LabWindow> lab_window(new LabWindow(window, size));
+    std::unique_ptr<LabWindow> lab_window(new LabWindow(window));
     glfwMakeContextCurrent(window);
     glfwSwapInterval(vsync ? 1 : 0);
     if (!gladLoadGL(glfwGetProcAddress)) {
@@ -80,7 +79,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
     return lab_window;
 }
 
-LabWindow::LabWindow(GLFWwindow* window, glm::ivec2 size) : window_(window), windowed_size_(size) {
+LabWindow::LabWindow(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, record_key);   // before ImGui's backend is installed, which chains to it
 }
