@@ -90,7 +90,9 @@ TEST_F(CommandLine, AnOptionBeforeTheSubcommandIsRefused) {
 }
 
 TEST_F(CommandLine, AFlagWithAValueItCannotTakeIsRefused) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--ui=maybe", "--out", "a.png"}), "shadelab render: ");
+    const auto r = shadelab({"render", "--ui=maybe", "--out", "a.png"});
+    EXPECT_BAD_INPUT(r, "shadelab render: ");
+    EXPECT_TRUE(contains(r.err, "--ui") && contains(r.err, "maybe")) << r.err;
 }
 
 }  // namespace
