@@ -53,15 +53,15 @@ std::vector<const CLI::Option*> listed_options(const CLI::App& app) {
     std::vector<const CLI::Option*> options;
     for (const CLI::Option* option : app.get_options()) {
         const std::string name = option->get_name();
-        if (option->nonpositional() && name.rfind("--help", 0) != 0 && name != "--version") options.push_back(option);
+        const bool named = option->nonpositional() && !option->get_lnames().empty();
+        if (named && name.rfind("--help", 0) != 0 && name != "--version") options.push_back(option);
     }
     return options;
 }
 
 std::string long_name(const CLI::Option* option) { return "--" + option->get_lnames().front(); }
 
-}  // namespace
-
+// "--out DIR, --size WxH, --teacher-notes".
 std::string accepted_options(const CLI::App& app) {
     std::string text;
     for (const CLI::Option* option : listed_options(app)) {
@@ -70,6 +70,8 @@ std::string accepted_options(const CLI::App& app) {
     }
     return text;
 }
+
+}  // namespace
 
 std::string unknown_option(const CLI::App& app, const std::string& word) {
     const std::string option = word.substr(0, word.find('='));   // --name=value names --name

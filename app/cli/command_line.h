@@ -43,7 +43,6 @@ public:
     bool given() const { return !texts_.empty(); }
 
     std::string not_accepted(const std::string& text) const;
-    const std::string& name() const { return name_; }
 
 private:
     std::string needs_value() const;
@@ -59,14 +58,12 @@ struct LeftOver {
 // In order. The word right after an unknown option is taken as its value and left out.
 std::vector<LeftOver> left_over(const CLI::App& app);
 
-// "unknown option '--sise' for render (did you mean '--size'? accepted: ...)".
+// "unknown option '--sise' for render (did you mean '--size'? accepted: --lesson FILE, ...)", all
+// the options of app but help and version.
 std::string unknown_option(const CLI::App& app, const std::string& word);
 
 // Each left-over word one line in errors: unknown_option(), or "'WORD' is not accepted: STRAY".
 void report_left_over(const CLI::App& app, std::string_view stray, std::vector<std::string>& errors);
-
-// "--out DIR, --size WxH, --teacher-notes": the options of app, help excluded.
-std::string accepted_options(const CLI::App& app);
 
 // Prints each error after prefix ("shadelab render: "); returns the exit status for bad input.
 int report_bad_input(std::string_view prefix, const std::vector<std::string>& errors);
