@@ -13,6 +13,7 @@ set(CORE_SOURCES
   core/obj_loader.cpp
   core/params.cpp
   core/picking.cpp
+  core/png_io.cpp
   core/read_file.cpp
   core/shading.cpp
   core/shapes.cpp
@@ -24,7 +25,7 @@ set(CORE_SOURCES
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadelab_core PUBLIC glm::glm)
+target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 
@@ -32,11 +33,10 @@ set(RENDER_SOURCES
   render/arrow_geometry.cpp
   render/gpu_mesh.cpp
   render/overlay_renderer.cpp
-  render/png_io.cpp
   render/renderer.cpp
   render/shader_program.cpp)
 add_library(shadelab_render STATIC ${RENDER_SOURCES})
-target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
+target_link_libraries(shadelab_render PUBLIC shadelab_core glad)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 

@@ -79,7 +79,7 @@ add_dependencies(shadelab_bench shadelab)
 
 # The real window under Xvfb (parity with headless, and mouse input through GLFW).
 add_executable(compare_images window/compare_images_main.cpp golden/image_compare.cpp)
-target_link_libraries(compare_images PRIVATE shadelab_render)
+target_link_libraries(compare_images PRIVATE shadelab_core)
 target_include_directories(compare_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(compare_images PRIVATE ${SHADELAB_WARNINGS})
 add_test(NAME window_under_xvfb

@@ -4,9 +4,9 @@
 #include "cli/handout_html.h"
 #include "cli/render_command.h"
 #include "core/atomic_file.h"
+#include "core/png_io.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
-#include "render/png_io.h"
 
 #include <iostream>
 

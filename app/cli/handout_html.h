@@ -12,7 +12,7 @@ namespace shadelab {
 
 struct HandoutContent {
     const Lesson& lesson;
-    std::vector<std::string> step_pngs;   // one encoded PNG per step (render/png_io.h encode_png)
+    std::vector<std::string> step_pngs;   // one encoded PNG per step (core/png_io.h encode_png)
     glm::ivec2 image_size{800, 600};      // their size in pixels
     bool teacher_notes = false;           // include each step's teacher notes
 };

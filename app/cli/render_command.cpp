@@ -2,14 +2,15 @@
 
 #include "cli/exit_codes.h"
 #include "cli/report_json.h"
+#include "core/atomic_file.h"
 #include "core/mesh_loading.h"
 #include "core/params.h"
 #include "core/picking.h"
+#include "core/png_io.h"
 #include "core/read_file.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
-#include "render/png_io.h"
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -249,7 +250,7 @@ int render_to_files(const RenderOptions& o) {
         return kExitBadInput;
     }
     if (o.pick && !o.report.empty()) {
-        if (auto e = write_text_file(o.report, report_json(o.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
+        if (auto e = write_file_atomically(o.report, report_json(o.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
             std::error_code ignored;
             fs::remove(o.out, ignored);
             std::cerr << "shadelab: " << *e << "\n";

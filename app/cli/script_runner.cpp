@@ -5,7 +5,7 @@
 #include "cli/script_input.h"
 #include "core/overloaded.h"
 #include "core/params.h"
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 namespace shadelab {
 

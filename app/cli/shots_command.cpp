@@ -2,9 +2,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/render_command.h"
+#include "core/png_io.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
-#include "render/png_io.h"
 
 #include <chrono>
 #include <iostream>

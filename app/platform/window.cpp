@@ -1,8 +1,9 @@
 #include "platform/window.h"
 
+#include "core/atomic_file.h"
 #include "core/params.h"
+#include "core/png_io.h"
 #include "render/gl.h"
-#include "render/png_io.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
 #include "ui/imgui_session.h"
@@ -142,7 +143,7 @@ int run_window(LabState state, const WindowOptions& options) {
         glfwSetWindowUserPointer(window, nullptr);
     }
     if (!options.save_state.empty())
-        if (auto e = write_text_file(options.save_state, format_state(state))) {
+        if (auto e = write_file_atomically(options.save_state, format_state(state))) {
             std::cerr << "shadelab: " << *e << "\n";
             status = 2;
         }

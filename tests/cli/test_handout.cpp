@@ -2,7 +2,7 @@
 // HTML), check and screenshot, the answer key at the end, teacher notes only on request; bad input
 // exits 2 with one line per problem and writes nothing.
 #include "cli/cli_fixture.h"
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The lesson and classroom options of the window and `render`: --lesson, --step, --ui-scale,
 // --present, --high-contrast, --teacher-notes, and their bad input.
 #include "cli/cli_fixture.h"
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 namespace shadelab::test {
 namespace {

@@ -2,7 +2,7 @@
 // name their line and what differed while the script goes on; captures are PNGs of the script's
 // size; a script never touches the student's progress.
 #include "cli/cli_fixture.h"
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // `--state FILE`: errors name FILE:LINE; the file is applied first and --set has the last word.
 #include "cli/cli_fixture.h"
 
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 #include <nlohmann/json.hpp>
 

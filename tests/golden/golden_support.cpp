@@ -1,8 +1,8 @@
 // The shared golden comparison (see golden_support.h).
 #include "golden/golden_support.h"
 
+#include "core/png_io.h"
 #include "golden/image_compare.h"
-#include "render/png_io.h"
 
 #include <cstdlib>
 #include <sstream>

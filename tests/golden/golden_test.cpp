@@ -9,8 +9,8 @@
 // look at every one before committing it.
 #include "cli/exit_codes.h"
 #include "cli/render_command.h"
+#include "core/png_io.h"
 #include "golden/golden_support.h"
-#include "render/png_io.h"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -5,10 +5,10 @@
 // fails, and so does a golden for a step or a lesson that no longer exists (a stale file).
 // With SHADELAB_UPDATE_GOLDENS=1 the shots become the goldens and stale goldens are removed:
 // look at every one before committing it.
-#include "support/run_process.h"
+#include "core/png_io.h"
 #include "golden/golden_support.h"
 #include "lessons/lesson_parser.h"
-#include "render/png_io.h"
+#include "support/run_process.h"
 
 #include <algorithm>
 #include <cctype>

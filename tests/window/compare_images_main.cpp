@@ -1,7 +1,7 @@
 // compare_images EXPECTED ACTUAL DIFF: exit 0 when the images match within the golden tolerance,
 // else write the diff image and exit 1. Used by the window tests.
+#include "core/png_io.h"
 #include "golden/image_compare.h"
-#include "render/png_io.h"
 
 #include <iostream>
 

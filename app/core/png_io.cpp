@@ -1,4 +1,4 @@
-#include "render/png_io.h"
+#include "core/png_io.h"
 
 #include "core/atomic_file.h"
 
@@ -34,10 +34,6 @@ std::optional<Image> read_png(const fs::path& path) {
     std::memcpy(image.rgba.data(), pixels, image.rgba.size());
     stbi_image_free(pixels);
     return image;
-}
-
-std::optional<std::string> write_text_file(const fs::path& path, const std::string& text) {
-    return write_file_atomically(path, text);
 }
 
 }  // namespace shadelab

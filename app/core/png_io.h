@@ -1,5 +1,6 @@
-// PNG files, and PNGs in memory. Writing goes to a temporary file beside the target and is renamed into place, so a
-// failed or interrupted write never leaves a half-written PNG.
+// PNG files, and PNGs in memory (stb_image). Writing goes to a temporary file beside the target
+// and is renamed into place (core/atomic_file.h), so a failed or interrupted write never leaves a
+// half-written PNG.
 #pragma once
 #include "core/image.h"
 
@@ -15,8 +16,5 @@ std::string encode_png(const Image& image);
 // Returns an error message, or nothing on success.
 std::optional<std::string> write_png(const std::filesystem::path& path, const Image& image);
 std::optional<Image> read_png(const std::filesystem::path& path);
-
-// Writes text the same way (temporary file, then rename).
-std::optional<std::string> write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace shadelab
