@@ -188,7 +188,7 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
     if (!context) return {};
     Renderer renderer(find_shader_directory(o.shaders));
     renderer.set_mesh(mesh);
-    renderer.draw_surface(o.state, o.size);
+    renderer.draw_lit_frame(o.state, o.size);
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
         r.readout = make_readout(o.state, mesh, o.size, *o.pick);

@@ -10,15 +10,19 @@
 
 namespace shadelab {
 
-Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
-    surface_program(Shading::Phong, false);   // report shader errors now, not at the first frame
+float split_divider_x(const LabState& state, Viewport viewport) {
+    return float(viewport.origin.x) + state.show.split_position * float(viewport.size.x);
 }
 
-ShaderProgram& Renderer::surface_program(Shading shading, bool heatmap) {
-    auto& program = programs_[{shading, heatmap}];
+Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
+    surface_program(Shading::Phong, Coloring::Lit);   // report shader errors now, not at the first frame
+}
+
+ShaderProgram& Renderer::surface_program(Shading shading, Coloring coloring) {
+    auto& program = programs_[{shading, coloring}];
     if (!program) {
         const std::string defines = "#define SHADING " + std::to_string(int(shading)) + "\n" +
-                                    (heatmap ? "#define HEATMAP 1\n" : "");
+                                    (coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "");
         program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
     }
     return *program;
@@ -53,7 +57,7 @@ void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool heatmap) {
+void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring coloring) {
     if (!mesh_) return;
     const glm::mat4 model = model_matrix(state);
     const Camera viewer = viewing_camera(state, viewport.aspect());   // the lighting keeps state.camera
@@ -64,11 +68,11 @@ void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool 
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    ShaderProgram& surface = surface_program(state.shading, heatmap);
+    ShaderProgram& surface = surface_program(state.shading, coloring);
     surface.use();
     surface.set("u_model_view_projection", model_view_projection);
     surface.set("u_renormalize", !state.mistake.no_renormalize);
-    if (heatmap) {
+    if (coloring == Coloring::Heatmap) {
         surface.set("u_heat_max_degrees", kHeatmapMaxDegrees);
         surface.set("u_heat_used", normal_matrix(glm::mat3(model), state.normal_transform).matrix);
         surface.set("u_heat_correct", normal_matrix(glm::mat3(model), NormalTransform::InverseTranspose).matrix);
@@ -77,29 +81,27 @@ void Renderer::draw_surface_pass(const LabState& state, Viewport viewport, bool 
     mesh_->draw(state.shading);
 }
 
-void Renderer::draw_lit(const LabState& state, Viewport viewport) { draw_surface_pass(state, viewport, false); }
-
-void Renderer::draw_scene(const LabState& state, Viewport viewport) {
-    const bool heatmap = state.show.heatmap;
+void Renderer::draw_surface(const LabState& state, Viewport viewport) {
+    const Coloring coloring = state.show.heatmap ? Coloring::Heatmap : Coloring::Lit;
     if (!state.show.split) {
-        draw_surface_pass(state, viewport, heatmap);
+        draw_mesh(state, viewport, coloring);
         return;
     }
-    // Both halves share the camera and the viewport; the scissor decides who draws where.
-    const int divider = viewport.origin.x + int(std::lround(state.show.split_position * float(viewport.size.x)));
+    // Both parts share the camera and the viewport; the scissor decides who draws where.
+    const int divider = int(std::lround(split_divider_x(state, viewport)));
     LabState correct = state;
     correct.normal_transform = NormalTransform::InverseTranspose;
     glEnable(GL_SCISSOR_TEST);
     glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
-    draw_surface_pass(correct, viewport, heatmap);
+    draw_mesh(correct, viewport, coloring);
     glScissor(divider, viewport.origin.y, viewport.origin.x + viewport.size.x - divider, viewport.size.y);
-    draw_surface_pass(state, viewport, heatmap);
+    draw_mesh(state, viewport, coloring);
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw_surface(const LabState& state, glm::ivec2 size) {
-    clear(state, size);
-    draw_lit(state, Viewport{{0, 0}, size});
+void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size) {
+    clear(state, framebuffer_size);
+    draw_mesh(state, Viewport{{0, 0}, framebuffer_size}, Coloring::Lit);
 }
 
 Image Renderer::read_pixels(glm::ivec2 size) {
@@ -115,6 +117,12 @@ Image Renderer::read_pixels(glm::ivec2 size) {
         std::copy_n(scratch.data(), row, image.at(0, bottom));
     }
     return image;
+}
+
+glm::vec3 Renderer::read_pixel(glm::ivec2 gl_pixel) {
+    std::uint8_t rgba[4] = {};
+    glReadPixels(gl_pixel.x, gl_pixel.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    return glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
 }
 
 }  // namespace shadelab

@@ -19,6 +19,10 @@ struct Viewport {
     float aspect() const { return float(size.x) / float(size.y); }
 };
 
+// The split view's divider in a viewport: the framebuffer x where the left part (the correct
+// normal transform) ends and the right part (the chosen one) begins.
+float split_divider_x(const LabState& state, Viewport viewport);
+
 class Renderer {
 public:
     explicit Renderer(const std::filesystem::path& shader_directory);
@@ -28,26 +32,28 @@ public:
     // Clears the whole framebuffer to the state's background.
     static void clear(const LabState& state, glm::ivec2 framebuffer_size);
 
-    // The lit surface only: what `render --plain` shows.
-    void draw_lit(const LabState& state, Viewport viewport);
+    // The surface in a viewport as the state's overlays ask: lit, or coloured by the angle-error
+    // heatmap; in split view the left part with the correct normal transform, the right part as chosen.
+    void draw_surface(const LabState& state, Viewport viewport);
 
-    // The surface as the state's overlays ask: lit or as the angle-error heatmap, and in split
-    // view the left part with the correct normal transform and the right part as chosen.
-    void draw_scene(const LabState& state, Viewport viewport);
-
-    // clear + draw_lit over the whole framebuffer.
-    void draw_surface(const LabState& state, glm::ivec2 size);
+    // clear, then the lit surface over the whole framebuffer (no heatmap, no split): what
+    // `render --plain` shows.
+    void draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size);
 
     // The pixels of the current framebuffer, top row first.
     static Image read_pixels(glm::ivec2 size);
+    // The colour of one pixel of the current framebuffer, in GL window coordinates.
+    static glm::vec3 read_pixel(glm::ivec2 gl_pixel);
 
 private:
-    // One program per shading model and heatmap, compiled when first needed.
-    ShaderProgram& surface_program(Shading shading, bool heatmap);
-    void draw_surface_pass(const LabState& state, Viewport viewport, bool heatmap);
+    enum class Coloring { Lit, Heatmap };
+    // One program per shading model and colouring, compiled when first needed.
+    ShaderProgram& surface_program(Shading shading, Coloring coloring);
+    // The mesh once, into viewport, with the state's normal transform.
+    void draw_mesh(const LabState& state, Viewport viewport, Coloring coloring);
 
     std::filesystem::path shader_directory_;
-    std::map<std::pair<Shading, bool>, std::unique_ptr<ShaderProgram>> programs_;
+    std::map<std::pair<Shading, Coloring>, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
 };
 

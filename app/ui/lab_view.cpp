@@ -88,7 +88,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     if (side_pane) side_pane->observe(state, info_);
 
     Renderer::clear(state, framebuffer_size);
-    renderer_.draw_scene(state, info_.view);
+    renderer_.draw_surface(state, info_.view);
     info_.gpu_color.reset();
     if (info_.readout.hit) {
         if (const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position)) {

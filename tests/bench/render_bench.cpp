@@ -2,7 +2,7 @@
 //
 //   frame/SHADING/WxH/tess:N/draw       one warm headless frame of the default state (only the
 //                                       shading, size and sphere tessellation changed):
-//                                       Renderer::draw_surface, then glFinish.
+//                                       Renderer::draw_lit_frame, then glFinish.
 //   frame/SHADING/WxH/tess:N/draw+read  the same, then Renderer::read_pixels instead of glFinish:
 //                                       the whole frame-to-image cost.
 //       One OSMesa context serves every size (HeadlessContext::resize keeps it, with its shaders
@@ -85,14 +85,14 @@ void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shad
     state.tessellation = tessellation;
 
     // Untimed warm-up frame, which also checks that the sphere is there (centre != corner).
-    lab->renderer->draw_surface(state, size);
+    lab->renderer->draw_lit_frame(state, size);
     const Image first = Renderer::read_pixels(size);
     if (glGetError() != GL_NO_ERROR) return st.SkipWithError("OpenGL error in the warm-up frame");
     if (std::memcmp(first.at(size.x / 2, size.y / 2), first.at(0, 0), 4) == 0)
         return st.SkipWithError("the warm-up frame shows no sphere at the centre");
 
     for (auto _ : st) {
-        lab->renderer->draw_surface(state, size);
+        lab->renderer->draw_lit_frame(state, size);
         if (what == Frame::Draw) glFinish();
         else benchmark::DoNotOptimize(Renderer::read_pixels(size));
     }

@@ -15,7 +15,7 @@ Image render_heatmap(const LabState& s, const Mesh& mesh) {
     auto& gl = test::headless_gl(kSize);
     gl.renderer->set_mesh(mesh);
     Renderer::clear(s, kSize);
-    gl.renderer->draw_scene(s, Viewport{{0, 0}, kSize});
+    gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize});
     return Renderer::read_pixels(kSize);
 }
 }  // namespace

@@ -232,7 +232,7 @@ TEST(OverlayDrawing, HiddenPartOfAnArrowShowsDimmed) {
     auto& gl = test::headless_gl(kSize);
     const LabState state;
     gl.renderer->set_mesh(make_sphere(48));
-    gl.renderer->draw_surface(state, kSize);
+    gl.renderer->draw_lit_frame(state, kSize);
     const glm::mat4 vp =
         projection_matrix(state.camera, float(kSize.x) / float(kSize.y)) * view_matrix(state.camera);
     r->draw_arrows({{{0, 0, 0}, {1, 0, 0}, 1.6f, {1, 0, 0}}}, vp, state.camera.eye);
