@@ -34,7 +34,9 @@ set(RENDER_SOURCES
   render/gpu_mesh.cpp
   render/overlay_renderer.cpp
   render/renderer.cpp
-  render/shader_program.cpp)
+  render/shader_defines.cpp
+  render/shader_program.cpp
+  render/shader_source.cpp)
 add_library(shadelab_render STATIC ${RENDER_SOURCES})
 target_link_libraries(shadelab_render PUBLIC shadelab_core glad)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

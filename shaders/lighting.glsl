@@ -4,11 +4,8 @@
 //   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  clamped to [0,1]
 //   S = max(0, r.v)^alpha (Phong, r = 2(n.l)n - l)   or   max(0, n.h)^alpha' (Blinn-Phong)
 
-#define SHADING_FLAT 0             // the enums of app/core/lab_state.h
-#define SHADING_GOURAUD 1
-#define SHADING_PHONG 2
-const int LIGHTING_PHONG = 0;
-const int LIGHTING_BLINN_PHONG = 1;
+// SHADING_* and LIGHTING_* (the enums of app/core/lab_state.h) are defined by the shader loader
+// (app/render/shader_defines.h), before this file.
 
 uniform int u_lighting_model;
 uniform float u_exponent;            // alpha or alpha', whichever the model uses

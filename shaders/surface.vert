@@ -35,7 +35,12 @@ void main() {
     v_color = light_point(to_space(a_position), u_normal_to_space * a_normal);
 #else
     v_position = to_space(a_position);
-    v_normal = u_renormalize ? u_normal_to_space * a_normal : safe_normalize(u_normal_to_space * a_normal);
+    // Renormalised per pixel (surface.frag), the normal goes on as transformed: the same vectors the
+    // CPU reference interpolates (app/core/shading.cpp). The classic mistake hands on unit vertex
+    // normals and lights with their interpolation as it comes: shorter than 1 between the vertices.
+    vec3 normal = u_normal_to_space * a_normal;
+    bool unit_vertex_normals = !u_renormalize;
+    v_normal = unit_vertex_normals ? safe_normalize(normal) : normal;
 #endif
 #ifdef HEATMAP
     v_heat_used = u_heat_used * a_normal;

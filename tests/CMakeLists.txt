@@ -45,7 +45,9 @@ shadelab_test_binary(render_tests render
     test_markdown_blocks.cpp
     test_markdown_view.cpp
     test_overlays.cpp
+    test_shader_contract.cpp
     test_shader_errors.cpp
+    test_uniforms.cpp
   LINKS shadelab_platform)
 shadelab_test_binary(cli_tests cli
   SOURCES

@@ -4,6 +4,7 @@
 #include "render/overlay_renderer.h"
 
 #include "render/arrow_geometry.h"
+#include "render/overlay_mode.h"
 
 #include <algorithm>
 #include <array>
@@ -17,9 +18,6 @@ namespace {
 constexpr float kXrayBrightness = 0.35f;
 constexpr int kMarkerTessellation = 32;
 constexpr float kHaloSize = 2.4f;   // half-width of the halo's square, in marker radii
-
-// Must match overlay.frag.
-enum class Mode { Headlight = 0, Emissive = 1, Halo = 2 };
 
 struct ColoredVertex {
     glm::vec3 position;
@@ -119,6 +117,10 @@ OverlayRenderer::Shape OverlayRenderer::upload(const Mesh& mesh) {
     return shape;
 }
 
+std::vector<std::string> OverlayRenderer::undeclared_uniforms() const {
+    return shadelab::undeclared_uniforms({&solids_, &lines_});
+}
+
 void OverlayRenderer::release(Shape& shape) {
     glDeleteBuffers(1, &shape.buffer);
     glDeleteVertexArrays(1, &shape.vertex_array);
@@ -133,7 +135,7 @@ void OverlayRenderer::draw(const Shape& shape, const glm::mat4& model, GLsizei f
 }
 
 // Depth-tested, back faces culled, opaque: the state every solid overlay starts from.
-void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye, int mode) {
+void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye, OverlayMode mode) {
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
@@ -142,7 +144,7 @@ void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye
     solids_.use();
     solids_.set("u_view_projection", view_projection);
     solids_.set("u_eye", eye);
-    solids_.set("u_mode", mode);
+    solids_.set("u_mode", int(mode));
 }
 
 void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::mat4& view_projection, glm::vec3 eye) {
@@ -160,7 +162,7 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
     if (placed.empty()) return;
 
     const SavedState saved;
-    use_solids(view_projection, eye, int(Mode::Headlight));
+    use_solids(view_projection, eye, OverlayMode::Headlight);
     const auto draw_arrow = [&](const Placed& p) {   // the nearer part last
         const auto shaft = [&] { draw(arrow_, p.model, 0, arrow_shaft_triangles_); };
         const auto head = [&] { draw(arrow_, p.model, arrow_shaft_triangles_, arrow_.triangles - arrow_shaft_triangles_); };
@@ -216,7 +218,7 @@ void OverlayRenderer::draw_marker(glm::vec3 position, float radius, glm::vec3 co
                                   glm::vec3 eye) {
     if (!(radius > 0.0f)) return;
     const SavedState saved;
-    use_solids(view_projection, eye, int(Mode::Emissive));
+    use_solids(view_projection, eye, OverlayMode::Emissive);
     glDepthFunc(GL_LESS);
     solids_.set("u_color", color);
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), position);
@@ -227,7 +229,7 @@ void OverlayRenderer::draw_marker(glm::vec3 position, float radius, glm::vec3 co
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    solids_.set("u_mode", int(Mode::Halo));
+    solids_.set("u_mode", int(OverlayMode::Halo));
     const glm::mat4 facing = at * glm::mat4(frame_along(glm::normalize(to_eye)));
     draw(halo_, glm::scale(facing, glm::vec3(kHaloSize * radius)), 0, halo_.triangles);
 }

@@ -2,6 +2,7 @@
 // gizmos) with an x-ray of their hidden parts, thin lines (normal hedgehogs), and the light's marker.
 #pragma once
 #include "core/mesh.h"
+#include "render/overlay_mode.h"
 #include "render/shader_program.h"
 
 #include <vector>
@@ -36,6 +37,9 @@ public:
     void draw_marker(glm::vec3 position, float radius, glm::vec3 color, const glm::mat4& view_projection,
                      glm::vec3 eye);
 
+    // The uniforms set that the programs never declare (ShaderProgram::undeclared_uniforms).
+    std::vector<std::string> undeclared_uniforms() const;
+
 private:
     struct Shape {   // a static triangle list, position and normal per corner
         GLuint vertex_array = 0;
@@ -44,7 +48,7 @@ private:
     };
     static Shape upload(const Mesh& mesh);
     // Sets up the solids program and the GL state for opaque, culled, depth-tested overlays.
-    void use_solids(const glm::mat4& view_projection, glm::vec3 eye, int mode);
+    void use_solids(const glm::mat4& view_projection, glm::vec3 eye, OverlayMode mode);
     static void release(Shape& shape);
     // Draws triangles [first, first + count) of shape with u_model = model.
     void draw(const Shape& shape, const glm::mat4& model, GLsizei first, GLsizei count);

@@ -104,6 +104,12 @@ void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size
     draw_mesh(state, Viewport{{0, 0}, framebuffer_size}, Coloring::Lit);
 }
 
+std::vector<std::string> Renderer::undeclared_uniforms() const {
+    std::vector<const ShaderProgram*> programs;
+    for (const auto& [variant, program] : programs_) programs.push_back(program.get());
+    return shadelab::undeclared_uniforms(programs);
+}
+
 Image Renderer::read_pixels(glm::ivec2 size) {
     Image image(size.x, size.y);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

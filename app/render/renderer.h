@@ -45,6 +45,9 @@ public:
     // The colour of one pixel of the current framebuffer, in GL window coordinates.
     static glm::vec3 read_pixel(glm::ivec2 gl_pixel);
 
+    // The uniforms set that the programs never declare (ShaderProgram::undeclared_uniforms).
+    std::vector<std::string> undeclared_uniforms() const;
+
 private:
     enum class Coloring { Lit, Heatmap };
     // One program per shading model and colouring, compiled when first needed.

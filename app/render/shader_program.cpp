@@ -1,12 +1,11 @@
 #include "render/shader_program.h"
 
-#include "core/read_file.h"
+#include "render/shader_source.h"
 
-#include <cstdio>
 #include <glm/gtc/type_ptr.hpp>
+#include <iostream>
+#include <optional>
 #include <sstream>
-#include <unistd.h>
-#include <vector>
 
 #ifndef SHADELAB_SOURCE_SHADER_DIR
 #error "the build defines SHADELAB_SOURCE_SHADER_DIR"
@@ -25,92 +24,63 @@ fs::path find_shader_directory(const fs::path& override_directory) {
     return SHADELAB_SOURCE_SHADER_DIR;
 }
 
-static std::string read_file(const fs::path& path) {
-    std::string error;
-    const auto text = read_whole_file(path, "a shader file", error);
-    if (!text) throw ShaderError(error + " (shader file)");
-    return *text;
-}
+namespace {
 
-// GLSL 330 has no file names in #line, so each file gets a source-string number; errors
-// ("0:12(3): error: ...") are translated back to "file:line: error: ...".
-struct Source {
-    std::string text;
-    std::vector<std::string> files;   // index = source-string number
+// Shaders and programs report the same way: glGet{Shader,Program}iv and glGet{Shader,Program}InfoLog.
+struct LogQueries {
+    PFNGLGETSHADERIVPROC get_parameter;
+    PFNGLGETSHADERINFOLOGPROC get_log;
+    GLenum status;   // GL_COMPILE_STATUS or GL_LINK_STATUS
 };
 
-// The file name of an `#include "file"` line, or empty.
-static std::string included_file(const std::string& line) {
-    const auto start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line.compare(start, 8, "#include") != 0) return {};
-    const auto open = line.find('"', start + 8), close = line.rfind('"');
-    return open != std::string::npos && close > open + 1 ? line.substr(open + 1, close - open - 1) : std::string{};
+// The info log when compiling or linking failed, else nothing.
+std::optional<std::string> failure_log(GLuint object, const LogQueries& q) {
+    GLint ok = 0;
+    q.get_parameter(object, q.status, &ok);
+    if (ok) return std::nullopt;
+    GLint length = 0;
+    q.get_parameter(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(std::max(length, 1)), '\0');
+    q.get_log(object, length, nullptr, log.data());
+    return std::string(log.c_str());   // up to the terminating NUL
 }
 
-static Source load_source(const fs::path& directory, const std::string& file, const std::string& defines) {
-    Source source;
-    source.files.push_back(file);
-    std::istringstream lines(read_file(directory / file));
-    int line_number = 0;
-    for (std::string line; std::getline(lines, line);) {
-        ++line_number;
-        if (const std::string included = included_file(line); !included.empty()) {
-            source.files.push_back(included);
-            source.text += "#line 1 " + std::to_string(source.files.size() - 1) + "\n";
-            source.text += read_file(directory / included) + "\n";
-            source.text += "#line " + std::to_string(line_number + 1) + " 0\n";
-        } else {
-            source.text += line + "\n";
-            if (line.rfind("#version", 0) == 0 && !defines.empty())
-                source.text += defines + "#line " + std::to_string(line_number + 1) + " 0\n";
-        }
-    }
-    return source;
-}
-
-// Mesa writes "SOURCE:LINE(COLUMN): error: ..."; the result says "FILE:LINE:COLUMN: error: ...".
-static std::string translate_log(const std::string& log, const Source& source, const fs::path& directory) {
-    std::string out;
-    std::istringstream lines(log);
-    for (std::string line; std::getline(lines, line);) {
-        unsigned index = 0, line_number = 0, column = 0;
-        int consumed = 0;
-        if (std::sscanf(line.c_str(), "%u:%u(%u)%n", &index, &line_number, &column, &consumed) == 3) {
-            const std::string file = index < source.files.size() ? source.files[index] : "?";
-            line = (directory / file).string() + ":" + std::to_string(line_number) + ":" + std::to_string(column) + ":" +
-                   line.substr(std::size_t(consumed));
-        }
-        out += line + "\n";
-    }
-    return out;
-}
-
-static GLuint compile(GLenum stage, const fs::path& directory, const std::string& file, const std::string& defines) {
-    const Source source = load_source(directory, file, defines);
+GLuint compile(GLenum stage, const fs::path& directory, const std::string& file, const ShaderSource& source) {
     const GLuint shader = glCreateShader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
+    if (const auto log = failure_log(shader, {glGetShaderiv, glGetShaderInfoLog, GL_COMPILE_STATUS})) {
         glDeleteShader(shader);
         throw ShaderError("shader compile error in " + (directory / file).string() + ":\n" +
-                          translate_log(log.c_str(), source, directory));
+                          translate_log(*log, source, directory));
     }
     return shader;
 }
 
+// "surface.vert + surface.frag (SHADING 2, HEATMAP 1)" from the files and the "#define ..." lines.
+std::string describe(const std::string& vertex_file, const std::string& fragment_file, const std::string& defines) {
+    std::string names;
+    std::istringstream lines(defines);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("#define ", 0) == 0) names += (names.empty() ? "" : ", ") + line.substr(8);
+    return vertex_file + " + " + fragment_file + (names.empty() ? "" : " (" + names + ")");
+}
+
+}  // namespace
+
 ShaderProgram::ShaderProgram(const fs::path& directory, const std::string& vertex_file,
-                             const std::string& fragment_file, const std::string& defines) {
-    const GLuint vertex = compile(GL_VERTEX_SHADER, directory, vertex_file, defines);
+                             const std::string& fragment_file, const std::string& defines)
+    : description_(describe(vertex_file, fragment_file, defines)) {
+    const ShaderSource vertex_source = load_shader_source(directory, vertex_file, defines);
+    const ShaderSource fragment_source = load_shader_source(directory, fragment_file, defines);
+    declared_uniforms_ = declared_uniforms(vertex_source.text);
+    declared_uniforms_.merge(declared_uniforms(fragment_source.text));
+
+    const GLuint vertex = compile(GL_VERTEX_SHADER, directory, vertex_file, vertex_source);
     GLuint fragment = 0;
     try {
-        fragment = compile(GL_FRAGMENT_SHADER, directory, fragment_file, defines);
+        fragment = compile(GL_FRAGMENT_SHADER, directory, fragment_file, fragment_source);
     } catch (...) {
         glDeleteShader(vertex);
         throw;
@@ -121,25 +91,28 @@ ShaderProgram::ShaderProgram(const fs::path& directory, const std::string& verte
     glLinkProgram(program_);
     glDeleteShader(vertex);
     glDeleteShader(fragment);
-    GLint ok = 0;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &length);
-        std::string log(std::size_t(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program_, length, nullptr, log.data());
+    if (const auto log = failure_log(program_, {glGetProgramiv, glGetProgramInfoLog, GL_LINK_STATUS})) {
         glDeleteProgram(program_);
-        throw ShaderError("shader link error (" + vertex_file + " + " + fragment_file + "): " + log.c_str());
+        throw ShaderError("shader link error (" + description_ + "): " + *log);
     }
 }
 
 ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
 
+// A location of -1 (glUniform then does nothing) has two causes that the linked program cannot tell
+// apart, since it only knows the uniforms that survived optimisation: a uniform this variant does
+// not use (u_renormalize under Gouraud shading), which is fine, and a name no stage declares, which
+// is a mistake. So the declarations are read from the source text as it was compiled.
 GLint ShaderProgram::location(const char* name) {
     const auto found = locations_.find(name);
     if (found != locations_.end()) return found->second;
     const GLint where = glGetUniformLocation(program_, name);
     locations_.emplace(name, where);
+    if (where == -1 && !declared_uniforms_.count(name)) {
+        undeclared_uniforms_.insert(name);
+        std::cerr << "shadelab: warning: " << description_ << ": uniform '" << name
+                  << "' is set but neither shader declares it\n";
+    }
     return where;
 }
 
@@ -152,6 +125,13 @@ void ShaderProgram::set(const char* name, const glm::mat3& m) {
 }
 void ShaderProgram::set(const char* name, const glm::mat4& m) {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+std::vector<std::string> undeclared_uniforms(const std::vector<const ShaderProgram*>& programs) {
+    std::vector<std::string> found;
+    for (const ShaderProgram* program : programs)
+        for (const std::string& name : program->undeclared_uniforms()) found.push_back(program->description() + ": " + name);
+    return found;
 }
 
 }  // namespace shadelab
