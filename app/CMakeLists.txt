@@ -62,6 +62,7 @@ set(UI_SOURCES
   ui/panel.cpp
   ui/param_widgets.cpp
   ui/readout_view.cpp
+  ui/text_style.cpp
   ui/theme.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
 target_link_libraries(shadelab_ui PUBLIC shadelab_render imgui_backends PRIVATE PkgConfig::MD4C)

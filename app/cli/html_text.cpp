@@ -1,5 +1,7 @@
 #include "cli/html_text.h"
 
+#include "ui/markdown_blocks.h"
+
 #include <algorithm>
 #include <climits>
 #include <md4c-html.h>
@@ -23,14 +25,13 @@ std::string html_escape(std::string_view text) {
 }
 
 std::string markdown_to_html(std::string_view markdown) {
-    // The same dialect as ui/markdown_blocks.cpp, so the handout shows what the panel shows.
-    constexpr unsigned kLessonMarkdownFlags = MD_DIALECT_COMMONMARK | MD_FLAG_NOHTML;
+    // The lesson dialect (ui/markdown_blocks.h), so the handout shows what the lesson pane shows.
     std::string html;
     const auto append = [](const MD_CHAR* text, MD_SIZE size, void* out) {
         static_cast<std::string*>(out)->append(text, size);
     };
     const auto size = MD_SIZE(std::min<std::size_t>(markdown.size(), UINT_MAX));
-    if (md_html(markdown.data(), size, append, &html, kLessonMarkdownFlags, MD_HTML_FLAG_SKIP_UTF8_BOM) != 0)
+    if (md_html(markdown.data(), size, append, &html, lesson_markdown_flags(), MD_HTML_FLAG_SKIP_UTF8_BOM) != 0)
         return "<p>" + html_escape(markdown) + "</p>\n";   // out of memory: the text at least
     return html;
 }

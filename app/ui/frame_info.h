@@ -19,6 +19,11 @@ struct FrameInfo {
     Viewport view;                          // the 3D view in framebuffer pixels (GL coordinates)
     glm::ivec2 framebuffer_size{1};
     float pixels_per_point = 1.0f;          // framebuffer pixels per ImGui point (HiDPI)
+
+    // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
+    float flip_y(float y) const { return float(framebuffer_size.y) - y; }
+    // The 3D view's top-left corner, in framebuffer pixels from the top-left.
+    glm::vec2 view_top_left() const { return {float(view.origin.x), flip_y(float(view.origin.y + view.size.y))}; }
 };
 
 }  // namespace shadelab

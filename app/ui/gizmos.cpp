@@ -3,6 +3,7 @@
 #include "core/camera_control.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
+#include "ui/imgui_color.h"
 
 #include <imgui.h>
 
@@ -12,10 +13,6 @@ namespace {
 constexpr float kArrowLength = 0.55f;   // world units; the built-in meshes fit the unit sphere
 constexpr float kHedgehogLength = 0.12f;
 constexpr std::size_t kMaxHedgehogs = 1500;
-
-ImU32 to_imgui(glm::vec3 c, float alpha = 1.0f) {
-    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, alpha));
-}
 
 glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
     const Camera viewer = viewing_camera(state, info.view.aspect());
@@ -46,7 +43,7 @@ std::optional<glm::vec2> project_to_pixel(const LabState& state, const FrameInfo
     const Viewport& v = info.view;
     const float x = float(v.origin.x) + (ndc.x * 0.5f + 0.5f) * float(v.size.x);
     const float y_up = float(v.origin.y) + (ndc.y * 0.5f + 0.5f) * float(v.size.y);
-    return glm::vec2(x, float(info.framebuffer_size.y) - y_up);
+    return glm::vec2(x, info.flip_y(y_up));
 }
 
 static void add_hedgehogs(const LabState& state, const FrameInfo& info, const Mesh& mesh, Gizmos& g) {
@@ -133,25 +130,25 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
     const float size = fonts.text->FontSize * 1.35f;
     const float points = 1.0f / info.pixels_per_point;
     const Viewport& v = info.view;   // labels stay inside the 3D view, off the panel
-    const float top = float(info.framebuffer_size.y - v.origin.y - v.size.y) * points;
-    list->PushClipRect(ImVec2(float(v.origin.x) * points, top),
-                       ImVec2(float(v.origin.x + v.size.x) * points, top + float(v.size.y) * points), true);
+    const glm::vec2 corner = info.view_top_left() * points;
+    list->PushClipRect(ImVec2(corner.x, corner.y),
+                       ImVec2(float(v.origin.x + v.size.x) * points, corner.y + float(v.size.y) * points), true);
     for (const Label& label : g.labels) {
         const auto pixel = project_to_pixel(state, info, label.world);
         if (!pixel) continue;
         const ImVec2 extent = fonts.text->CalcTextSizeA(size, 1e9f, 0.0f, label.text.c_str());
         const ImVec2 at(pixel->x * points - extent.x / 2, pixel->y * points - extent.y / 2);
-        text_with_outline(list, fonts.text, size, at, to_imgui(label.color), label.text.c_str());
+        text_with_outline(list, fonts.text, size, at, to_imu32(label.color), label.text.c_str());
     }
     if (state.show.gizmos && info.readout.hit) {
         if (const auto light = project_to_pixel(state, info, light_world_position(state)))
             text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(light->x * points + 10, light->y * points - 8),
-                              to_imgui(state.light.color), "light");
+                              to_imu32(state.light.color), "light");
     }
     if (state.show.observer)
         if (const auto eye = project_to_pixel(state, info, state.camera.eye))
             text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(eye->x * points + 12, eye->y * points - 8),
-                              to_imgui(vector_styles()[2].color), "eye");
+                              to_imu32(vector_styles()[2].color), "eye");
     list->PopClipRect();
 }
 
@@ -164,7 +161,7 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
     std::vector<VectorStyle> styles(vector_styles().begin(), vector_styles().begin() + 5);
     if (wrong) styles.push_back(correct_normal_style());
     const auto swatch = [&](ImVec2 at, const VectorStyle& s) {
-        list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imgui(s.color), 2.0f);
+        list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imu32(s.color), 2.0f);
     };
     const ImU32 text_color = IM_COL32(230, 230, 230, 255), box_color = IM_COL32(20, 22, 26, 190);
     const float left = float(info.view.origin.x) * points + 12, bottom = float(info.framebuffer_size.y) * points - 12;
@@ -185,7 +182,8 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
     }
     const ImVec2 origin(left, bottom - line * float(styles.size()) - 8);
     list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 6),
-                        ImVec2(origin.x + 230 * fonts.text->FontSize / 15, origin.y + line * float(styles.size()) + 2), box_color, 4.0f);
+                        ImVec2(origin.x + 230.0f * design_scale(fonts.text->FontSize), origin.y + line * float(styles.size()) + 2),
+                        box_color, 4.0f);
     for (std::size_t i = 0; i < styles.size(); ++i) {
         const ImVec2 at(origin.x, origin.y + line * float(i));
         swatch(at, styles[i]);

@@ -1,6 +1,7 @@
 #include "ui/heatmap_legend.h"
 
 #include "core/colormap.h"
+#include "ui/imgui_color.h"
 
 #include <imgui.h>
 
@@ -14,8 +15,6 @@ namespace {
 constexpr int kTickDegrees = 15;
 constexpr int kBarSegments = 64;
 
-ImU32 color_u32(glm::vec3 c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, 1.0f)); }
-
 // The 3D view in ImGui points (top-left origin); info.view is in framebuffer pixels, GL origin bottom-left.
 struct ViewRect {
     float left, top, right, bottom;
@@ -24,7 +23,7 @@ struct ViewRect {
 ViewRect view_rect(const FrameInfo& info) {
     const float points = 1.0f / info.pixels_per_point;
     const Viewport& v = info.view;
-    const float top = float(info.framebuffer_size.y - v.origin.y - v.size.y);
+    const float top = info.view_top_left().y;
     return {float(v.origin.x) * points, top * points, float(v.origin.x + v.size.x) * points,
             (top + float(v.size.y)) * points};
 }
@@ -41,7 +40,7 @@ void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
 void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     ImFont* font = fonts.text;
-    const float ui = font->FontSize / 15.0f, line = font->FontSize;
+    const float ui = design_scale(font->FontSize), line = font->FontSize;
     const ViewRect view = view_rect(info);
 
     // Clear of the arrow legend (gizmos.cpp: bottom-left, about 250 points wide) when it is shown.
@@ -68,7 +67,7 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
     const float bar_left = box_left + pad + label_room, bar_top = box_top + pad + line + 5.0f;
     for (int i = 0; i < kBarSegments; ++i) {
         const float t0 = float(i) / kBarSegments, t1 = float(i + 1) / kBarSegments;
-        const ImU32 c0 = color_u32(heat_color(t0)), c1 = color_u32(heat_color(t1));
+        const ImU32 c0 = to_imu32(heat_color(t0)), c1 = to_imu32(heat_color(t1));
         list->AddRectFilledMultiColor(ImVec2(bar_left + t0 * bar_width, bar_top),
                                       ImVec2(bar_left + t1 * bar_width, bar_top + bar_height), c0, c1, c1, c0);
     }
@@ -89,8 +88,8 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
 void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const ViewRect view = view_rect(info);
-    const float points = 1.0f / info.pixels_per_point, ui = fonts.text->FontSize / 15.0f;
-    const float x = (float(info.view.origin.x) + state.show.split_position * float(info.view.size.x)) * points;
+    const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
+    const float x = split_divider_x(state, info.view) * points;
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), IM_COL32(0, 0, 0, 150), 4.0f);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), IM_COL32(240, 240, 240, 230), 2.0f);
     const float middle = (view.top + view.bottom) * 0.5f;

@@ -44,7 +44,6 @@ ImFont* load_font(std::initializer_list<const char*> files, float size) {
     return io.Fonts->AddFontDefault(&config);   // still readable without fonts-dejavu-core
 }
 
-
 }  // namespace
 
 ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale) {
@@ -53,9 +52,9 @@ ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;   // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
-    const float size = 15.0f * ui_scale;
+    const float size = kDesignFontSize * ui_scale;
     fonts_.text = load_font({"DejaVuSans.ttf"}, size);   // first: ImGui's default font
-    fonts_.mono = load_font({"DejaVuSansMono.ttf"}, 14.0f * ui_scale);
+    fonts_.mono = load_font({"DejaVuSansMono.ttf"}, kDesignMonoFontSize * ui_scale);
     fonts_.bold = load_font({"DejaVuSans-Bold.ttf"}, size);
     fonts_.italic = load_font({"DejaVuSans-Oblique.ttf", "DejaVuSans.ttf"}, size);
     fonts_.bold_italic = load_font({"DejaVuSans-BoldOblique.ttf", "DejaVuSans-Bold.ttf"}, size);

@@ -8,6 +8,12 @@
 
 namespace shadelab {
 
+// The text font's size in pixels at UI scale 1 (the mono font's is a little smaller). Sizes in
+// points are designed for it: multiplied by design_scale(the font's size), they follow the UI scale.
+constexpr float kDesignFontSize = 15.0f;
+constexpr float kDesignMonoFontSize = 14.0f;
+inline float design_scale(float font_size) { return font_size / kDesignFontSize; }
+
 // Every font has the same glyphs (Latin, Greek, maths). text is the first font loaded, so it is
 // ImGui's default; the others are for lesson text (markdown_view.h).
 struct UiFonts {

@@ -1,10 +1,12 @@
 #include "ui/interaction.h"
 
 #include "core/camera_control.h"
+#include "core/params.h"
 #include "ui/keys.h"
 
 #include <algorithm>
 #include <imgui.h>
+#include <variant>
 
 namespace shadelab {
 
@@ -14,8 +16,12 @@ constexpr float kOrbitDegreesPerPixel = 0.3f;
 constexpr float kZoomPerWheelStep = 0.9f;
 constexpr float kDividerGrabPixels = 8.0f;
 
-template <class E>
-E next(E value, int count) { return E((int(value) + 1) % count); }
+// A choice parameter's next value, after the last the first again (the table knows how many).
+void next_choice(LabState& s, const char* name) {
+    const Param& p = *find_param(name);
+    const ChoiceAccess& choice = std::get<ChoiceAccess>(p.access);
+    choice.set(s, (choice.get(s) + 1) % int(p.choices.size()));
+}
 
 void handle_keys(LabState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -27,13 +33,13 @@ void handle_keys(LabState& s, UiState& ui) {
     };
     const bool question_mark =
         std::any_of(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == keys::kSlash && p.shift; });
-    if (pressed(keys::letter('1'))) s.shading = Shading::Flat;
-    if (pressed(keys::letter('2'))) s.shading = Shading::Gouraud;
-    if (pressed(keys::letter('3'))) s.shading = Shading::Phong;
-    if (pressed(keys::letter('b'))) s.lighting = next(s.lighting, 2);
-    if (pressed(keys::letter('v'))) s.viewer = next(s.viewer, 2);
-    if (pressed(keys::letter('s'))) s.space = next(s.space, 4);
-    if (pressed(keys::letter('n'))) s.normal_transform = next(s.normal_transform, 3);
+    if (pressed(keys::digit('1'))) s.shading = Shading::Flat;
+    if (pressed(keys::digit('2'))) s.shading = Shading::Gouraud;
+    if (pressed(keys::digit('3'))) s.shading = Shading::Phong;
+    if (pressed(keys::letter('b'))) next_choice(s, "lighting");
+    if (pressed(keys::letter('v'))) next_choice(s, "viewer");
+    if (pressed(keys::letter('s'))) next_choice(s, "space");
+    if (pressed(keys::letter('n'))) next_choice(s, "normal_transform");
     if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
     if (pressed(keys::letter('d'))) s.show.split = !s.show.split;
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
@@ -54,14 +60,8 @@ void handle_keys(LabState& s, UiState& ui) {
 }
 
 bool inside(const FrameInfo& info, glm::vec2 pixel) {
-    const Viewport& v = info.view;
-    const float top = float(info.framebuffer_size.y - v.origin.y - v.size.y);
-    return pixel.x >= float(v.origin.x) && pixel.x < float(v.origin.x + v.size.x) && pixel.y >= top &&
-           pixel.y < top + float(v.size.y);
-}
-
-float divider_x(const LabState& s, const FrameInfo& info) {
-    return float(info.view.origin.x) + s.show.split_position * float(info.view.size.x);
+    const glm::vec2 top_left = info.view_top_left(), bottom_right = top_left + glm::vec2(info.view.size);
+    return pixel.x >= top_left.x && pixel.x < bottom_right.x && pixel.y >= top_left.y && pixel.y < bottom_right.y;
 }
 
 }  // namespace
@@ -105,7 +105,7 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
                          (left && io.KeyShift);
         if (pan) {
             ui.drag = Drag::Pan;
-        } else if (left && s.show.split && std::abs(mouse.x - divider_x(s, info)) <= kDividerGrabPixels) {
+        } else if (left && s.show.split && std::abs(mouse.x - split_divider_x(s, info.view)) <= kDividerGrabPixels) {
             ui.drag = Drag::SplitDivider;
         } else if (left) {
             ui.drag = pick_at(mouse) ? Drag::MovePick : Drag::Orbit;

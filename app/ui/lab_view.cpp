@@ -60,12 +60,22 @@ void LabView::update_readout(const LabState& state) {
 
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
     const Viewport& v = info_.view;
-    const float top = float(info_.framebuffer_size.y - v.origin.y - v.size.y);
-    const glm::vec2 in_view(pixel.x - float(v.origin.x), pixel.y - top);
+    const glm::vec2 in_view = pixel - info_.view_top_left();
     const auto hit = pick(mesh_, model_matrix(state), pixel_ray(viewing_camera(state, v.aspect()), v.size, in_view));
     if (!hit) return false;
     state.pick = Pick{true, hit->object_position};
     return true;
+}
+
+std::optional<glm::vec3> LabView::surface_pixel_at_pick(const LabState& state) const {
+    if (!info_.readout.hit) return std::nullopt;
+    const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position);
+    if (!pixel) return std::nullopt;
+    const glm::ivec2 p(int(pixel->x), info_.framebuffer_size.y - 1 - int(pixel->y));   // the GL row of that pixel
+    const Viewport& v = info_.view;   // outside it lie the panels, not the surface
+    if (p.x < v.origin.x || p.y < v.origin.y || p.x >= v.origin.x + v.size.x || p.y >= v.origin.y + v.size.y)
+        return std::nullopt;
+    return Renderer::read_pixel(p);
 }
 
 void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts& fonts) {
@@ -89,18 +99,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
 
     Renderer::clear(state, framebuffer_size);
     renderer_.draw_surface(state, info_.view);
-    info_.gpu_color.reset();
-    if (info_.readout.hit) {
-        if (const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position)) {
-            const glm::ivec2 p(int(pixel->x), framebuffer_size.y - 1 - int(pixel->y));
-            const Viewport& v = info_.view;   // outside it lie the panels, not the surface
-            if (p.x >= v.origin.x && p.y >= v.origin.y && p.x < v.origin.x + v.size.x && p.y < v.origin.y + v.size.y) {
-                std::uint8_t rgba[4] = {};
-                glReadPixels(p.x, p.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-                info_.gpu_color = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
-            }
-        }
-    }
+    info_.gpu_color = surface_pixel_at_pick(state);
     const Gizmos gizmos = build_gizmos(state, info_, mesh_);
     draw_overlay_geometry(state, info_, gizmos, overlays_);
 

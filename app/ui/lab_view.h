@@ -11,6 +11,7 @@
 #include "ui/ui_state.h"
 
 #include <filesystem>
+#include <optional>
 
 namespace shadelab {
 
@@ -37,6 +38,9 @@ public:
 private:
     void sync_mesh(LabState& state);
     void update_readout(const LabState& state);
+    // The colour the GPU drew under the pick, read back before the overlays cover it; nothing when
+    // there is no pick or it projects outside the 3D view.
+    std::optional<glm::vec3> surface_pixel_at_pick(const LabState& state) const;
 
     Renderer renderer_;
     OverlayRenderer overlays_;

@@ -2,7 +2,9 @@
 
 #include "core/lighting.h"
 #include "ui/gizmos.h"
-#include "ui/panel.h"
+#include "ui/imgui_color.h"
+#include "ui/imgui_session.h"
+#include "ui/text_style.h"
 
 #include <imgui.h>
 
@@ -23,10 +25,6 @@ float phong_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std:
 float blinn_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta) * 0.5f)), alpha); }
 
 float degrees_of(float cosine) { return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f))); }
-
-ImU32 color_u32(glm::vec3 c, float alpha = 1.0f) {
-    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, alpha));
-}
 
 // The plotting rectangle in screen points; S = 1 at the top.
 struct PlotArea {
@@ -115,11 +113,11 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     const float font = ImGui::GetFontSize();
     const float alpha = state.exponent, alpha_blinn = blinn_exponent(state);
     const bool phong_in_use = state.lighting == Lighting::Phong;
-    const ImU32 phong_color = color_u32(vector_styles()[3].color);   // r: Phong measures r·v
-    const ImU32 blinn_color = color_u32(vector_styles()[4].color);   // h: Blinn-Phong measures n·h
+    const ImU32 phong_color = to_imu32(vector_styles()[3].color);   // r: Phong measures r·v
+    const ImU32 blinn_color = to_imu32(vector_styles()[4].color);   // h: Blinn-Phong measures n·h
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    const float width = ImGui::GetContentRegionAvail().x, height = font * (170.0f / 15.0f);
+    const float width = ImGui::GetContentRegionAvail().x, height = 170.0f * design_scale(font);
     ImGui::InvisibleButton("lobe_plot", ImVec2(width, height));
     const bool hovered = ImGui::IsItemHovered();
     const PlotArea area{ImVec2(origin.x + font * 2.4f, origin.y + font * 0.6f),

@@ -9,9 +9,6 @@ namespace shadelab {
 
 namespace {
 
-// The same dialect as the handout's md4c-html call (cli/handout_html.cpp).
-constexpr unsigned kLessonMarkdownFlags = MD_DIALECT_COMMONMARK | MD_FLAG_NOHTML;
-
 struct ListFrame {
     bool ordered = false;
     unsigned next_number = 1;
@@ -222,11 +219,13 @@ private:
 
 }  // namespace
 
+unsigned lesson_markdown_flags() { return MD_DIALECT_COMMONMARK | MD_FLAG_NOHTML; }
+
 std::vector<MarkdownBlock> parse_markdown_blocks(std::string_view markdown) {
     BlockBuilder builder;
     MD_PARSER parser{};
     parser.abi_version = 0;
-    parser.flags = kLessonMarkdownFlags;
+    parser.flags = lesson_markdown_flags();
     parser.enter_block = [](MD_BLOCKTYPE type, void* detail, void* user) {
         static_cast<BlockBuilder*>(user)->enter_block(type, detail);
         return 0;

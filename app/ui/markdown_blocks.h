@@ -3,7 +3,7 @@
 // from the ImGui drawing (markdown_view.h) lets the tests check the structure without GL.
 //
 // The dialect is CommonMark with raw HTML turned off (it is shown as text): a lesson is data,
-// and the handout (cli/handout_html.h) uses the same flags, so both show the same thing.
+// and the handout (cli/html_text.cpp) parses with the same flags, so both show the same thing.
 #pragma once
 #include <string>
 #include <string_view>
@@ -32,6 +32,9 @@ struct MarkdownBlock {
     bool tight = false;      // the block belongs to a tight list item: no gap before the next item
     std::vector<TextRun> runs;   // adjacent runs of the same style are merged; a code block has one
 };
+
+// The md4c parser flags of that dialect, for every reader of lesson Markdown.
+unsigned lesson_markdown_flags();
 
 // Never throws and never fails: any text is some Markdown. Empty or blank input gives no blocks.
 std::vector<MarkdownBlock> parse_markdown_blocks(std::string_view markdown);

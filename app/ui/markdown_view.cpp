@@ -16,13 +16,13 @@ namespace shadelab {
 namespace {
 
 // The look.
-const ImU32 kCodeColor = IM_COL32(240, 190, 140, 255);        // warm, apart from the grey text
-const ImU32 kCodeBackground = IM_COL32(255, 255, 255, 22);
-const ImU32 kCodeBlockBackground = IM_COL32(0, 0, 0, 90);
-const ImU32 kLinkColor = IM_COL32(110, 175, 255, 255);
-const ImU32 kQuoteBarColor = IM_COL32(120, 130, 150, 200);
-const ImU32 kRuleColor = IM_COL32(120, 120, 130, 160);
-const ImU32 kMarkerColor = IM_COL32(175, 180, 190, 255);
+constexpr ImU32 kCodeColor = IM_COL32(240, 190, 140, 255);        // warm, apart from the grey text
+constexpr ImU32 kCodeBackground = IM_COL32(255, 255, 255, 22);
+constexpr ImU32 kCodeBlockBackground = IM_COL32(0, 0, 0, 90);
+constexpr ImU32 kLinkColor = IM_COL32(110, 175, 255, 255);
+constexpr ImU32 kQuoteBarColor = IM_COL32(120, 130, 150, 200);
+constexpr ImU32 kRuleColor = IM_COL32(120, 120, 130, 160);
+constexpr ImU32 kMarkerColor = IM_COL32(175, 180, 190, 255);
 
 struct Metrics {
     float em;               // the text font's size

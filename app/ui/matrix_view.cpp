@@ -1,8 +1,8 @@
 #include "ui/matrix_view.h"
 
 #include "core/transforms.h"
-#include "ui/panel.h"
 #include "ui/param_widgets.h"
+#include "ui/text_style.h"
 
 #include <imgui.h>
 

@@ -3,7 +3,6 @@
 // the chosen space; the model (scale with a uniform lock, rotation, translation); the normal
 // transform (matrix_view); light and material; mesh; camera; overlays, whose heatmap colour bar
 // and split divider are drawn over the 3D view (heatmap_legend); the classic mistakes.
-// At the end, the text styles the sections share (panel.h).
 #include "ui/panel.h"
 
 #include "core/mesh.h"
@@ -14,14 +13,13 @@
 #include "ui/matrix_view.h"
 #include "ui/param_widgets.h"
 #include "ui/readout_view.h"
+#include "ui/text_style.h"
 #include "ui/theme.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <variant>
 
 namespace shadelab {
@@ -322,10 +320,10 @@ void mistakes_group(LabState& s) {
 // The panels never take more than this share of the window's width.
 constexpr float kMostOfTheWidthForPanels = 0.62f;
 
-// How much the font (the UI scale) has grown from its design size of 15 pixels.
+// How much the text font (the UI scale) has grown from its design size.
 static float font_growth() {
     const ImGuiIO& io = ImGui::GetIO();
-    return io.Fonts->Fonts.empty() ? 1.0f : io.Fonts->Fonts[0]->FontSize / 15.0f;
+    return io.Fonts->Fonts.empty() ? 1.0f : design_scale(io.Fonts->Fonts[0]->FontSize);
 }
 
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
@@ -388,43 +386,6 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false)) mistakes_group(s);
     ImGui::PopItemWidth();
     ImGui::End();
-}
-
-// --- Text styles shared by the sections ---------------------------------------------------------
-
-void warning_box(const char* text) {
-    const float pad = ImGui::GetStyle().FramePadding.x;
-    const float width = ImGui::GetContentRegionAvail().x;
-    const ImVec2 text_size = ImGui::CalcTextSize(text, nullptr, false, width - 2.0f * pad);
-    const ImVec2 top = ImGui::GetCursorScreenPos();
-    const ImVec2 bottom(top.x + width, top.y + text_size.y + 2.0f * pad);
-    ImGui::Dummy(ImVec2(width, bottom.y - top.y));
-    ImDrawList* list = ImGui::GetWindowDrawList();
-    list->AddRectFilled(top, bottom, IM_COL32(90, 62, 14, 150), 4.0f);
-    list->AddRect(top, bottom, ImGui::GetColorU32(palette().warning), 4.0f);
-    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad), ImGui::GetColorU32(palette().warning),
-                  text, nullptr, width - 2.0f * pad);
-}
-
-void note_text(const char* text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, palette().note);
-    ImGui::TextWrapped("%s", text);
-    ImGui::PopStyleColor();
-}
-
-void status_text(const char* text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, palette().warning);
-    ImGui::TextWrapped("%s", text);
-    ImGui::PopStyleColor();
-}
-
-ImVec4 to_imvec4(glm::vec3 c) { return ImVec4(c.x, c.y, c.z, 1.0f); }
-
-std::string fixed(float value, int decimals, int width) {
-    const float step = 0.5f * std::pow(10.0f, -float(decimals));
-    char text[48];
-    std::snprintf(text, sizeof text, "%*.*f", width, decimals, double(std::abs(value) < step ? 0.0f : value));
-    return text;
 }
 
 }  // namespace shadelab

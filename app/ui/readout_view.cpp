@@ -4,7 +4,8 @@
 
 #include "core/lighting.h"
 #include "ui/gizmos.h"
-#include "ui/panel.h"
+#include "ui/imgui_color.h"
+#include "ui/text_style.h"
 
 #include <imgui.h>
 
@@ -170,8 +171,7 @@ std::optional<std::string> gpu_caveat(const LabState& state, const FrameInfo& in
     if (state.show.heatmap) return "The view shows the heatmap, so the GPU pixel is its colour, not the lit one.";
     if (!state.show.split || state.normal_transform == NormalTransform::InverseTranspose) return std::nullopt;
     const auto pixel = project_to_pixel(state, info, info.readout.at.world_position);
-    const float divider = float(info.view.origin.x) + state.show.split_position * float(info.view.size.x);
-    if (pixel && pixel->x < divider)
+    if (pixel && pixel->x < split_divider_x(state, info.view))
         return "The pick is in the left half of the split view, where the GPU uses M⁻ᵀ, not the chosen transform.";
     return std::nullopt;
 }
