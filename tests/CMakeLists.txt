@@ -45,6 +45,7 @@ shadelab_test_binary(render_tests render
     test_markdown_blocks.cpp
     test_markdown_view.cpp
     test_overlays.cpp
+    test_panel.cpp
     test_shader_contract.cpp
     test_shader_errors.cpp
     test_uniforms.cpp

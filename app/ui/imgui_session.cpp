@@ -46,12 +46,13 @@ ImFont* load_font(std::initializer_list<const char*> files, float size) {
 
 }  // namespace
 
-ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale) {
+ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale), palette_(theme_palette(theme)) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;   // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
+    io.UserData = &palette_;
     const float size = kDesignFontSize * ui_scale;
     fonts_.text = load_font({"DejaVuSans.ttf"}, size);   // first: ImGui's default font
     fonts_.mono = load_font({"DejaVuSansMono.ttf"}, kDesignMonoFontSize * ui_scale);

@@ -43,6 +43,7 @@ public:
 private:
     UiFonts fonts_;
     float ui_scale_;
+    Palette palette_;   // the theme's colours, found by palette() through io.UserData
 };
 
 }  // namespace shadelab

@@ -55,8 +55,8 @@ void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, con
     }
 }
 
-void draw_normal_transform(LabState& s, const UiFonts& fonts) {
-    param_widget(s, "normal_transform", "Normals by");
+void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts) {
+    param_widget(s, panel, "normal_transform", "Normals by");
     const glm::mat3 m(model_matrix(s));
     const float det = glm::determinant(m);
     const bool singular = is_singular(m);

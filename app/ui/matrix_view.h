@@ -4,6 +4,7 @@
 #pragma once
 #include "core/lab_state.h"
 #include "ui/imgui_session.h"
+#include "ui/ui_state.h"
 
 namespace shadelab {
 
@@ -11,6 +12,6 @@ namespace shadelab {
 // left and an optional remark (e.g. "in use") on the right.
 void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, const char* remark = nullptr);
 
-void draw_normal_transform(LabState& state, const UiFonts& fonts);
+void draw_normal_transform(LabState& state, PanelState& panel, const UiFonts& fonts);
 
 }  // namespace shadelab

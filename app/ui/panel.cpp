@@ -3,8 +3,10 @@
 // the chosen space; the model (scale with a uniform lock, rotation, translation); the normal
 // transform (matrix_view); light and material; mesh; camera; overlays, whose heatmap colour bar
 // and split divider are drawn over the 3D view (heatmap_legend); the classic mistakes.
+// At the end, the text styles the sections share (panel.h).
 #include "ui/panel.h"
 
+#include "core/lighting.h"
 #include "core/mesh.h"
 #include "core/space_costs.h"
 #include "core/spaces.h"
@@ -25,12 +27,6 @@
 namespace shadelab {
 
 namespace {
-
-
-// The uniform-scale lock of the Model section: UI only, never part of the lab state.
-bool uniform_scale = false;
-// The highlight of the last frame: a group opens when a new highlight points into it.
-std::vector<std::string> last_highlight;
 
 // |sx| = |sy| = |sz|: then M = TRS is a similarity and preserves angles.
 bool is_uniform(glm::vec3 scale) {
@@ -57,16 +53,19 @@ std::string sentence(const std::string& message) {
 
 // --- Shading and lighting -----------------------------------------------------------------------
 
-void shading_group(LabState& s, const FrameInfo& info) {
-    param_widget(s, "shading", "Shading");
-    param_widget(s, "lighting", "Lighting");
-    param_widget(s, "exponent", "α (Phong)");
-    param_widget(s, "blinn_match", "match Phong: α' = 4α");
+void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
+    param_widget(s, panel, "shading", "Shading");
+    param_widget(s, panel, "lighting", "Lighting");
+    param_widget(s, panel, "exponent", "α (Phong)");
+    param_widget(s, panel, "blinn_match", "match Phong: α' = 4α");
+    // Matched, the lighting uses α' = 4α (core's blinn_exponent(state)): the greyed-out slider shows
+    // that value, and the state keeps its own α' for when the match is turned off.
+    LabState matched = s;
+    matched.blinn_exponent = blinn_exponent(s);
     ImGui::BeginDisabled(s.blinn_match);
-    if (s.blinn_match) s.blinn_exponent = 4.0f * s.exponent;
-    param_widget(s, "blinn_exponent", "α' (Blinn-Phong)");
+    param_widget(s.blinn_match ? matched : s, panel, "blinn_exponent", "α' (Blinn-Phong)");
     ImGui::EndDisabled();
-    param_widget(s, "show.lobe_plot", "specular lobe plot");
+    param_widget(s, panel, "show.lobe_plot", "specular lobe plot");
     if (s.show.lobe_plot) draw_lobe_plot(s, info.readout);
 }
 
@@ -160,9 +159,9 @@ void cost_table(const LabState& s) {
     ImGui::EndTable();
 }
 
-void space_group(LabState& s) {
-    param_widget(s, "viewer", "Viewer");
-    param_widget(s, "space", "Space");
+void space_group(LabState& s, PanelState& panel) {
+    param_widget(s, panel, "viewer", "Viewer");
+    param_widget(s, panel, "space", "Space");
     ImGui::Spacing();
     for (const std::string& line : space_formulas(s)) {
         if (line.empty()) continue;
@@ -186,15 +185,15 @@ void space_group(LabState& s) {
 
 // Three sliders over a comfortable range; ctrl+click types any value in the table's range.
 // With lock on, the component the user moved sets all three.
-void vec3_slider(LabState& s, const char* name, const char* label, float shown_range, const char* format,
-                 bool lock = false) {
+void vec3_slider(LabState& s, PanelState& panel, const char* name, const char* label, float shown_range,
+                 const char* format, bool lock = false) {
     const Param* p = find_param(name);
     glm::vec3& v = std::get<Vec3Access>(p->access)(s);
     const glm::vec3 before = v;
     const bool changed = ImGui::SliderFloat3(label, &v.x, -shown_range, shown_range, format);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min), double(p->max));
-    frame_if_highlighted(name);
+    frame_if_highlighted(panel, name);
     if (!changed) return;
     v = glm::clamp(v, p->min, p->max);
     if (lock)
@@ -210,12 +209,12 @@ const char* scale_status(const LabState& s) {
     return "Uniform scale: M is a similarity and preserves angles.";
 }
 
-void model_group(LabState& s) {
-    vec3_slider(s, "scale", "Scale", 3.0f, "%.2f", uniform_scale);
-    ImGui::Checkbox("uniform (x = y = z)", &uniform_scale);
+void model_group(LabState& s, PanelState& panel) {
+    vec3_slider(s, panel, "scale", "Scale", 3.0f, "%.2f", panel.uniform_scale);
+    ImGui::Checkbox("uniform (x = y = z)", &panel.uniform_scale);
     note_text(scale_status(s));
-    vec3_slider(s, "rotate", "Rotate °", 180.0f, "%.0f");
-    vec3_slider(s, "translate", "Translate", 3.0f, "%.2f");
+    vec3_slider(s, panel, "rotate", "Rotate °", 180.0f, "%.0f");
+    vec3_slider(s, panel, "translate", "Translate", 3.0f, "%.2f");
     if (ImGui::Button("Reset model")) {
         s.scale = glm::vec3(1.0f);
         s.rotate = s.translate = glm::vec3(0.0f);
@@ -226,14 +225,14 @@ void model_group(LabState& s) {
 
 // --- Light, mesh, camera, overlays, mistakes ----------------------------------------------------
 
-void light_group(LabState& s) {
-    param_widget(s, "light.attach", "Light on");
-    param_widget(s, "light.position", "Position");
-    param_widget(s, "light.color", "Light colour");
-    param_widget(s, "material.color", "Colour C");
-    param_widget(s, "material.ka", "ka");
-    param_widget(s, "material.kd", "kd");
-    param_widget(s, "material.ks", "ks");
+void light_group(LabState& s, PanelState& panel) {
+    param_widget(s, panel, "light.attach", "Light on");
+    param_widget(s, panel, "light.position", "Position");
+    param_widget(s, panel, "light.color", "Light colour");
+    param_widget(s, panel, "material.color", "Colour C");
+    param_widget(s, panel, "material.ka", "ka");
+    param_widget(s, panel, "material.kd", "kd");
+    param_widget(s, panel, "material.ks", "ks");
 }
 
 void mesh_error_text(const FrameInfo& info) {
@@ -244,73 +243,74 @@ void mesh_error_text(const FrameInfo& info) {
 }
 
 void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
+    PanelState& panel = ui.panel;
     if (ImGui::BeginCombo("Mesh", is_builtin_mesh(s.mesh) ? s.mesh.c_str() : "OBJ file")) {
         for (const std::string& name : builtin_mesh_names())
             if (ImGui::Selectable(name.c_str(), s.mesh == name)) s.mesh = name;
         ImGui::EndCombo();
     }
-    frame_if_highlighted("mesh");
+    frame_if_highlighted(panel, "mesh");
     if (ImGui::InputTextWithHint("##obj", "path/to/model.obj, then Enter", &ui.obj_path_field,
                                  ImGuiInputTextFlags_EnterReturnsTrue))
         s.mesh = ui.obj_path_field;
-    param_widget(s, "tessellation", "Tessellation");
+    param_widget(s, panel, "tessellation", "Tessellation");
     mesh_error_text(info);
 }
 
-void camera_group(LabState& s) {
-    param_widget(s, "camera.eye", "Eye e");
-    param_widget(s, "camera.target", "Target");
-    param_widget(s, "camera.fov", "Field of view °");
-    param_widget(s, "camera.near", "Near plane");
-    param_widget(s, "camera.far", "Far plane");
+void camera_group(LabState& s, PanelState& panel) {
+    param_widget(s, panel, "camera.eye", "Eye e");
+    param_widget(s, panel, "camera.target", "Target");
+    param_widget(s, panel, "camera.fov", "Field of view °");
+    param_widget(s, panel, "camera.near", "Near plane");
+    param_widget(s, panel, "camera.far", "Far plane");
     if (ImGui::Button("Reset view")) s.camera = Camera{};
 }
 
-void overlays_group(LabState& s) {
-    param_widget(s, "show.gizmos", "n l v r h arrows at the pick");
-    param_widget(s, "show.normals", "normal hedgehog");
-    param_widget(s, "show.view_vectors", "v hedgehog");
-    param_widget(s, "show.observer", "watch from the side (the eye drawn)");
-    param_widget(s, "show.heatmap", "angle-error heatmap");
+void overlays_group(LabState& s, PanelState& panel) {
+    param_widget(s, panel, "show.gizmos", "n l v r h arrows at the pick");
+    param_widget(s, panel, "show.normals", "normal hedgehog");
+    param_widget(s, panel, "show.view_vectors", "v hedgehog");
+    param_widget(s, panel, "show.observer", "watch from the side (the eye drawn)");
+    param_widget(s, panel, "show.heatmap", "angle-error heatmap");
     if (s.show.heatmap)
         note_text("Each pixel coloured by the angle between the normal used and the correct one (M⁻ᵀ): "
                   "dark violet is 0°, yellow 90° or more. All violet when the transform is correct.");
-    param_widget(s, "show.split", "split view");
+    param_widget(s, panel, "show.split", "split view");
     if (s.show.split) {
         note_text("left: M⁻ᵀ (correct) | right: the chosen transform; drag the divider");
-        param_widget(s, "show.split_position", "Divider");
+        param_widget(s, panel, "show.split_position", "Divider");
     }
 }
 
 // A switch with its one-line explanation of what goes wrong; returns the new value.
-bool mistake_switch(bool on, const char* label, const char* why, const char* param = "") {
+bool mistake_switch(PanelState& panel, bool on, const char* label, const char* why, const char* param = "") {
     ImGui::Checkbox(label, &on);
-    frame_if_highlighted(param);
+    frame_if_highlighted(panel, param);
     ImGui::Indent();
     note_text(why);
     ImGui::Unindent();
     return on;
 }
 
-void mistakes_group(LabState& s) {
+void mistakes_group(LabState& s, PanelState& panel) {
     s.mistake.unnormalized_halfway = mistake_switch(
-        s.mistake.unnormalized_halfway, "h = ½(l+v), not normalised",
+        panel, s.mistake.unnormalized_halfway, "h = ½(l+v), not normalised",
         "|½(l+v)| = cos(½∠(l,v)) < 1, so n·h is too small: the highlight shrinks and dims, most where l and v are "
         "far apart (Blinn-Phong).",
         "mistake.unnormalized_halfway");
     s.mistake.no_renormalize = mistake_switch(
-        s.mistake.no_renormalize, "normal not renormalised per pixel",
+        panel, s.mistake.no_renormalize, "normal not renormalised per pixel",
         "Interpolated unit normals are shorter than 1 between the vertices: n·l and the highlight sag in a pattern "
         "that follows the triangles (Phong shading).",
         "mistake.no_renormalize");
     const bool by_model = mistake_switch(
-        s.normal_transform == NormalTransform::Model, "normals transformed by M",
+        panel, s.normal_transform == NormalTransform::Model, "normals transformed by M",
         "Right for rotations and uniform scale; under a nonuniform scale M n is no longer perpendicular to the "
         "surface. Try scale = 1, 0.3, 1.");
     if (by_model != (s.normal_transform == NormalTransform::Model))
         s.normal_transform = by_model ? NormalTransform::Model : NormalTransform::InverseTranspose;
     const bool in_clip = mistake_switch(
-        s.space == Space::Clip, "lighting in clip space",
+        panel, s.space == Space::Clip, "lighting in clip space",
         "The projection is not affine: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
     if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
 }
@@ -358,11 +358,14 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());
     if (!info.mesh_error.empty()) warning_box(info.mesh_error.c_str());
-    set_highlighted_params(ui.highlight);
-    const bool highlight_changed = ui.highlight != last_highlight;
-    last_highlight = ui.highlight;
+    PanelState& panel = ui.panel;
+    const bool highlight_changed = ui.highlight != panel.highlight;
+    if (highlight_changed) {   // a new step: open its groups, bring its first control into view
+        panel.highlight = ui.highlight;
+        panel.scroll_to_highlight = true;
+    }
     const auto group = [&](const char* title, std::initializer_list<const char*> keys, bool open_at_first) {
-        const bool wanted = std::any_of(keys.begin(), keys.end(), [](const char* k) { return is_highlighted(k); });
+        const bool wanted = std::any_of(keys.begin(), keys.end(), [&](const char* k) { return is_highlighted(panel, k); });
         if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);   // once: the student may close it again
         if (wanted) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
         const bool open = ImGui::CollapsingHeader(title, open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
@@ -371,19 +374,19 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     };
     if (group("Readout at the pick", {"pick.active", "pick.position"}, true)) draw_readout(s, info, fonts);
     if (group("Shading and lighting", {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"}, true))
-        shading_group(s, info);
-    if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s);
-    if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s);
-    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, fonts);
+        shading_group(s, panel, info);
+    if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s, panel);
+    if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s, panel);
+    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, fonts);
     if (group("Light and material", {"light.attach", "light.position", "light.color", "material.color", "material.ka",
                                      "material.kd", "material.ks"}, false))
-        light_group(s);
+        light_group(s, panel);
     if (group("Mesh", {"mesh", "tessellation"}, false)) mesh_group(s, ui, info);
-    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false)) camera_group(s);
+    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false)) camera_group(s, panel);
     if (group("Overlays", {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
                            "show.split_position"}, false))
-        overlays_group(s);
-    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false)) mistakes_group(s);
+        overlays_group(s, panel);
+    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false)) mistakes_group(s, panel);
     ImGui::PopItemWidth();
     ImGui::End();
 }

@@ -15,16 +15,12 @@ void tooltip(const Param& p) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s = %s", p.meaning.c_str(), p.name.c_str(), p.accepted().c_str());
 }
 
-// UI only: what the current lesson step points at, and whether the panel still has to scroll to it.
-std::vector<std::string> highlighted;
-bool scroll_to_highlight = false;
-
 // Exponents span orders of magnitude: a logarithmic slider gives the useful low range room.
 bool is_logarithmic(const Param& p) { return p.max / std::max(p.min, 1e-3f) >= 1000.0f; }
 
 }  // namespace
 
-bool param_widget(LabState& state, const char* name, const char* label) {
+bool param_widget(LabState& state, PanelState& panel, const char* name, const char* label) {
     const Param* p = find_param(name);
     if (!p) return false;
     const char* shown = label ? label : p->name.c_str();
@@ -80,25 +76,20 @@ bool param_widget(LabState& state, const char* name, const char* label) {
         },
         p->access);
     ImGui::EndGroup();
-    frame_if_highlighted(p->name);
+    frame_if_highlighted(panel, p->name);
     ImGui::PopID();
     return changed;
 }
 
-void set_highlighted_params(const std::vector<std::string>& names) {
-    if (names != highlighted) scroll_to_highlight = true;   // a new step: bring its first control into view
-    highlighted = names;
+bool is_highlighted(const PanelState& panel, std::string_view name) {
+    return std::find(panel.highlight.begin(), panel.highlight.end(), name) != panel.highlight.end();
 }
 
-bool is_highlighted(const std::string& name) {
-    return std::find(highlighted.begin(), highlighted.end(), name) != highlighted.end();
-}
-
-void frame_if_highlighted(const std::string& name) {
-    if (!is_highlighted(name)) return;
-    if (scroll_to_highlight) {
+void frame_if_highlighted(PanelState& panel, std::string_view name) {
+    if (!is_highlighted(panel, name)) return;
+    if (panel.scroll_to_highlight) {
         if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.25f);
-        scroll_to_highlight = false;
+        panel.scroll_to_highlight = false;
     }
     const float pad = ImGui::GetStyle().ItemSpacing.y * 0.5f + 1.0f;
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();

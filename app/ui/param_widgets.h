@@ -3,21 +3,21 @@
 // colour editor. The panel only says which parameters go where.
 #pragma once
 #include "core/params.h"
+#include "ui/ui_state.h"
 
 #include <string>
-#include <vector>
+#include <string_view>
 
 namespace shadelab {
 
 // Draws the widget of the parameter called name; returns true when the user changed it.
 // label replaces the parameter's name on screen; the table's meaning is the tooltip.
-// A highlighted parameter (one a lesson step points at) is drawn inside a bright frame.
-bool param_widget(LabState& state, const char* name, const char* label = nullptr);
+// A highlighted parameter (one of panel.highlight, a lesson step's) is drawn inside a bright frame.
+bool param_widget(LabState& state, PanelState& panel, const char* name, const char* label = nullptr);
 
-// The parameters to highlight from now on (the panel sets them each frame from UiState::highlight).
-void set_highlighted_params(const std::vector<std::string>& names);
-bool is_highlighted(const std::string& name);
-// Frames the last item (or group) when name is highlighted; for widgets drawn without param_widget.
-void frame_if_highlighted(const std::string& name);
+bool is_highlighted(const PanelState& panel, std::string_view name);
+// Frames the last item (or group) when name is highlighted, for widgets drawn without param_widget;
+// the first one framed after a change of highlight is scrolled into view.
+void frame_if_highlighted(PanelState& panel, std::string_view name);
 
 }  // namespace shadelab

@@ -5,14 +5,21 @@ namespace shadelab {
 namespace {
 
 const Palette kDarkPalette{
-    ImVec4(0.70f, 0.72f, 0.76f, 1.0f), ImVec4(1.0f, 0.75f, 0.3f, 1.0f),  ImVec4(0.45f, 0.85f, 0.45f, 1.0f),
-    ImVec4(1.0f, 0.55f, 0.45f, 1.0f),  ImVec4(1.0f, 0.80f, 0.16f, 1.0f), ImVec4(0.26f, 0.59f, 0.98f, 1.0f),
+    .note = ImVec4(0.70f, 0.72f, 0.76f, 1.0f),
+    .warning = ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+    .pass = ImVec4(0.45f, 0.85f, 0.45f, 1.0f),
+    .fail = ImVec4(1.0f, 0.55f, 0.45f, 1.0f),
+    .highlight = ImVec4(1.0f, 0.80f, 0.16f, 1.0f),
+    .current_step = ImVec4(0.26f, 0.59f, 0.98f, 1.0f),
 };
 const Palette kHighContrastPalette{
-    ImVec4(0.93f, 0.93f, 0.93f, 1.0f), ImVec4(1.0f, 0.82f, 0.2f, 1.0f), ImVec4(0.35f, 1.0f, 0.35f, 1.0f),
-    ImVec4(1.0f, 0.45f, 0.4f, 1.0f),   ImVec4(1.0f, 0.95f, 0.0f, 1.0f), ImVec4(0.0f, 0.45f, 1.0f, 1.0f),
+    .note = ImVec4(0.93f, 0.93f, 0.93f, 1.0f),
+    .warning = ImVec4(1.0f, 0.82f, 0.2f, 1.0f),
+    .pass = ImVec4(0.35f, 1.0f, 0.35f, 1.0f),
+    .fail = ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
+    .highlight = ImVec4(1.0f, 0.95f, 0.0f, 1.0f),
+    .current_step = ImVec4(0.0f, 0.45f, 1.0f, 1.0f),
 };
-const Palette* current = &kDarkPalette;
 
 void high_contrast_colors(ImGuiStyle& style) {
     ImVec4* c = style.Colors;
@@ -50,9 +57,13 @@ void apply_theme(Theme theme, float ui_scale) {
     style.Colors[ImGuiCol_WindowBg].w = 0.96f;
     if (theme == Theme::HighContrast) high_contrast_colors(style);
     style.ScaleAllSizes(ui_scale);
-    current = theme == Theme::HighContrast ? &kHighContrastPalette : &kDarkPalette;
 }
 
-const Palette& palette() { return *current; }
+const Palette& theme_palette(Theme theme) { return theme == Theme::HighContrast ? kHighContrastPalette : kDarkPalette; }
+
+const Palette& palette() {
+    const void* session_palette = ImGui::GetIO().UserData;
+    return session_palette ? *static_cast<const Palette*>(session_palette) : theme_palette(Theme::Dark);
+}
 
 }  // namespace shadelab

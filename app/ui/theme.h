@@ -25,8 +25,12 @@ struct Look {
 };
 constexpr float kPresenterUiScale = 1.5f;    // --present: readable from the back row
 
-// Sets ImGui's style for the theme, its sizes multiplied by ui_scale, and the palette.
+// Sets ImGui's style for the theme, its sizes multiplied by ui_scale.
 void apply_theme(Theme theme, float ui_scale);
+const Palette& theme_palette(Theme theme);
+
+// The palette of the current ImGui context's theme: the ImGuiSession keeps it in io.UserData
+// (imgui_session.h). Without a session, the dark theme's.
 const Palette& palette();
 
 }  // namespace shadelab

@@ -17,6 +17,13 @@ struct KeyPress {
 
 enum class Drag { None, Orbit, Pan, MovePick, SplitDivider };
 
+// What the panel remembers between frames.
+struct PanelState {
+    bool uniform_scale = false;           // the Model section's lock: moving one scale slider sets all three
+    std::vector<std::string> highlight;   // UiState::highlight as the panel draws it; when that changes,
+    bool scroll_to_highlight = false;     // its groups open and its first control scrolls into view, once
+};
+
 struct UiState {
     bool show_panel = true;       // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;   // the side pane (the lesson) while the panels are shown
@@ -28,6 +35,7 @@ struct UiState {
     std::vector<KeyPress> keys_pressed;   // filled by the platform, used and cleared by each frame
     int step_request = 0;                 // lesson steps to move by (arrows, page up/down); the pane clears it
     std::vector<std::string> highlight;   // parameter names the panel draws attention to (a lesson step's)
+    PanelState panel;
 };
 
 }  // namespace shadelab

@@ -1,0 +1,67 @@
+// Drawing the panel never changes the lab state by itself, whichever of its groups are open: the
+// state a student saves must not depend on what the panel happened to show.
+#include "core/params.h"
+#include "platform/headless_lab.h"
+
+#include <gtest/gtest.h>
+#include <imgui_internal.h>
+
+using namespace shadelab;
+
+namespace {
+
+// The titles of the panel's collapsing headers (ui/panel.cpp).
+const std::vector<std::string> kGroups{"Readout at the pick", "Shading and lighting", "Viewer and space", "Model",
+                                       "Normal transform",    "Light and material",   "Mesh",             "Camera",
+                                       "Overlays",            "Classic mistakes"};
+
+// A state that gives every group something to draw, and one that the panel could be tempted to
+// tidy: α' is matched to α, while the state's own α' is something else.
+LabState busy_state() {
+    LabState s;
+    s.lighting = Lighting::BlinnPhong;
+    s.exponent = 20.0f;
+    s.blinn_match = true;
+    s.blinn_exponent = 33.0f;
+    s.space = Space::Object;
+    s.scale = {1.5f, 0.5f, 1.0f};
+    s.normal_transform = NormalTransform::Model;
+    s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
+    s.show.lobe_plot = s.show.heatmap = s.show.split = s.show.normals = true;
+    s.mistake.unnormalized_halfway = true;
+    return s;
+}
+
+}  // namespace
+
+TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
+    std::string error;
+    auto lab = HeadlessLab::create({900, 1400}, find_shader_directory(), error);
+    ASSERT_TRUE(lab) << error;
+    lab->view().ui.highlight = {"blinn_exponent", "scale", "mesh"};
+    const LabState before = busy_state();
+    const auto draw = [&] {
+        LabState state = before;
+        lab->frame(state);
+        EXPECT_EQ(format_state(state), format_state(before));
+    };
+    draw();   // the groups as they first open
+    ImGuiWindow* panel = ImGui::FindWindowByName("ShadeLab");
+    ASSERT_TRUE(panel) << "no panel window";
+
+    // Draws two frames with exactly the groups for which open(title) holds; returns the content's height.
+    const auto draw_with = [&](const auto& open) {
+        for (const std::string& title : kGroups) panel->StateStorage.SetInt(ImHashStr(title.c_str(), 0, panel->ID), open(title));
+        draw();
+        draw();
+        return panel->DC.CursorMaxPos.y - panel->DC.CursorStartPos.y;
+    };
+    const float all_closed = draw_with([](const std::string&) { return false; });
+    for (const std::string& group : kGroups) {
+        SCOPED_TRACE("only \"" + group + "\" open");
+        EXPECT_GT(draw_with([&](const std::string& title) { return title == group; }), all_closed)
+            << "the group did not open: is \"" << group << "\" still a title of the panel?";
+    }
+    SCOPED_TRACE("all open");
+    draw_with([](const std::string&) { return true; });
+}
