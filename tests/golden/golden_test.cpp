@@ -75,5 +75,8 @@ TEST_P(Golden, MatchesTheReviewedImage) {
     EXPECT_TRUE(problem.empty()) << problem;
 }
 
+// Without state files there would be no test above to fail.
+TEST(GoldenFiles, ThereAreStatesToRender) { EXPECT_FALSE(golden_names().empty()) << "no .state file in " << kGoldenDir; }
+
 INSTANTIATE_TEST_SUITE_P(Goldens, Golden, ::testing::ValuesIn(golden_names()),
                          [](const ::testing::TestParamInfo<std::string>& golden) { return golden.param; });

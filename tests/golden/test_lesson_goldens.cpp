@@ -2,7 +2,8 @@
 // tests/golden/lessons/<lesson-stem>-stepNN.png. One test per lesson runs the real executable,
 // `shadelab shots LESSON --out-dir <golden-output>/lessons --size 400x300`, and compares each step's
 // shot with its golden (same tolerance and budget as the other goldens). A step without a golden
-// fails, and so does a golden for a step or a lesson that no longer exists (a stale file).
+// fails, and so does a golden for a step or a lesson that no longer exists (a stale file), a
+// missing folder of goldens, or a lessons folder with no lesson in it.
 // With SHADELAB_UPDATE_GOLDENS=1 the shots become the goldens and stale goldens are removed:
 // look at every one before committing it.
 #include "core/png_io.h"
@@ -119,10 +120,15 @@ TEST_P(LessonGoldens, EveryStepMatchesItsReviewedImage) {
 INSTANTIATE_TEST_SUITE_P(Lessons, LessonGoldens, ::testing::ValuesIn(lesson_stems()),
                          [](const ::testing::TestParamInfo<std::string>& lesson) { return test_name_for(lesson.param); });
 
+// Without lessons there would be no test above to fail.
+TEST(LessonGoldenFiles, ThereAreLessonsToShoot) { EXPECT_FALSE(lesson_stems().empty()) << "no lesson in " << kLessonDir.string(); }
+
 // A golden whose lesson file is gone (renamed or deleted) belongs to no test above.
 TEST(LessonGoldenFiles, EachBelongsToALesson) {
     const std::vector<std::string> stems = lesson_stems();
-    if (!fs::is_directory(kLessonGoldenDir)) return;
+    ASSERT_TRUE(fs::is_directory(kLessonGoldenDir) || test::updating_goldens())
+        << kLessonGoldenDir.string() << " is missing: run ./lab update-goldens and review the images";
+    if (!fs::is_directory(kLessonGoldenDir)) return;   // updating: the lesson tests create it
     for (const auto& entry : fs::directory_iterator(kLessonGoldenDir)) {
         const std::string name = entry.path().filename().string();
         const bool has_lesson = std::any_of(stems.begin(), stems.end(), [&](const std::string& stem) {
