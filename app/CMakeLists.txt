@@ -14,6 +14,7 @@ set(CORE_SOURCES
   core/obj_loader.cpp
   core/params.cpp
   core/picking.cpp
+  core/png_io.cpp
   core/read_file.cpp
   core/shading.cpp
   core/shapes.cpp
@@ -25,7 +26,7 @@ set(CORE_SOURCES
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadelab_core PUBLIC glm::glm)
+target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 
@@ -33,11 +34,12 @@ set(RENDER_SOURCES
   render/arrow_geometry.cpp
   render/gpu_mesh.cpp
   render/overlay_renderer.cpp
-  render/png_io.cpp
   render/renderer.cpp
-  render/shader_program.cpp)
+  render/shader_defines.cpp
+  render/shader_program.cpp
+  render/shader_source.cpp)
 add_library(shadelab_render STATIC ${RENDER_SOURCES})
-target_link_libraries(shadelab_render PUBLIC shadelab_core glad PkgConfig::STB)
+target_link_libraries(shadelab_render PUBLIC shadelab_core glad)
 target_compile_definitions(shadelab_render PRIVATE SHADELAB_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(shadelab_render PRIVATE ${SHADELAB_WARNINGS})
 
@@ -85,6 +87,7 @@ set(UI_SOURCES
   ui/panel.cpp
   ui/param_widgets.cpp
   ui/readout_view.cpp
+  ui/text_style.cpp
   ui/theme.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
 target_link_libraries(shadelab_ui PUBLIC shadelab_render shadelab_lessons imgui_backends PRIVATE PkgConfig::MD4C)

@@ -45,7 +45,10 @@ shadelab_test_binary(render_tests render
     test_markdown_blocks.cpp
     test_markdown_view.cpp
     test_overlays.cpp
+    test_panel.cpp
+    test_shader_contract.cpp
     test_shader_errors.cpp
+    test_uniforms.cpp
   LINKS shadelab_platform)
 shadelab_test_binary(cli_tests cli
   SOURCES
@@ -81,7 +84,7 @@ add_dependencies(shadelab_bench shadelab)
 
 # The real window under Xvfb (parity with headless, and mouse input through GLFW).
 add_executable(compare_images window/compare_images_main.cpp golden/image_compare.cpp)
-target_link_libraries(compare_images PRIVATE shadelab_render)
+target_link_libraries(compare_images PRIVATE shadelab_core)
 target_include_directories(compare_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(compare_images PRIVATE ${SHADELAB_WARNINGS})
 add_test(NAME window_under_xvfb

@@ -2,12 +2,13 @@
 
 #include "cli/exit_codes.h"
 #include "cli/report_json.h"
+#include "core/atomic_file.h"
 #include "core/mesh_loading.h"
 #include "core/params.h"
 #include "core/picking.h"
+#include "core/png_io.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
-#include "render/png_io.h"
 #include "render/renderer.h"
 
 #include <CLI/CLI.hpp>
@@ -134,7 +135,7 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
     if (!context) return {};
     Renderer renderer(find_shader_directory(o.lab.shaders));
     renderer.set_mesh(mesh);
-    renderer.draw_surface(o.lab.state, o.size);
+    renderer.draw_lit_frame(o.lab.state, o.size);
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
         r.readout = make_readout(o.lab.state, mesh, o.size, *o.pick);
@@ -196,7 +197,7 @@ int render_to_files(const RenderOptions& o) {
         return kExitBadInput;
     }
     if (o.pick && !o.report.empty()) {
-        if (auto e = write_text_file(o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
+        if (auto e = write_file_atomically(o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
             std::error_code ignored;
             fs::remove(o.out, ignored);
             std::cerr << "shadelab: " << *e << "\n";

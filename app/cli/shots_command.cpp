@@ -2,9 +2,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/lab_options.h"
+#include "core/png_io.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
-#include "render/png_io.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>

@@ -3,6 +3,7 @@
 #include "lessons/lesson_parser.h"
 #include "ui/markdown_view.h"
 #include "ui/panel.h"
+#include "ui/text_style.h"
 #include "ui/theme.h"
 
 #include <imgui.h>

@@ -9,8 +9,8 @@
 // look at every one before committing it.
 #include "cli/exit_codes.h"
 #include "cli/render_command.h"
+#include "core/png_io.h"
 #include "golden/golden_support.h"
-#include "render/png_io.h"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -74,6 +74,9 @@ TEST_P(Golden, MatchesTheReviewedImage) {
     const std::string problem = test::compare_with_golden(golden_file, *actual, output_dir, name);
     EXPECT_TRUE(problem.empty()) << problem;
 }
+
+// Without state files there would be no test above to fail.
+TEST(GoldenFiles, ThereAreStatesToRender) { EXPECT_FALSE(golden_names().empty()) << "no .state file in " << kGoldenDir; }
 
 INSTANTIATE_TEST_SUITE_P(Goldens, Golden, ::testing::ValuesIn(golden_names()),
                          [](const ::testing::TestParamInfo<std::string>& golden) { return golden.param; });
