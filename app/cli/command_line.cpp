@@ -14,8 +14,8 @@ TextOption::TextOption(std::string name, std::string type, std::string accepted)
 void TextOption::add_to(CLI::App& app, const std::string& description, const std::string& group) {
     app.add_option(name_, texts_, description)
         ->type_name(type_)
-        ->expected(0, 1)             // without a value: "" (get_flag_value's empty default)
-        ->allow_extra_args(false)    // one value each time, the next word is not a second one
+        ->expected(0, 1)           // without a value: "" (get_flag_value's empty default)
+        ->allow_extra_args(false)  // one value each time, the next word is not a second one
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
         ->group(group);
 }
@@ -74,7 +74,7 @@ std::string accepted_options(const CLI::App& app) {
 }  // namespace
 
 std::string unknown_option(const CLI::App& app, const std::string& word) {
-    const std::string option = word.substr(0, word.find('='));   // --name=value names --name
+    const std::string option = word.substr(0, word.find('='));  // --name=value names --name
     std::vector<std::string> names;
     for (const CLI::Option* listed : listed_options(app)) names.push_back(long_name(listed));
     const std::string command = app.get_name() == kProgramName ? "" : " for " + app.get_name();
@@ -102,7 +102,7 @@ void report_left_over(const CLI::App& app, std::string_view stray, std::vector<s
 CLI::App* add_command_app(CLI::App& shadelab, const std::string& name, const std::string& description) {
     CLI::App* app = shadelab.add_subcommand(name, description);
     app->allow_extras();
-    app->set_help_all_flag();   // inherited from shadelab, where it lists every subcommand's help
+    app->set_help_all_flag();  // inherited from shadelab, where it lists every subcommand's help
     app->footer(kExitStatuses);
     return app;
 }

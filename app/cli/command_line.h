@@ -47,7 +47,7 @@ public:
 private:
     std::string needs_value() const;
     std::string name_, type_, accepted_;
-    std::vector<std::string> texts_;   // "" for a time it came without a value
+    std::vector<std::string> texts_;  // "" for a time it came without a value
 };
 
 // A word CLI11 could not place (every app allows extras): an unknown option, or another word.

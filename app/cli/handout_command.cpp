@@ -63,7 +63,7 @@ int run_handout(const HandoutOptions& o) {
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
     if (!lab) return report({error}, kExitFailure);
-    lab->view().ui.show_panel = false;   // the 3D view alone, as `shots` without --ui
+    lab->view().ui.show_panel = false;  // the 3D view alone, as `shots` without --ui
 
     HandoutContent content{lesson, {}, o.size, o.teacher_notes};
     for (std::size_t step = 0; step < lesson.steps.size(); ++step) {
@@ -74,21 +74,20 @@ int run_handout(const HandoutOptions& o) {
     }
 
     std::error_code ignored;
-    fs::create_directories(o.out_dir, ignored);   // a failure shows in the write's message
+    fs::create_directories(o.out_dir, ignored);  // a failure shows in the write's message
     const fs::path out = o.out_dir / (o.lesson.stem().string() + ".html");
     const std::string html = handout_html(content);
     if (auto e = write_file_atomically(out, html)) return report({*e}, kExitBadInput);
-    std::cout << "wrote " << out.string() << ": " << lesson.steps.size() << " steps, " << html.size() / 1024
-              << " KiB" << (o.teacher_notes ? ", with teacher notes" : "") << "\n";
+    std::cout << "wrote " << out.string() << ": " << lesson.steps.size() << " steps, " << html.size() / 1024 << " KiB"
+              << (o.teacher_notes ? ", with teacher notes" : "") << "\n";
     return kExitOk;
 }
 
 }  // namespace
 
 Subcommand add_handout_command(CLI::App& shadelab) {
-    return add_subcommand<HandoutArguments>(shadelab, "handout",
-                                            "write DIR/LESSON.html: each step's text beside its picture, for print",
-                                            run_handout);
+    return add_subcommand<HandoutArguments>(
+        shadelab, "handout", "write DIR/LESSON.html: each step's text beside its picture, for print", run_handout);
 }
 
 }  // namespace shadelab

@@ -88,7 +88,8 @@ footer { margin-top: 3rem; color: var(--quiet); font-size: .8rem; }
 void append_check(std::string& html, const Check& check) {
     if (const auto* task = std::get_if<Task>(&check)) {
         html += "<div class=\"check task\"><p class=\"label\">Task</p>\n<p>" + html_escape(task->task) + "</p>\n";
-        if (!task->hint.empty()) html += "<p class=\"hint\"><strong>Hint:</strong> " + html_escape(task->hint) + "</p>\n";
+        if (!task->hint.empty())
+            html += "<p class=\"hint\"><strong>Hint:</strong> " + html_escape(task->hint) + "</p>\n";
         html += "</div>\n";
         return;
     }
@@ -103,7 +104,8 @@ void append_step(std::string& html, const HandoutContent& content, std::size_t i
     const Step& step = content.lesson.steps[index];
     const std::string number = std::to_string(index + 1);
     html += "<section class=\"step\" id=\"step-" + number + "\">\n<h2><span class=\"number\">" + number +
-            "</span><span>" + html_escape(step.title) + "</span></h2>\n<div class=\"step-body\">\n<div class=\"text\">\n";
+            "</span><span>" + html_escape(step.title) +
+            "</span></h2>\n<div class=\"step-body\">\n<div class=\"text\">\n";
     html += markdown_to_html(step.text);
     if (step.check) append_check(html, *step.check);
     if (content.teacher_notes && !step.teacher_notes.empty())
@@ -111,11 +113,10 @@ void append_step(std::string& html, const HandoutContent& content, std::size_t i
                 html_escape(step.teacher_notes) + "</p></aside>\n";
     html += "</div>\n";
     if (index < content.step_pngs.size()) {
-        html += "<figure><img src=\"data:image/png;base64," + base64_encode(content.step_pngs[index]) +
-                "\" width=\"" + std::to_string(content.image_size.x) + "\" height=\"" +
-                std::to_string(content.image_size.y) + "\" alt=\"" +
-                html_escape("The 3D view of step " + number + ": " + step.title) + "\">\n<figcaption>Step " + number +
-                " in ShadeLab</figcaption></figure>\n";
+        html += "<figure><img src=\"data:image/png;base64," + base64_encode(content.step_pngs[index]) + "\" width=\"" +
+                std::to_string(content.image_size.x) + "\" height=\"" + std::to_string(content.image_size.y) +
+                "\" alt=\"" + html_escape("The 3D view of step " + number + ": " + step.title) +
+                "\">\n<figcaption>Step " + number + " in ShadeLab</figcaption></figure>\n";
     }
     html += "</div>\n</section>\n";
 }
@@ -132,15 +133,18 @@ void append_answer_key(std::string& html, const Lesson& lesson) {
         html += "<section>\n<h3><a href=\"#step-" + number + "\">Step " + number + ": " + html_escape(step.title) +
                 "</a></h3>\n";
         if (const auto* task = std::get_if<Task>(&*step.check)) {
-            html += "<p>" + html_escape(task->success.empty() ? "The task is done when every condition holds."
-                                                              : task->success) + "</p>\n";
+            html += "<p>" +
+                    html_escape(task->success.empty() ? "The task is done when every condition holds."
+                                                      : task->success) +
+                    "</p>\n";
         } else {
             const Question& question = std::get<Question>(*step.check);
             html += "<ol>\n";
             for (std::size_t a = 0; a < question.answers.size(); ++a) {
                 const Answer& answer = question.answers[a];
-                html += std::string("<li class=\"") + (answer.correct ? "correct" : "wrong") + "\"><span class=\"mark\">" +
-                        (answer.correct ? "✓" : "✗") + "</span>" + answer_letter(a) + ". " + html_escape(answer.text) +
+                html += std::string("<li class=\"") + (answer.correct ? "correct" : "wrong") +
+                        "\"><span class=\"mark\">" + (answer.correct ? "✓" : "✗") + "</span>" + answer_letter(a) +
+                        ". " + html_escape(answer.text) +
                         (answer.correct ? " <span class=\"explanation\">(correct)</span>" : "");
                 if (!answer.explanation.empty())
                     html += "<br><span class=\"mark\"></span><span class=\"explanation\">" +
@@ -170,7 +174,9 @@ std::string handout_html(const HandoutContent& content) {
             // A handout is a document: no script runs and nothing is fetched, whatever a lesson says.
             "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
             "style-src 'unsafe-inline'\">\n"
-            "<title>" + html_escape(lesson.title) + " — ShadeLab handout</title>\n<style>" + kStyle + "</style>\n"
+            "<title>" +
+            html_escape(lesson.title) + " — ShadeLab handout</title>\n<style>" + kStyle +
+            "</style>\n"
             "</head>\n<body>\n<main>\n<header>\n<p class=\"kicker\">ShadeLab lesson</p>\n<h1>" +
             html_escape(lesson.title) + "</h1>\n";
     if (!lesson.summary.empty()) html += "<p class=\"summary\">" + html_escape(lesson.summary) + "</p>\n";

@@ -12,9 +12,9 @@ namespace shadelab {
 
 struct HandoutContent {
     const Lesson& lesson;
-    std::vector<std::string> step_pngs;   // one encoded PNG per step (core/png_io.h encode_png)
-    glm::ivec2 image_size{800, 600};      // their size in pixels
-    bool teacher_notes = false;           // include each step's teacher notes
+    std::vector<std::string> step_pngs;  // one encoded PNG per step (core/png_io.h encode_png)
+    glm::ivec2 image_size{800, 600};     // their size in pixels
+    bool teacher_notes = false;          // include each step's teacher notes
 };
 
 std::string handout_html(const HandoutContent& content);

@@ -13,12 +13,12 @@ std::string html_escape(std::string_view text) {
     out.reserve(text.size() + text.size() / 8);
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
+            default: out += c;
         }
     }
     return out;
@@ -32,7 +32,7 @@ std::string markdown_to_html(std::string_view markdown) {
     };
     const auto size = MD_SIZE(std::min<std::size_t>(markdown.size(), UINT_MAX));
     if (md_html(markdown.data(), size, append, &html, lesson_markdown_flags(), MD_HTML_FLAG_SKIP_UTF8_BOM) != 0)
-        return "<p>" + html_escape(markdown) + "</p>\n";   // out of memory: the text at least
+        return "<p>" + html_escape(markdown) + "</p>\n";  // out of memory: the text at least
     return html;
 }
 

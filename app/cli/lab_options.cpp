@@ -60,13 +60,14 @@ std::optional<glm::ivec2> parse_size(const std::string& text) {
 
 SizeOption::SizeOption(glm::ivec2 fallback)
     : text_("--size", "WxH",
-            "WxH, each side from 1 to " + std::to_string(kMaxImageSide) + " (for example " + std::to_string(fallback.x) +
-                "x" + std::to_string(fallback.y) + ")"),
+            "WxH, each side from 1 to " + std::to_string(kMaxImageSide) + " (for example " +
+                std::to_string(fallback.x) + "x" + std::to_string(fallback.y) + ")"),
       fallback_(fallback) {}
 
 void SizeOption::add_to(CLI::App& app, const std::string& description, const std::string& group) {
-    text_.add_to(app, description + ", default " + std::to_string(fallback_.x) + "x" + std::to_string(fallback_.y) +
-                          ", at most " + std::to_string(kMaxImageSide) + " on a side",
+    text_.add_to(app,
+                 description + ", default " + std::to_string(fallback_.x) + "x" + std::to_string(fallback_.y) +
+                     ", at most " + std::to_string(kMaxImageSide) + " on a side",
                  group);
 }
 
@@ -94,7 +95,8 @@ LabOptions::LabOptions()
 void LabOptions::add_to(CLI::App& app) {
     lesson_.add_to(app, "a lesson (.toml): the state of its step N, and its pane", kLessonGroup);
     step_.add_to(app, "with a lesson: its step N (default 1; in the window: where you left off)", kLessonGroup);
-    state_.add_to(app, "a file of KEY=VALUE lines ('#' starts a comment), or a lesson (.toml) at --step N", kStateGroup);
+    state_.add_to(app, "a file of KEY=VALUE lines ('#' starts a comment), or a lesson (.toml) at --step N",
+                  kStateGroup);
     set_.add_to(app, "set one parameter (repeatable; applied last; shadelab params lists them)", kStateGroup);
     app.add_flag("--present", present_, "classroom mode: high contrast, UI scale 1.5, fullscreen in the window")
         ->group(kPresentationGroup);
@@ -135,7 +137,7 @@ void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>&
     const auto lesson_file = lesson_.value(errors);
     if (lesson_file) {
         setup.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
-        if (setup.lesson) setup.state = apply_step(LabState{}, *setup.lesson, std::size_t(step - 1));   // the step alone
+        if (setup.lesson) setup.state = apply_step(LabState{}, *setup.lesson, std::size_t(step - 1));  // the step alone
     }
     const std::vector<std::string> state_files = state_.values(errors);
     for (const auto& file : state_files) apply_state_file(setup.state, file, step, errors);

@@ -42,13 +42,13 @@ void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes);
 // What the window and `render` open: a state, perhaps a lesson at a step, and how the lab looks.
 struct LabSetup {
     LabState state;
-    std::optional<Lesson> lesson;           // --lesson FILE: its step's state, and its pane
-    std::optional<std::size_t> step;        // --step N, from 0; nullopt when not given
-    std::vector<std::string> assignments;   // the --set values, re-applied over a lesson's step when it opens
-    Look look;                              // --ui-scale, --high-contrast, --present
-    bool present = false;                   // --present: the presenter look, fullscreen in the window
-    bool teacher_notes = false;             // --teacher-notes: the lesson pane shows each step's notes
-    std::filesystem::path shaders;          // --shaders DIR; empty: find_shader_directory()
+    std::optional<Lesson> lesson;          // --lesson FILE: its step's state, and its pane
+    std::optional<std::size_t> step;       // --step N, from 0; nullopt when not given
+    std::vector<std::string> assignments;  // the --set values, re-applied over a lesson's step when it opens
+    Look look;                             // --ui-scale, --high-contrast, --present
+    bool present = false;                  // --present: the presenter look, fullscreen in the window
+    bool teacher_notes = false;            // --teacher-notes: the lesson pane shows each step's notes
+    std::filesystem::path shaders;         // --shaders DIR; empty: find_shader_directory()
 };
 
 class LabOptions {

@@ -23,7 +23,8 @@ constexpr const char* kDescription =
     "Without a subcommand it opens the lab in a window (no display: it renders that view headless\n"
     "and prints the PNG's path). Ctrl+Q quits, F1 shows the keys.";
 
-constexpr const char* kFooter = R"(Each subcommand has its own help: shadelab SUBCOMMAND --help (or all at once: --help-all).
+constexpr const char* kFooter =
+    R"(Each subcommand has its own help: shadelab SUBCOMMAND --help (or all at once: --help-all).
 
 Lesson steps: the arrow keys or page up / page down (a presenter remote); Tab hides the panels.
 Progress is saved in $XDG_DATA_HOME/shadelab/progress.toml (default ~/.local/share/shadelab).
@@ -48,7 +49,7 @@ std::vector<std::string> misplaced_words(const CLI::App& shadelab, const CLI::Ap
 
 int main(int argc, char** argv) {
     CLI::App app{kDescription, std::string(shadelab::kProgramName)};
-    app.allow_extras();   // every word it cannot place is reported by us, with the others
+    app.allow_extras();  // every word it cannot place is reported by us, with the others
     app.require_subcommand(0, 1);
     app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION, "print the version and exit");
     app.set_help_all_flag("--help-all", "print this help and every subcommand's, then exit");
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);   // help, version
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // help, version
         const auto chosen = app.get_subcommands();
         const std::string command = chosen.empty() ? "" : " " + chosen.front()->get_name();
         std::cerr << "shadelab" << command << ": " << e.what() << " (see shadelab" << command << " --help)\n";

@@ -10,7 +10,7 @@ namespace shadelab {
 
 namespace {
 
-struct ParamsOptions {};   // none
+struct ParamsOptions {};  // none
 
 // `params` has no options: only words CLI11 could not place can be wrong.
 struct ParamsArguments {

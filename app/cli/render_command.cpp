@@ -76,8 +76,9 @@ void RenderArguments::read_pick(RenderOptions& o, std::vector<std::string>& erro
     if (!text) return;
     const auto pixel = parse_pixel(*text);
     if (!pixel || pixel->x < 0 || pixel->y < 0 || pixel->x >= o.size.x || pixel->y >= o.size.y)
-        errors.push_back("--pick '" + *text + "' is not accepted: expected X,Y with 0 <= X < " + std::to_string(o.size.x) +
-                         " and 0 <= Y < " + std::to_string(o.size.y) + " (column, row from the top-left)");
+        errors.push_back("--pick '" + *text + "' is not accepted: expected X,Y with 0 <= X < " +
+                         std::to_string(o.size.x) + " and 0 <= Y < " + std::to_string(o.size.y) +
+                         " (column, row from the top-left)");
     else o.pick = pixel;
 }
 
@@ -102,7 +103,7 @@ RenderOptions parse_render_options(const std::vector<std::string>& args, std::ve
     app.allow_extras();
     RenderArguments arguments;
     arguments.add_to(app);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes them last first
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
     try {
         app.parse(reversed);
     } catch (const CLI::ParseError& e) {
@@ -116,16 +117,16 @@ namespace {
 
 struct Rendered {
     Image image;
-    Readout readout;                      // at the pick, if there is one
-    std::optional<glm::vec3> pixel_color; // the lit surface's pixel there, before any overlay
+    Readout readout;                       // at the pick, if there is one
+    std::optional<glm::vec3> pixel_color;  // the lit surface's pixel there, before any overlay
 };
 
 // Whether anything is drawn over the surface: a pick's gizmos, hedgehogs, the heatmap's colour
 // bar, the lobe plot or the panel need the lab's ImGui frame; the rest the renderer alone draws.
 bool needs_lab_frame(const RenderOptions& o) {
     const Overlays& show = o.lab.state.show;
-    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split || show.lobe_plot ||
-                          show.observer);
+    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split ||
+                        show.lobe_plot || show.observer);
 }
 
 // The lit surface only: the renderer alone, the readout over the whole image. Without overlays
@@ -151,11 +152,12 @@ Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error
     lab->view().ui.show_panel = o.ui;
     lab->view().use_mesh(o.lab.state, mesh);
     LabState state = o.lab.state;
-    if (o.lab.lesson) {   // the lesson pane, at the step whose state o.lab.state already holds
-        lab->open_lesson(*o.lab.lesson, LessonOptions{std::nullopt, o.lab.step.value_or(0), o.lab.teacher_notes}, state);
+    if (o.lab.lesson) {  // the lesson pane, at the step whose state o.lab.state already holds
+        lab->open_lesson(*o.lab.lesson, LessonOptions{std::nullopt, o.lab.step.value_or(0), o.lab.teacher_notes},
+                         state);
         state = o.lab.state;
     }
-    lab->frame(state);   // lays out the view, so the pick knows where the 3D view is
+    lab->frame(state);  // lays out the view, so the pick knows where the 3D view is
     const bool hit = o.pick && lab->view().pick_pixel(state, glm::vec2(*o.pick));
     // The panel's auto-sized parts need ImGui's layout to settle; the 3D view alone does not.
     Rendered r{o.ui ? lab->settled_frame(state) : lab->frame(state), {}, {}};
@@ -197,7 +199,8 @@ int render_to_files(const RenderOptions& o) {
         return kExitBadInput;
     }
     if (o.pick && !o.report.empty()) {
-        if (auto e = write_file_atomically(o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
+        if (auto e = write_file_atomically(
+                o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
             std::error_code ignored;
             fs::remove(o.out, ignored);
             std::cerr << "shadelab: " << *e << "\n";

@@ -18,9 +18,9 @@ struct RenderOptions {
     LabSetup lab;
     glm::ivec2 size{800, 600};
     bool plain = false;
-    bool ui = false;                // also draw the panel, as in the window
+    bool ui = false;  // also draw the panel, as in the window
     std::optional<glm::ivec2> pick;
-    std::filesystem::path report;   // empty: none
+    std::filesystem::path report;  // empty: none
     std::filesystem::path out;
 };
 

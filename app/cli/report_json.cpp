@@ -37,8 +37,8 @@ std::string report_json(const LabState& state, const Readout& r, std::optional<g
         j["ambient"] = vec(s.terms.ambient);
         j["diffuse"] = vec(s.terms.diffuse);
         j["specular"] = vec(s.terms.specular);
-        j["lit_color"] = vec(s.terms.color);   // the equation at this point, before the shading model
-        j["color"] = vec(s.color);             // what the shading model gives here
+        j["lit_color"] = vec(s.terms.color);  // the equation at this point, before the shading model
+        j["color"] = vec(s.color);            // what the shading model gives here
         j["faces_away_from_light"] = r.faces_away_from_light;
         j["faces_away_from_viewer"] = r.faces_away_from_viewer;
     }

@@ -18,15 +18,15 @@ enum class MouseButton { Left, Right };
 
 struct OpenLesson {
     std::filesystem::path file;
-    std::size_t step = 0;   // from 0
-    Lesson lesson;          // loaded and checked before the script runs
+    std::size_t step = 0;  // from 0
+    Lesson lesson;         // loaded and checked before the script runs
 };
 struct SetValues {
-    std::vector<std::string> assignments;   // "key=value", an OBJ path already joined to the script's folder
+    std::vector<std::string> assignments;  // "key=value", an OBJ path already joined to the script's folder
 };
 struct LoadState {
     std::filesystem::path file;
-    std::string text;   // read and checked before the script runs
+    std::string text;  // read and checked before the script runs
 };
 struct ShowPanel {
     bool show = true;
@@ -44,35 +44,35 @@ struct DragMouse {
 };
 struct Scroll {
     float wheel = 0.0f;
-    std::optional<glm::vec2> at;   // nullopt: the middle of the 3D view
+    std::optional<glm::vec2> at;  // nullopt: the middle of the 3D view
 };
 struct PressKeys {
     std::vector<KeyPress> keys;
 };
 struct StepTo {
     enum Kind { Next, Previous, Reset, Number } kind = Next;
-    std::size_t step = 0;   // Number: from 0
+    std::size_t step = 0;  // Number: from 0
 };
 struct ChooseAnswer {
-    std::size_t answer = 0;   // from 0
+    std::size_t answer = 0;  // from 0
 };
 struct RunFrames {
     int count = 1;
 };
 struct Capture {
-    std::filesystem::path file;   // relative to the output folder
+    std::filesystem::path file;  // relative to the output folder
 };
 
 // An expectation on the value of a state or readout key.
 struct ExpectValue {
     Requirement requirement;
-    bool differs = false;   // KEY != VALUE: requirement.equals must not hold
+    bool differs = false;  // KEY != VALUE: requirement.equals must not hold
 };
 struct ExpectPicked {
     bool picked = true;
 };
 struct ExpectStep {
-    std::size_t step = 0;   // from 0
+    std::size_t step = 0;  // from 0
 };
 struct ExpectCheck {
     bool passed = true;
@@ -82,20 +82,20 @@ struct ExpectAnswer {
 };
 
 // What one line of a script does, with everything it needs.
-using ScriptAction = std::variant<OpenLesson, SetValues, LoadState, ShowPanel, Click, DragMouse, Scroll, PressKeys,
-                                  StepTo, ChooseAnswer, RunFrames, Capture, ExpectValue, ExpectPicked, ExpectStep,
-                                  ExpectCheck, ExpectAnswer>;
+using ScriptAction =
+    std::variant<OpenLesson, SetValues, LoadState, ShowPanel, Click, DragMouse, Scroll, PressKeys, StepTo, ChooseAnswer,
+                 RunFrames, Capture, ExpectValue, ExpectPicked, ExpectStep, ExpectCheck, ExpectAnswer>;
 
 struct ScriptLine {
     int line = 0;
-    std::string text;   // the line as written (without its comment), for messages
+    std::string text;  // the line as written (without its comment), for messages
     ScriptAction action;
 };
 
 struct Script {
     std::filesystem::path file;
     glm::ivec2 size{1280, 800};
-    std::vector<ScriptLine> lines;   // the lines with an action, in order
+    std::vector<ScriptLine> lines;  // the lines with an action, in order
 };
 
 }  // namespace shadelab

@@ -49,7 +49,7 @@ std::string summary(const ScriptOutcome& outcome, const ScriptOptions& o) {
 
 int run_script_file(const ScriptOptions& o) {
     const ScriptParseResult parsed = load_script(o.script);
-    if (!parsed.script) return report_bad_input("", parsed.errors);   // each one "FILE:LINE: ..."
+    if (!parsed.script) return report_bad_input("", parsed.errors);  // each one "FILE:LINE: ..."
 
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
@@ -68,8 +68,8 @@ int run_script_file(const ScriptOptions& o) {
 }  // namespace
 
 Subcommand add_script_command(CLI::App& shadelab) {
-    return add_subcommand<ScriptArguments>(shadelab, "script",
-                                           "run a test script: actions, input, captures, expectations", run_script_file);
+    return add_subcommand<ScriptArguments>(
+        shadelab, "script", "run a test script: actions, input, captures, expectations", run_script_file);
 }
 
 }  // namespace shadelab

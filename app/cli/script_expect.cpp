@@ -30,7 +30,7 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
             break;
         }
     std::string value;
-    if (op.empty()) {   // KEY MIN..MAX
+    if (op.empty()) {  // KEY MIN..MAX
         at = text.find(' ');
         value = at == std::string::npos ? "" : std::string(trim(text.substr(at)));
         if (value.find("..") == std::string::npos) {
@@ -86,7 +86,8 @@ const LessonPlayer& require_open_lesson(const ExpectContext& c, const char* what
 std::string step_name(const LessonPlayer& lesson) { return "step " + std::to_string(lesson.step() + 1); }
 
 std::optional<std::string> check_value(const ExpectValue& e, const ExpectContext& c) {
-    const RequirementResult r = evaluate_task(Task{"", "", "", {e.requirement}}, c.state, c.readout).requirements.front();
+    const RequirementResult r =
+        evaluate_task(Task{"", "", "", {e.requirement}}, c.state, c.readout).requirements.front();
     if (!e.differs) return r.holds ? std::nullopt : std::optional(r.message());
     const auto key = CheckKey::find(r.key);
     const bool defined = key && key->current_text(c.state, c.readout);
@@ -166,9 +167,9 @@ std::optional<std::string> check_expectation(const ScriptAction& action, const E
     }
     const bool picked = std::get<ExpectPicked>(action).picked;
     if (c.state.pick.active == picked) return std::nullopt;
-    return picked ? std::string("nothing is picked") : "a point is picked at " + format_float(c.state.pick.position.x) +
-                                                          "," + format_float(c.state.pick.position.y) + "," +
-                                                          format_float(c.state.pick.position.z);
+    return picked ? std::string("nothing is picked")
+                  : "a point is picked at " + format_float(c.state.pick.position.x) + "," +
+                        format_float(c.state.pick.position.y) + "," + format_float(c.state.pick.position.z);
 }
 
 }  // namespace shadelab

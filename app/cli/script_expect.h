@@ -26,8 +26,8 @@ std::optional<ScriptAction> parse_expectation(const std::vector<std::string>& wo
 // What the script's expectations look at, as of the last frame.
 struct ExpectContext {
     const LabState& state;
-    const Readout& readout;        // at the pick
-    const LessonPlayer* lesson;    // nullptr: none open
+    const Readout& readout;      // at the pick
+    const LessonPlayer* lesson;  // nullptr: none open
 };
 
 // nullopt when the expectation holds, else what differed ("shading is gouraud, needs phong").

@@ -6,11 +6,14 @@ namespace shadelab {
 
 namespace {
 
-int button_index(MouseButton button) { return button == MouseButton::Right ? ImGuiMouseButton_Right : ImGuiMouseButton_Left; }
+int button_index(MouseButton button) {
+    return button == MouseButton::Right ? ImGuiMouseButton_Right : ImGuiMouseButton_Left;
+}
 
 // ImGui's IO is in points; scripts speak framebuffer pixels, as the window's mouse does.
 void move_mouse(HeadlessLab& lab, glm::vec2 pixel) {
-    const float pixels_per_point = lab.view().info().pixels_per_point > 0.0f ? lab.view().info().pixels_per_point : 1.0f;
+    const float pixels_per_point = lab.view().info().pixels_per_point > 0.0f ? lab.view().info().pixels_per_point
+                                                                             : 1.0f;
     ImGui::GetIO().MousePos = ImVec2(pixel.x / pixels_per_point, pixel.y / pixels_per_point);
 }
 
@@ -36,7 +39,7 @@ void click(HeadlessLab& lab, LabState& state, const Click& c) {
 void drag(HeadlessLab& lab, LabState& state, const DragMouse& d) {
     ImGuiIO& io = ImGui::GetIO();
     hover(lab, state, d.from);
-    io.KeyShift = d.shift;   // held for the whole drag: shift + left drag pans
+    io.KeyShift = d.shift;  // held for the whole drag: shift + left drag pans
     set_button(d.button, true);
     lab.frame(state);
     for (int i = 1; i <= d.steps; ++i) {
@@ -52,7 +55,7 @@ void scroll(HeadlessLab& lab, LabState& state, const Scroll& s) {
     glm::vec2 at;
     if (s.at) {
         at = *s.at;
-    } else {   // the middle of the 3D view (Viewport has a bottom-left origin)
+    } else {  // the middle of the 3D view (Viewport has a bottom-left origin)
         const FrameInfo& info = lab.view().info();
         at = glm::vec2(float(info.view.origin.x) + 0.5f * float(info.view.size.x),
                        float(info.framebuffer_size.y - info.view.origin.y) - 0.5f * float(info.view.size.y));
@@ -61,7 +64,7 @@ void scroll(HeadlessLab& lab, LabState& state, const Scroll& s) {
     ImGuiIO& io = ImGui::GetIO();
     io.MouseWheel = s.wheel;
     lab.frame(state);
-    io.MouseWheel = 0.0f;   // a wheel turn lasts one frame
+    io.MouseWheel = 0.0f;  // a wheel turn lasts one frame
 }
 
 void press_keys(HeadlessLab& lab, LabState& state, const PressKeys& k) {

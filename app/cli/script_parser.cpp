@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kMaxFrames = 1000;   // per frame or drag line, so a script always ends
+constexpr int kMaxFrames = 1000;  // per frame or drag line, so a script always ends
 
 constexpr const char* kActions =
     "size, lesson, set, state, panel, click, drag, scroll, key, step, answer, frame, capture, expect";
@@ -55,10 +55,9 @@ std::optional<KeyPress> parse_key(const std::string& name) {
             }
     }
     static const std::vector<std::pair<std::string, int>> named{
-        {"tab", keys::kTab},     {"escape", keys::kEscape},     {"esc", keys::kEscape},
-        {"space", keys::kSpace}, {"left", keys::kLeft},         {"right", keys::kRight},
-        {"pageup", keys::kPageUp}, {"pagedown", keys::kPageDown}, {"f1", keys::kF1},
-        {"slash", keys::kSlash},
+        {"tab", keys::kTab},   {"escape", keys::kEscape}, {"esc", keys::kEscape},    {"space", keys::kSpace},
+        {"left", keys::kLeft}, {"right", keys::kRight},   {"pageup", keys::kPageUp}, {"pagedown", keys::kPageDown},
+        {"f1", keys::kF1},     {"slash", keys::kSlash},
     };
     for (const auto& [word, code] : named)
         if (rest == word) {
@@ -127,8 +126,9 @@ std::optional<ScriptAction> LineParser::parse(std::string& error) {
         if (n > 2) fail("frame takes at most one number (frame [N])");
         else if (n == 1) result = RunFrames{1};
         else if (const auto f = parse_count(words_[1], kMaxFrames)) result = RunFrames{*f};
-        else fail("frame '" + words_[1] + "' is not accepted: expected a number of frames from 1 to " +
-                  std::to_string(kMaxFrames));
+        else
+            fail("frame '" + words_[1] + "' is not accepted: expected a number of frames from 1 to " +
+                 std::to_string(kMaxFrames));
     } else if (action == "expect") {
         const std::vector<std::string> rest(words_.begin() + 1, words_.end());
         result = parse_expectation(rest, error_);
@@ -153,7 +153,8 @@ std::optional<glm::vec2> LineParser::pixel(std::size_t at) {
 
 std::optional<ScriptAction> LineParser::lesson() {
     const std::size_t n = words_.size();
-    if (n != 2 && !(n == 4 && words_[2] == "step")) return fail("lesson needs a file and optionally a step: lesson FILE [step N]");
+    if (n != 2 && !(n == 4 && words_[2] == "step"))
+        return fail("lesson needs a file and optionally a step: lesson FILE [step N]");
     const auto step = n == 4 ? parse_count(words_[3], 100000) : std::optional<int>(1);
     if (!step) return fail("lesson step '" + words_[3] + "' is not accepted: expected a step number (1 is the first)");
     OpenLesson open{relative(words_[1]), std::size_t(*step - 1), {}};
@@ -165,7 +166,8 @@ std::optional<ScriptAction> LineParser::lesson() {
     }
     const std::size_t steps = loaded.lesson->steps.size();
     if (open.step >= steps)
-        return fail("lesson step " + words_[3] + " is not accepted: " + words_[1] + " has steps 1 to " + std::to_string(steps));
+        return fail("lesson step " + words_[3] + " is not accepted: " + words_[1] + " has steps 1 to " +
+                    std::to_string(steps));
     open.lesson = std::move(*loaded.lesson);
     return open;
 }
@@ -177,8 +179,9 @@ std::optional<ScriptAction> LineParser::set() {
     for (std::size_t i = 1; i < words_.size(); ++i) {
         if (auto e = apply_assignment(scratch, words_[i])) return fail(*e);
         std::string assignment = words_[i];
-        if (trim(std::string_view(assignment).substr(0, assignment.find('='))) == "mesh" && !is_builtin_mesh(scratch.mesh)) {
-            scratch.mesh = resolve_lesson_mesh(script_, scratch.mesh);   // an OBJ path starts at the script's folder
+        if (trim(std::string_view(assignment).substr(0, assignment.find('='))) == "mesh" &&
+            !is_builtin_mesh(scratch.mesh)) {
+            scratch.mesh = resolve_lesson_mesh(script_, scratch.mesh);  // an OBJ path starts at the script's folder
             std::error_code ignored;
             if (!fs::is_regular_file(scratch.mesh, ignored))
                 return fail("mesh '" + scratch.mesh + "' is not a file (relative paths start at the script's folder)");
@@ -204,7 +207,8 @@ std::optional<ScriptAction> LineParser::state() {
 
 std::optional<ScriptAction> LineParser::click() {
     const std::size_t n = words_.size();
-    if (n != 3 && !(n == 4 && words_[3] == "right")) return fail("click needs a pixel and optionally right: click X Y [right]");
+    if (n != 3 && !(n == 4 && words_[3] == "right"))
+        return fail("click needs a pixel and optionally right: click X Y [right]");
     const auto at = pixel(1);
     if (!at) return std::nullopt;
     return Click{*at, n == 4 ? MouseButton::Right : MouseButton::Left};
@@ -224,7 +228,9 @@ std::optional<ScriptAction> LineParser::drag() {
             d.shift = true;
         } else if (words_[i] == "steps" && i + 1 < words_.size()) {
             const auto steps = parse_count(words_[++i], kMaxFrames);
-            if (!steps) return fail("drag steps '" + words_[i] + "' is not accepted: expected 1 to " + std::to_string(kMaxFrames));
+            if (!steps)
+                return fail("drag steps '" + words_[i] + "' is not accepted: expected 1 to " +
+                            std::to_string(kMaxFrames));
             d.steps = *steps;
         } else {
             return fail("drag: '" + words_[i] + "' is not accepted (" + usage + ")");
@@ -239,7 +245,8 @@ std::optional<ScriptAction> LineParser::scroll() {
     if (n != 2 && !(n == 5 && words_[2] == "at")) return fail("scroll needs a number of notches: scroll N [at X Y]");
     const auto wheel = parse_float(words_[1]);
     if (!wheel || *wheel == 0.0f || std::abs(*wheel) > 100.0f)
-        return fail("scroll '" + words_[1] + "' is not accepted: expected a number of notches, not 0, from -100 to 100");
+        return fail("scroll '" + words_[1] +
+                    "' is not accepted: expected a number of notches, not 0, from -100 to 100");
     Scroll s{*wheel, std::nullopt};
     if (n == 5) {
         s.at = pixel(3);
@@ -254,7 +261,8 @@ std::optional<ScriptAction> LineParser::key() {
     for (std::size_t i = 1; i < words_.size(); ++i) {
         const auto press = parse_key(words_[i]);
         if (!press)
-            return fail("key '" + words_[i] + "' is not accepted (accepted: a..z, 0..9, tab, escape, space, left, right, "
+            return fail("key '" + words_[i] +
+                        "' is not accepted (accepted: a..z, 0..9, tab, escape, space, left, right, "
                         "pageup, pagedown, f1, slash, with shift+ or ctrl+ before them)");
         presses.keys.push_back(*press);
     }
@@ -299,9 +307,10 @@ ScriptParseResult parse_script(std::string_view text, const fs::path& file) {
             size_allowed = false;
             const auto size = words.size() == 2 ? parse_size(words[1]) : std::nullopt;
             if (size) script.size = *size;
-            else result.errors.push_back(where + "size '" + (words.size() > 1 ? words[1] : "") +
-                                         "' is not accepted: expected WxH, each side from 1 to " +
-                                         std::to_string(kMaxImageSide) + " (for example 1280x800)");
+            else
+                result.errors.push_back(where + "size '" + (words.size() > 1 ? words[1] : "") +
+                                        "' is not accepted: expected WxH, each side from 1 to " +
+                                        std::to_string(kMaxImageSide) + " (for example 1280x800)");
             continue;
         }
         size_allowed = false;

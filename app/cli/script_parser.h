@@ -14,8 +14,8 @@
 namespace shadelab {
 
 struct ScriptParseResult {
-    std::optional<Script> script;      // set only when errors is empty
-    std::vector<std::string> errors;   // in the order of the file
+    std::optional<Script> script;     // set only when errors is empty
+    std::vector<std::string> errors;  // in the order of the file
 };
 
 // Reads the script file, then the lessons and state files it names.

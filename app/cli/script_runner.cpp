@@ -39,7 +39,7 @@ private:
 };
 
 ScriptOutcome Runner::run() {
-    frame();   // the first frame lays out the view, so the first click knows where it lands
+    frame();  // the first frame lays out the view, so the first click knows where it lands
     for (const ScriptLine& line : script_.lines) {
         try {
             if (is_expectation(line.action)) expect(line);
@@ -72,35 +72,35 @@ void Runner::apply(const std::vector<std::string>& errors) {
 }
 
 void Runner::perform(const ScriptAction& action) {
-    std::visit(Overloaded{
-                   [&](const OpenLesson& a) {
-                       lab_.open_lesson(a.lesson, LessonOptions{std::nullopt, a.step, false}, state_);
-                       frame();
-                   },
-                   [&](const SetValues& a) {
-                       std::vector<std::string> errors;
-                       for (const auto& assignment : a.assignments)
-                           if (auto e = apply_assignment(state_, assignment)) errors.push_back(*e);
-                       apply(errors);
-                   },
-                   [&](const LoadState& a) { apply(apply_state_text(state_, a.text, a.file.string())); },
-                   [&](const ShowPanel& a) {
-                       lab_.view().ui.show_panel = a.show;
-                       frame();
-                   },
-                   [&](const Click& a) { click(lab_, state_, a); },
-                   [&](const DragMouse& a) { drag(lab_, state_, a); },
-                   [&](const Scroll& a) { scroll(lab_, state_, a); },
-                   [&](const PressKeys& a) { press_keys(lab_, state_, a); },
-                   [&](const StepTo& a) { go_to(a); },
-                   [&](const ChooseAnswer& a) { answer(a); },
-                   [&](const RunFrames& a) {
-                       for (int i = 0; i < a.count; ++i) frame();
-                   },
-                   [&](const Capture& a) { capture(a); },
-                   [&](const auto&) {},   // expectations: expect()
-               },
-               action);
+    const Overloaded perform_action{
+        [&](const OpenLesson& a) {
+            lab_.open_lesson(a.lesson, LessonOptions{std::nullopt, a.step, false}, state_);
+            frame();
+        },
+        [&](const SetValues& a) {
+            std::vector<std::string> errors;
+            for (const auto& assignment : a.assignments)
+                if (auto e = apply_assignment(state_, assignment)) errors.push_back(*e);
+            apply(errors);
+        },
+        [&](const LoadState& a) { apply(apply_state_text(state_, a.text, a.file.string())); },
+        [&](const ShowPanel& a) {
+            lab_.view().ui.show_panel = a.show;
+            frame();
+        },
+        [&](const Click& a) { click(lab_, state_, a); },
+        [&](const DragMouse& a) { drag(lab_, state_, a); },
+        [&](const Scroll& a) { scroll(lab_, state_, a); },
+        [&](const PressKeys& a) { press_keys(lab_, state_, a); },
+        [&](const StepTo& a) { go_to(a); },
+        [&](const ChooseAnswer& a) { answer(a); },
+        [&](const RunFrames& a) {
+            for (int i = 0; i < a.count; ++i) frame();
+        },
+        [&](const Capture& a) { capture(a); },
+        [&](const auto&) {},  // expectations: expect()
+    };
+    std::visit(perform_action, action);
 }
 
 LessonPlayer& Runner::require_lesson(const char* what) {
@@ -116,8 +116,8 @@ void Runner::go_to(const StepTo& to) {
         case StepTo::Reset: p.reset_step(state_); break;
         case StepTo::Number:
             if (to.step >= p.step_count())
-                throw ScriptError("step " + std::to_string(to.step + 1) + " is not accepted: the lesson has steps 1 to " +
-                                  std::to_string(p.step_count()));
+                throw ScriptError("step " + std::to_string(to.step + 1) +
+                                  " is not accepted: the lesson has steps 1 to " + std::to_string(p.step_count()));
             p.go_to(to.step, state_);
             break;
     }

@@ -12,13 +12,14 @@
 namespace shadelab {
 
 struct ScriptOutcome {
-    int exit_code = 0;        // cli/exit_codes.h: 0 all held, 1 an expectation failed, 2 stopped
-    int expectations = 0;     // judged
+    int exit_code = 0;     // cli/exit_codes.h: 0 all held, 1 an expectation failed, 2 stopped
+    int expectations = 0;  // judged
     int failed = 0;
     int captures = 0;
 };
 
 // Messages go to err, one line each, "FILE:LINE: ...". The lab shows the default state at first.
-ScriptOutcome run_script(const Script& script, HeadlessLab& lab, const std::filesystem::path& out_dir, std::ostream& err);
+ScriptOutcome run_script(const Script& script, HeadlessLab& lab, const std::filesystem::path& out_dir,
+                         std::ostream& err);
 
 }  // namespace shadelab

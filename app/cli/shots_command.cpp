@@ -79,7 +79,7 @@ int run_shots(const ShotsOptions& o) {
     for (std::size_t l = 0; l < lessons.size(); ++l)
         for (std::size_t step = 0; step < lessons[l].steps.size(); ++step) {
             LabState state = apply_step(LabState{}, lessons[l], step);
-            if (o.ui) lab->open_lesson(lessons[l], LessonOptions{std::nullopt, step, false}, state);   // its pane too
+            if (o.ui) lab->open_lesson(lessons[l], LessonOptions{std::nullopt, step, false}, state);  // its pane too
             const fs::path out = o.out_dir / shot_name(o.lessons[l], step);
             if (auto e = write_png(out, o.ui ? lab->settled_frame(state) : lab->frame(state))) {
                 std::cerr << "shadelab shots: " << *e << "\n";
@@ -97,8 +97,8 @@ int run_shots(const ShotsOptions& o) {
 }  // namespace
 
 Subcommand add_shots_command(CLI::App& shadelab) {
-    return add_subcommand<ShotsArguments>(shadelab, "shots", "render every step of each lesson to DIR/LESSON-stepNN.png",
-                                          run_shots);
+    return add_subcommand<ShotsArguments>(shadelab, "shots",
+                                          "render every step of each lesson to DIR/LESSON-stepNN.png", run_shots);
 }
 
 }  // namespace shadelab

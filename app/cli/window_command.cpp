@@ -22,7 +22,7 @@ const std::string kWindowGroup = "Window";
 
 struct WindowLaunch {
     LabSetup lab;
-    WindowOptions window;   // with the lab's lesson, look and shaders
+    WindowOptions window;  // with the lab's lesson, look and shaders
 };
 
 // A word that is not an option, among the shadelab app's own, names a subcommand that does not exist.
@@ -30,8 +30,9 @@ std::string unknown_command(const CLI::App& shadelab, const std::string& word) {
     std::string commands;
     for (const CLI::App* subcommand : shadelab.get_subcommands([](const CLI::App*) { return true; }))
         commands += subcommand->get_name() + ", ";
-    const std::string lesson_hint =
-        fs::path(word).extension() == ".toml" ? "a lesson opens with --lesson " + word + "; " : "";
+    const std::string lesson_hint = fs::path(word).extension() == ".toml"
+                                        ? "a lesson opens with --lesson " + word + "; "
+                                        : "";
     return "unknown command '" + word + "' (" + lesson_hint + "accepted: " + commands + "--help, --version)";
 }
 
@@ -68,7 +69,7 @@ WindowLaunch WindowArguments::read(const CLI::App& app, std::vector<std::string>
             continue;
         }
         errors.push_back(unknown_command(app, left.word));
-        break;   // the words after it were meant for that command
+        break;  // the words after it were meant for that command
     }
     // The first view: a point already picked, so the five vectors and their numbers show at once.
     LabState first_view;
@@ -96,7 +97,8 @@ void WindowArguments::read_window(WindowOptions& window, std::vector<std::string
     }
     if (const auto screenshot = screenshot_.value(errors)) {
         window.screenshot = *screenshot;
-        if (window.screenshot.extension() != ".png") errors.push_back("--screenshot '" + *screenshot + "' must end in .png");
+        if (window.screenshot.extension() != ".png")
+            errors.push_back("--screenshot '" + *screenshot + "' must end in .png");
     }
     if (const auto save_state = save_state_.value(errors)) window.save_state = *save_state;
 }

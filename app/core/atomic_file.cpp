@@ -51,20 +51,21 @@ constexpr std::string_view kRandomEnd = "-XXXXXX";
 pid_t temporary_writer(std::string_view name, const std::filesystem::path& file) {
     const std::string start = temporary_name_start(file);
     if (!name.starts_with(start)) return 0;
-    name.remove_prefix(start.size());   // "PID-XXXXXX"
+    name.remove_prefix(start.size());  // "PID-XXXXXX"
     pid_t pid = 0;
     const auto [end, error] = std::from_chars(name.data(), name.data() + name.size(), pid);
     const std::string_view rest = name.substr(static_cast<std::size_t>(end - name.data()));
     return error == std::errc{} && pid > 0 && rest.size() == kRandomEnd.size() && rest.front() == '-' ? pid : 0;
 }
 
-bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }   // EPERM: another user's
+bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }  // EPERM: another user's
 
 }  // namespace
 
 void remove_stale_temporaries(const std::filesystem::path& file) {
     std::error_code error;
-    for (std::filesystem::directory_iterator it(folder_of(file), error), end; !error && it != end; it.increment(error)) {
+    for (std::filesystem::directory_iterator it(folder_of(file), error), end; !error && it != end;
+         it.increment(error)) {
         const pid_t writer = temporary_writer(it->path().filename().string(), file);
         if (writer != 0 && writer != ::getpid() && !process_exists(writer)) {
             std::error_code ignored;
@@ -79,24 +80,23 @@ std::optional<std::string> write_file_atomically(const std::filesystem::path& fi
     if (!std::filesystem::is_directory(folder, ignored))
         return file.string() + ": cannot write: the folder " + folder.string() + " does not exist";
     remove_stale_temporaries(file);
-    std::string temp = (folder / (temporary_name_start(file) + std::to_string(::getpid()))).string() + std::string(kRandomEnd);
+    std::string temp = (folder / (temporary_name_start(file) + std::to_string(::getpid()))).string() +
+                       std::string(kRandomEnd);
     const int fd = ::mkstemp(temp.data());
     if (fd < 0) return failure(file, "create a temporary file", errno);
-    const mode_t umask_now = ::umask(0);   // mkstemp makes 0600; give it the usual permissions
+    const mode_t umask_now = ::umask(0);  // mkstemp makes 0600; give it the usual permissions
     ::umask(umask_now);
     ::fchmod(fd, 0666 & ~umask_now);
 
-    const char* failed = nullptr;   // the first step that failed, with its errno
+    const char* failed = nullptr;  // the first step that failed, with its errno
     int error = 0;
     const auto fail = [&](const char* what) {
         if (failed) return;
         failed = what;
         error = errno;
     };
-    if (!write_all(fd, contents))
-        fail("write");
-    else if (::fsync(fd) != 0)
-        fail("flush to disk");
+    if (!write_all(fd, contents)) fail("write");
+    else if (::fsync(fd) != 0) fail("flush to disk");
     if (::close(fd) != 0) fail("close");
     if (!failed && ::rename(temp.c_str(), file.c_str()) != 0) fail("replace");
     if (failed) {

@@ -13,8 +13,8 @@ Camera orbit(const Camera& camera, float yaw_degrees, float pitch_degrees) {
     yaw += glm::radians(yaw_degrees);
     pitch = std::clamp(pitch + glm::radians(pitch_degrees), glm::radians(-85.0f), glm::radians(85.0f));
     Camera moved = camera;
-    moved.eye = camera.target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                                                     std::cos(pitch) * std::cos(yaw));
+    moved.eye = camera.target +
+                distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
     moved.up = {0.0f, 1.0f, 0.0f};
     return moved;
 }
@@ -39,7 +39,8 @@ Camera pan(const Camera& camera, float dx, float dy) {
     const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
     const glm::vec3 up = glm::cross(right, forward);
-    const float view_height = 2.0f * glm::length(camera.target - camera.eye) * std::tan(glm::radians(camera.fov) / 2.0f);
+    const float view_height = 2.0f * glm::length(camera.target - camera.eye) *
+                              std::tan(glm::radians(camera.fov) / 2.0f);
     const glm::vec3 shift = view_height * (dx * right + dy * up);
     Camera moved = camera;
     moved.eye += shift;

@@ -5,7 +5,7 @@
 
 namespace shadelab {
 
-glm::vec3 heat_color(float t);   // t clamped to [0,1]
+glm::vec3 heat_color(float t);  // t clamped to [0,1]
 
 // The angle the heatmap's full scale stands for.
 constexpr float kHeatmapMaxDegrees = 90.0f;

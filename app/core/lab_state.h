@@ -15,7 +15,7 @@ enum class NormalTransform { InverseTranspose, Model, Cofactor };
 enum class LightAttach { World, Object, Camera };
 
 struct Light {
-    glm::vec3 position{2.0f, 2.5f, 3.0f};   // in the frame given by attach
+    glm::vec3 position{2.0f, 2.5f, 3.0f};  // in the frame given by attach
     LightAttach attach = LightAttach::World;
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     bool operator==(const Light&) const = default;
@@ -33,7 +33,7 @@ struct Camera {
     glm::vec3 eye{0.0f, 0.0f, 3.0f};
     glm::vec3 target{0.0f, 0.0f, 0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float fov = 45.0f;   // degrees, across the shorter side of the view (vertical when landscape)
+    float fov = 45.0f;  // degrees, across the shorter side of the view (vertical when landscape)
     float near = 0.1f;
     float far = 100.0f;
     bool operator==(const Camera&) const = default;
@@ -41,21 +41,21 @@ struct Camera {
 
 // What is drawn over the lit surface (none of it with `render --plain`).
 struct Overlays {
-    bool gizmos = true;            // n, l, v, r, h arrows at the pick, with labels and legend
-    bool normals = false;          // hedgehog of the normals in use (and the correct ones if they differ)
-    bool view_vectors = false;     // hedgehog of v: parallel (infinite viewer) or converging (local)
-    bool heatmap = false;          // per pixel, the angle between the normal in use and the correct one
-    bool split = false;            // left: correct normal transform, right: the chosen one
-    float split_position = 0.5f;   // where the divider is, 0 (left edge) .. 1 (right edge)
-    bool lobe_plot = false;        // specular factor against angle, Phong and Blinn-Phong
-    bool observer = false;         // look from the side: lighting keeps camera.eye, which is drawn
+    bool gizmos = true;           // n, l, v, r, h arrows at the pick, with labels and legend
+    bool normals = false;         // hedgehog of the normals in use (and the correct ones if they differ)
+    bool view_vectors = false;    // hedgehog of v: parallel (infinite viewer) or converging (local)
+    bool heatmap = false;         // per pixel, the angle between the normal in use and the correct one
+    bool split = false;           // left: correct normal transform, right: the chosen one
+    float split_position = 0.5f;  // where the divider is, 0 (left edge) .. 1 (right edge)
+    bool lobe_plot = false;       // specular factor against angle, Phong and Blinn-Phong
+    bool observer = false;        // look from the side: lighting keeps camera.eye, which is drawn
     bool operator==(const Overlays&) const = default;
 };
 
 // The classic mistakes, each a switch that shows what goes wrong.
 struct Mistakes {
-    bool unnormalized_halfway = false;   // h = (l + v) / 2 instead of normalised
-    bool no_renormalize = false;         // interpolated normal used without renormalising
+    bool unnormalized_halfway = false;  // h = (l + v) / 2 instead of normalised
+    bool no_renormalize = false;        // interpolated normal used without renormalising
     bool operator==(const Mistakes&) const = default;
 };
 
@@ -69,18 +69,18 @@ struct Pick {
 struct LabState {
     Shading shading = Shading::Phong;
     Lighting lighting = Lighting::Phong;
-    float exponent = 32.0f;          // alpha, Phong
-    float blinn_exponent = 128.0f;   // alpha', Blinn-Phong (about 4 alpha for the same highlight)
-    bool blinn_match = false;        // keep alpha' = 4 alpha (blinn_exponent is then ignored)
+    float exponent = 32.0f;         // alpha, Phong
+    float blinn_exponent = 128.0f;  // alpha', Blinn-Phong (about 4 alpha for the same highlight)
+    bool blinn_match = false;       // keep alpha' = 4 alpha (blinn_exponent is then ignored)
     Viewer viewer = Viewer::Local;
     Space space = Space::Eye;
     NormalTransform normal_transform = NormalTransform::InverseTranspose;
 
     glm::vec3 scale{1.0f, 1.0f, 1.0f};
-    glm::vec3 rotate{0.0f, 0.0f, 0.0f};      // degrees about x, then y, then z
+    glm::vec3 rotate{0.0f, 0.0f, 0.0f};  // degrees about x, then y, then z
     glm::vec3 translate{0.0f, 0.0f, 0.0f};
 
-    std::string mesh = "sphere";             // a built-in name or a path to an .obj file
+    std::string mesh = "sphere";  // a built-in name or a path to an .obj file
     int tessellation = 64;
 
     Light light;

@@ -9,9 +9,7 @@ glm::vec3 safe_normalize(glm::vec3 v) {
     return length > 1e-12f ? v / length : glm::vec3(0.0f);
 }
 
-float blinn_exponent(const LabState& state) {
-    return state.blinn_match ? 4.0f * state.exponent : state.blinn_exponent;
-}
+float blinn_exponent(const LabState& state) { return state.blinn_match ? 4.0f * state.exponent : state.blinn_exponent; }
 
 LightingInputs lighting_inputs(const LabState& state) {
     LightingInputs in;

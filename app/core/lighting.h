@@ -10,8 +10,8 @@ namespace shadelab {
 
 struct LightingInputs {
     Lighting model = Lighting::Phong;
-    float exponent = 32.0f;                // alpha for Phong, alpha' for Blinn-Phong
-    bool normalize_halfway = true;         // false: the classic mistake h = (l + v) / 2
+    float exponent = 32.0f;         // alpha for Phong, alpha' for Blinn-Phong
+    bool normalize_halfway = true;  // false: the classic mistake h = (l + v) / 2
     glm::vec3 material_color{1.0f};
     glm::vec3 light_color{1.0f};
     float ka = 0.1f, kd = 0.7f, ks = 0.5f;
@@ -23,12 +23,12 @@ LightingInputs lighting_inputs(const LabState& state);
 float blinn_exponent(const LabState& state);
 
 struct LightingTerms {
-    glm::vec3 r{0.0f};                     // reflection of l about n
-    glm::vec3 h{0.0f};                     // halfway vector
+    glm::vec3 r{0.0f};  // reflection of l about n
+    glm::vec3 h{0.0f};  // halfway vector
     float n_dot_l = 0.0f, r_dot_v = 0.0f, n_dot_h = 0.0f;
-    float specular_factor = 0.0f;          // S
+    float specular_factor = 0.0f;  // S
     glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
-    glm::vec3 color{0.0f};                 // clamp(ambient + diffuse + specular, 0, 1)
+    glm::vec3 color{0.0f};  // clamp(ambient + diffuse + specular, 0, 1)
 };
 
 // n, l, v: unit vectors pointing away from the surface (a zero vector stands for "undefined"

@@ -13,10 +13,10 @@ namespace shadelab {
 // front (outside); normals are unit length, one per vertex.
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;      // same size as positions
-    std::vector<glm::uvec3> triangles;   // indices into positions/normals
-    glm::vec3 face_normal(std::size_t triangle) const;   // unit, from the winding; 0 if degenerate
-    float bounding_radius() const;                       // max |p| over positions
+    std::vector<glm::vec3> normals;                     // same size as positions
+    std::vector<glm::uvec3> triangles;                  // indices into positions/normals
+    glm::vec3 face_normal(std::size_t triangle) const;  // unit, from the winding; 0 if degenerate
+    float bounding_radius() const;                      // max |p| over positions
 };
 
 // Radius 1, centred, poles on the y axis: s = max(3, tessellation) segments around and

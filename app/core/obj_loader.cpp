@@ -17,8 +17,7 @@ namespace shadelab {
 
 namespace {
 
-constexpr std::string_view kKeywords =
-    "accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p";
+constexpr std::string_view kKeywords = "accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p";
 constexpr std::string_view kCornerForms = "v, v/vt, v//vn or v/vt/vn, with whole-number indices";
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -106,7 +105,7 @@ private:
     std::size_t texcoord_count_ = 0;
     std::size_t face_lines_ = 0;
     Mesh mesh_;
-    std::vector<bool> has_normal_;  // per mesh vertex: its normal came from the file
+    std::vector<bool> has_normal_;                           // per mesh vertex: its normal came from the file
     std::unordered_map<std::uint64_t, unsigned> vertex_of_;  // (position, normal + 1) -> vertex
     std::vector<Corner> corners_;                            // of the current face
 };
@@ -133,8 +132,8 @@ void ObjParser::parse_line(std::string_view line, std::size_t number) {
         parse_face();
     } else if (keyword == "vt") {
         ++texcoord_count_;
-    } else if (keyword != "o" && keyword != "g" && keyword != "s" && keyword != "usemtl" &&
-               keyword != "mtllib" && keyword != "l" && keyword != "p") {
+    } else if (keyword != "o" && keyword != "g" && keyword != "s" && keyword != "usemtl" && keyword != "mtllib" &&
+               keyword != "l" && keyword != "p") {
         error("unknown keyword " + quote(keyword) + " (" + std::string(kKeywords) + ")");
     }
 }
@@ -164,8 +163,7 @@ void ObjParser::parse_position() {
     glm::vec3& p = positions_.emplace_back(0.0f);
     // x y z, then optionally w or a vertex colour r g b, which are not used.
     if (!parse_numbers() || numbers_.size() < 3 || numbers_.size() > 7) {
-        error("'v' needs 3 numbers, got " + quote(arguments_) +
-              " (x y z, optionally followed by w or r g b)");
+        error("'v' needs 3 numbers, got " + quote(arguments_) + " (x y z, optionally followed by w or r g b)");
     } else if (!all_finite(3)) {
         error("'v' coordinates must be finite, got " + quote(arguments_) + " (x y z)");
     } else {
@@ -185,8 +183,7 @@ void ObjParser::parse_normal() {
         if (length > 0.0) {
             n = glm::vec3(given / length);
         } else {
-            error("'vn' " + quote(arguments_) +
-                  " has no direction (a normal needs x y z, not all zero)");
+            error("'vn' " + quote(arguments_) + " has no direction (a normal needs x y z, not all zero)");
         }
     }
 }
@@ -246,8 +243,7 @@ std::optional<Corner> ObjParser::parse_corner(std::string_view text) {
 
 // The 0-based element that an OBJ index names among the `count` elements of `kind` defined so far:
 // 1 is the first, -1 the last.
-std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t count,
-                                              const char* kind) {
+std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t count, const char* kind) {
     const std::optional<long long> index = parse_index(text);
     if (!index) {
         error(std::string("'") + kind + "' index " + quote(text) + " is not a whole number (" +
@@ -263,11 +259,11 @@ std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t
     if (magnitude > count) {
         const std::string name = std::string("'") + kind + "'";
         const std::string n = std::to_string(count);
-        const std::string defined =
-            count == 0   ? "no " + name + " line comes before it"
-            : count == 1 ? "1 " + name + " line comes before it (accepted: 1, or -1 counting back)"
-                         : n + " " + name + " lines come before it (accepted: 1 to " + n +
-                               ", or -1 to -" + n + " counting back)";
+        const std::string defined = count == 0 ? "no " + name + " line comes before it"
+                                    : count == 1
+                                        ? "1 " + name + " line comes before it (accepted: 1, or -1 counting back)"
+                                        : n + " " + name + " lines come before it (accepted: 1 to " + n +
+                                              ", or -1 to -" + n + " counting back)";
         error(name + " index " + std::to_string(*index) + " is out of range: " + defined);
         return std::nullopt;
     }
@@ -277,8 +273,7 @@ std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t
 unsigned ObjParser::vertex_for(const Corner& corner) {
     const std::uint64_t key = (static_cast<std::uint64_t>(corner.position) << 32) |
                               (corner.normal ? *corner.normal + 1 : 0);
-    const auto [it, inserted] =
-        vertex_of_.try_emplace(key, static_cast<unsigned>(mesh_.positions.size()));
+    const auto [it, inserted] = vertex_of_.try_emplace(key, static_cast<unsigned>(mesh_.positions.size()));
     if (inserted) {
         mesh_.positions.push_back(positions_[corner.position]);
         mesh_.normals.push_back(corner.normal ? normals_[*corner.normal] : glm::vec3(0.0f));
@@ -293,8 +288,7 @@ ObjLoadResult ObjParser::finish() {
         errors_.push_back(file_ + ": no faces (an OBJ mesh needs 'f' lines, e.g. 'f 1 2 3')");
     }
     if (error_count_ > errors_.size()) {
-        errors_.push_back(file_ + ": ... and " + std::to_string(error_count_ - errors_.size()) +
-                          " more errors");
+        errors_.push_back(file_ + ": ... and " + std::to_string(error_count_ - errors_.size()) + " more errors");
     }
     if (!errors_.empty()) return {std::nullopt, std::move(errors_)};
     fit_unit_sphere(mesh_);  // first, so that the cross products below cannot overflow

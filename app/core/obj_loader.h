@@ -12,7 +12,7 @@
 namespace shadelab {
 
 struct ObjLoadResult {
-    std::optional<Mesh> mesh;            // set only when errors is empty
+    std::optional<Mesh> mesh;  // set only when errors is empty
     // Each "FILE:LINE: what is wrong (what is accepted)", "FILE: what is wrong" for the file as a
     // whole, or "FILE: cannot open: reason".
     std::vector<std::string> errors;

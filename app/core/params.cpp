@@ -21,7 +21,7 @@ std::string_view trim(std::string_view text) {
 
 std::string format_float(float value) {
     char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);   // shortest exact form
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest exact form
     return std::string(buffer, result.ptr);
 }
 
@@ -30,8 +30,7 @@ std::optional<float> parse_float(std::string_view text) {
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     float value = 0.0f;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size() ||
-        !std::isfinite(value))
+    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size() || !std::isfinite(value))
         return std::nullopt;
     return value;
 }
@@ -40,8 +39,7 @@ std::optional<int> parse_int(std::string_view text) {
     text = trim(text);
     int value = 0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size())
-        return std::nullopt;
+    if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size()) return std::nullopt;
     return value;
 }
 
@@ -84,20 +82,19 @@ static std::string format_range(float min, float max) {
 // --- Param --------------------------------------------------------------------------------------
 
 std::string Param::format(const LabState& state) const {
-    auto& s = const_cast<LabState&>(state);   // accessors are shared by get and set; this only reads
-    return std::visit(
-        Overloaded{
-            [&](const EnumAccess& a) { return words.at(static_cast<std::size_t>(a.get(state))); },
-            [&](const BoolAccess& a) { return format_flag(a(s)); },
-            [&](const FloatAccess& a) { return format_float(a(s)); },
-            [&](const IntAccess& a) { return std::to_string(a(s)); },
-            [&](const Vec3Access& a) {
-                const glm::vec3 v = a(s);
-                return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
-            },
-            [&](const MeshAccess& a) { return a(s); },
+    auto& s = const_cast<LabState&>(state);  // accessors are shared by get and set; this only reads
+    const Overloaded format_value{
+        [&](const EnumAccess& a) { return words.at(static_cast<std::size_t>(a.get(state))); },
+        [&](const BoolAccess& a) { return format_flag(a(s)); },
+        [&](const FloatAccess& a) { return format_float(a(s)); },
+        [&](const IntAccess& a) { return std::to_string(a(s)); },
+        [&](const Vec3Access& a) {
+            const glm::vec3 v = a(s);
+            return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
         },
-        access);
+        [&](const MeshAccess& a) { return a(s); },
+    };
+    return std::visit(format_value, access);
 }
 
 std::string Param::type_name() const {
@@ -131,47 +128,46 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
     text = trim(text);
     const std::string rejected = "'" + std::string(text) + "' is not accepted: expected " + accepted();
     const auto in_range = [&](float v) { return v >= min && v <= max; };
-    return std::visit(
-        Overloaded{
-            [&](const EnumAccess& a) -> std::optional<std::string> {
-                for (std::size_t i = 0; i < words.size(); ++i)
-                    if (words[i] == text) {
-                        a.set(state, int(i));
-                        return std::nullopt;
-                    }
-                return rejected;
-            },
-            [&](const BoolAccess& a) -> std::optional<std::string> {
-                const auto v = parse_flag(text);
-                if (!v) return rejected;
-                a(state) = *v;
-                return std::nullopt;
-            },
-            [&](const FloatAccess& a) -> std::optional<std::string> {
-                const auto v = parse_float(text);
-                if (!v || !in_range(*v)) return rejected;
-                a(state) = *v;
-                return std::nullopt;
-            },
-            [&](const IntAccess& a) -> std::optional<std::string> {
-                const auto v = parse_int(text);
-                if (!v || !in_range(float(*v))) return rejected;
-                a(state) = *v;
-                return std::nullopt;
-            },
-            [&](const Vec3Access& a) -> std::optional<std::string> {
-                const auto v = parse_vec3(text);
-                if (!v || !in_range(v->x) || !in_range(v->y) || !in_range(v->z)) return rejected;
-                a(state) = *v;
-                return std::nullopt;
-            },
-            [&](const MeshAccess& a) -> std::optional<std::string> {
-                if (text.empty()) return rejected;
-                a(state) = std::string(text);
-                return std::nullopt;
-            },
+    const Overloaded parse_value{
+        [&](const EnumAccess& a) -> std::optional<std::string> {
+            for (std::size_t i = 0; i < words.size(); ++i)
+                if (words[i] == text) {
+                    a.set(state, int(i));
+                    return std::nullopt;
+                }
+            return rejected;
         },
-        access);
+        [&](const BoolAccess& a) -> std::optional<std::string> {
+            const auto v = parse_flag(text);
+            if (!v) return rejected;
+            a(state) = *v;
+            return std::nullopt;
+        },
+        [&](const FloatAccess& a) -> std::optional<std::string> {
+            const auto v = parse_float(text);
+            if (!v || !in_range(*v)) return rejected;
+            a(state) = *v;
+            return std::nullopt;
+        },
+        [&](const IntAccess& a) -> std::optional<std::string> {
+            const auto v = parse_int(text);
+            if (!v || !in_range(float(*v))) return rejected;
+            a(state) = *v;
+            return std::nullopt;
+        },
+        [&](const Vec3Access& a) -> std::optional<std::string> {
+            const auto v = parse_vec3(text);
+            if (!v || !in_range(v->x) || !in_range(v->y) || !in_range(v->z)) return rejected;
+            a(state) = *v;
+            return std::nullopt;
+        },
+        [&](const MeshAccess& a) -> std::optional<std::string> {
+            if (text.empty()) return rejected;
+            a(state) = std::string(text);
+            return std::nullopt;
+        },
+    };
+    return std::visit(parse_value, access);
 }
 
 // --- the table ----------------------------------------------------------------------------------
@@ -209,29 +205,37 @@ static std::vector<Param> make_params() {
                         {"flat", "gouraud", "phong"}, [](S& s) -> Shading& { return s.shading; }),
         one_of<Lighting>("lighting", "specular model: Phong (r.v)^alpha or Blinn-Phong (n.h)^alpha'",
                          {"phong", "blinn-phong"}, [](S& s) -> Lighting& { return s.lighting; }),
-        number("exponent", "Phong shininess alpha in (r.v)^alpha", 1, 2048,
-               [](S& s) -> float& { return s.exponent; }),
-        number("blinn_exponent", "Blinn-Phong shininess alpha' in (n.h)^alpha' (about 4 alpha matches Phong)",
-               1, 8192, [](S& s) -> float& { return s.blinn_exponent; }),
+        number("exponent", "Phong shininess alpha in (r.v)^alpha", 1, 2048, [](S& s) -> float& { return s.exponent; }),
+        number("blinn_exponent", "Blinn-Phong shininess alpha' in (n.h)^alpha' (about 4 alpha matches Phong)", 1, 8192,
+               [](S& s) -> float& { return s.blinn_exponent; }),
         flag("blinn_match", "keep alpha' = 4 alpha, so Blinn-Phong's highlight matches Phong's size",
              [](S& s) -> bool& { return s.blinn_match; }),
         one_of<Viewer>("viewer", "infinite: one v = -look for the frame; local: v = (e - p)/|e - p|",
                        {"infinite", "local"}, [](S& s) -> Viewer& { return s.viewer; }),
-        one_of<Space>("space", "coordinate system the lighting is computed in",
-                      {"object", "world", "eye", "clip"}, [](S& s) -> Space& { return s.space; }),
-        one_of<NormalTransform>("normal_transform",
-                                "how normals are transformed: inverse-transpose (correct), model (the classic bug), cofactor",
-                                {"inverse-transpose", "model", "cofactor"},
-                                [](S& s) -> NormalTransform& { return s.normal_transform; }),
+        one_of<Space>("space", "coordinate system the lighting is computed in", {"object", "world", "eye", "clip"},
+                      [](S& s) -> Space& { return s.space; }),
+        one_of<NormalTransform>(
+            "normal_transform",
+            "how normals are transformed: inverse-transpose (correct), model (the classic bug), cofactor",
+            {"inverse-transpose", "model", "cofactor"}, [](S& s) -> NormalTransform& { return s.normal_transform; }),
         vec3("scale", "model scale S along x,y,z (zero and negative allowed)", -10, 10,
              [](S& s) -> glm::vec3& { return s.scale; }),
         vec3("rotate", "model rotation R in degrees about x, then y, then z", -360, 360,
              [](S& s) -> glm::vec3& { return s.rotate; }),
-        vec3("translate", "model translation T (M = T R S)", -10, 10,
-             [](S& s) -> glm::vec3& { return s.translate; }),
-        Param{"mesh", ParamType::Mesh, "the surface: a built-in shape or an .obj file", {}, 0, 0,
+        vec3("translate", "model translation T (M = T R S)", -10, 10, [](S& s) -> glm::vec3& { return s.translate; }),
+        Param{"mesh",
+              ParamType::Mesh,
+              "the surface: a built-in shape or an .obj file",
+              {},
+              0,
+              0,
               MeshAccess([](S& s) -> std::string& { return s.mesh; })},
-        Param{"tessellation", ParamType::Int, "how finely built-in shapes are divided", {}, 3, 512,
+        Param{"tessellation",
+              ParamType::Int,
+              "how finely built-in shapes are divided",
+              {},
+              3,
+              512,
               IntAccess([](S& s) -> int& { return s.tessellation; })},
         vec3("light.position", "light position in the frame it is attached to", -100, 100,
              [](S& s) -> glm::vec3& { return s.light.position; }),
@@ -239,8 +243,7 @@ static std::vector<Param> make_params() {
                             "where the light lives: world (street light), object (headlight), camera (flashlight)",
                             {"world", "object", "camera"}, [](S& s) -> LightAttach& { return s.light.attach; }),
         color("light.color", "light colour Lc (linear RGB)", [](S& s) -> glm::vec3& { return s.light.color; }),
-        color("material.color", "material colour C (linear RGB)",
-              [](S& s) -> glm::vec3& { return s.material.color; }),
+        color("material.color", "material colour C (linear RGB)", [](S& s) -> glm::vec3& { return s.material.color; }),
         number("material.ka", "ambient coefficient ka", 0, 1, [](S& s) -> float& { return s.material.ka; }),
         number("material.kd", "diffuse coefficient kd", 0, 1, [](S& s) -> float& { return s.material.kd; }),
         number("material.ks", "specular coefficient ks", 0, 1, [](S& s) -> float& { return s.material.ks; }),
@@ -318,8 +321,7 @@ std::vector<std::string> validate(const LabState& state) {
         errors.push_back("camera.near (" + format_float(c.near) + ") must be less than camera.far (" +
                          format_float(c.far) + ")");
     const glm::vec3 look = c.target - c.eye;
-    if (glm::length(look) < 1e-6f)
-        errors.push_back("camera.eye and camera.target must differ");
+    if (glm::length(look) < 1e-6f) errors.push_back("camera.eye and camera.target must differ");
     else if (glm::length(glm::cross(glm::normalize(look), c.up)) < 1e-4f)
         errors.push_back("camera.up must not be zero or parallel to the view direction (camera.target - camera.eye)");
     return errors;

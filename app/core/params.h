@@ -23,24 +23,24 @@ struct EnumAccess {
 using BoolAccess = std::function<bool&(LabState&)>;
 using FloatAccess = std::function<float&(LabState&)>;
 using IntAccess = std::function<int&(LabState&)>;
-using Vec3Access = std::function<glm::vec3&(LabState&)>;   // Vec3 and Color
+using Vec3Access = std::function<glm::vec3&(LabState&)>;  // Vec3 and Color
 using MeshAccess = std::function<std::string&(LabState&)>;
 using ParamAccess = std::variant<EnumAccess, BoolAccess, FloatAccess, IntAccess, Vec3Access, MeshAccess>;
 
 struct Param {
     std::string name;
     ParamType type;
-    std::string meaning;                 // one line
-    std::vector<std::string> words;      // Enum: the accepted words, in enum order
-    float min = 0.0f;                    // Float, Int, and each component of Vec3/Color
+    std::string meaning;             // one line
+    std::vector<std::string> words;  // Enum: the accepted words, in enum order
+    float min = 0.0f;                // Float, Int, and each component of Vec3/Color
     float max = 0.0f;
     ParamAccess access;
 
-    std::string format(const LabState& state) const;   // the value as text; parse(format(s)) == s
+    std::string format(const LabState& state) const;  // the value as text; parse(format(s)) == s
     // Sets the value from text; on failure returns a message saying what is accepted, state untouched.
     std::optional<std::string> parse(LabState& state, std::string_view text) const;
-    std::string accepted() const;                        // e.g. "one of flat, gouraud, phong"
-    std::string type_name() const;                       // e.g. "choice", "number", "x,y,z"
+    std::string accepted() const;   // e.g. "one of flat, gouraud, phong"
+    std::string type_name() const;  // e.g. "choice", "number", "x,y,z"
 };
 
 const std::vector<Param>& params();
@@ -71,6 +71,6 @@ std::string format_float(float value);
 std::optional<float> parse_float(std::string_view text);
 std::optional<int> parse_int(std::string_view text);
 std::string_view trim(std::string_view text);
-std::string comma_list(const std::vector<std::string>& words);   // "a, b, c"
+std::string comma_list(const std::vector<std::string>& words);  // "a, b, c"
 
 }  // namespace shadelab

@@ -12,8 +12,8 @@ static float aspect_of(glm::ivec2 size) { return float(size.x) / float(size.y); 
 Ray pixel_ray(const Camera& camera, glm::ivec2 image_size, glm::vec2 pixel) {
     const glm::vec2 ndc{(pixel.x + 0.5f) / float(image_size.x) * 2.0f - 1.0f,
                         1.0f - (pixel.y + 0.5f) / float(image_size.y) * 2.0f};
-    const glm::mat4 world_from_clip =
-        glm::inverse(projection_matrix(camera, aspect_of(image_size)) * view_matrix(camera));
+    const glm::mat4 world_from_clip = glm::inverse(projection_matrix(camera, aspect_of(image_size)) *
+                                                   view_matrix(camera));
     const glm::vec4 far = world_from_clip * glm::vec4(ndc, 1.0f, 1.0f);
     return Ray{camera.eye, glm::normalize(glm::vec3(far) / far.w - camera.eye)};
 }
@@ -23,7 +23,7 @@ static std::optional<glm::vec3> intersect(const Ray& ray, glm::vec3 a, glm::vec3
     const glm::vec3 ab = b - a, ac = c - a;
     const glm::vec3 p = glm::cross(ray.direction, ac);
     const float det = glm::dot(ab, p);
-    if (std::abs(det) < 1e-12f) return std::nullopt;   // parallel or degenerate (e.g. zero scale)
+    if (std::abs(det) < 1e-12f) return std::nullopt;  // parallel or degenerate (e.g. zero scale)
     const glm::vec3 s = ray.origin - a;
     const float u = glm::dot(s, p) / det;
     if (u < 0.0f || u > 1.0f) return std::nullopt;
@@ -79,7 +79,7 @@ static glm::vec3 closest_on_triangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm:
         return {0, 1 - w, w};
     }
     const float denominator = va + vb + vc;
-    if (denominator == 0.0f) return {1, 0, 0};   // degenerate triangle
+    if (denominator == 0.0f) return {1, 0, 0};  // degenerate triangle
     const float v = vb / denominator, w = vc / denominator;
     return {1 - v - w, v, w};
 }
@@ -89,7 +89,8 @@ std::optional<PickHit> closest_surface_point(const Mesh& mesh, glm::vec3 object_
     float nearest = std::numeric_limits<float>::infinity();
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const glm::uvec3 t = mesh.triangles[i];
-        const glm::vec3 b = closest_on_triangle(object_point, mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+        const glm::vec3 b = closest_on_triangle(object_point, mesh.positions[t.x], mesh.positions[t.y],
+                                                mesh.positions[t.z]);
         const glm::vec3 p = surface_point(mesh, i, b);
         const float d = glm::distance(p, object_point);
         if (d >= nearest) continue;
@@ -113,7 +114,9 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
 }
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel) {
-    const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewing_camera(state, float(image_size.x) / float(image_size.y)), image_size, glm::vec2(pixel)));
+    const auto hit = pick(
+        mesh, model_matrix(state),
+        pixel_ray(viewing_camera(state, float(image_size.x) / float(image_size.y)), image_size, glm::vec2(pixel)));
     Readout r;
     if (hit) r = make_readout(state, mesh, image_size, *hit);
     r.pixel = pixel;

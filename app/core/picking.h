@@ -10,7 +10,7 @@ namespace shadelab {
 
 struct Ray {
     glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};   // unit
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit
 };
 
 // The ray from the eye through the centre of pixel (column, row), origin at the top-left.
@@ -18,8 +18,8 @@ Ray pixel_ray(const Camera& camera, glm::ivec2 image_size, glm::vec2 pixel);
 
 struct PickHit {
     std::size_t triangle = 0;
-    glm::vec3 barycentric{1.0f, 0.0f, 0.0f};   // weights of the triangle's corners
-    float distance = 0.0f;                      // along the ray, world units
+    glm::vec3 barycentric{1.0f, 0.0f, 0.0f};  // weights of the triangle's corners
+    float distance = 0.0f;                    // along the ray, world units
     glm::vec3 object_position{0.0f};
     glm::vec3 world_position{0.0f};
 };
@@ -36,10 +36,10 @@ struct Readout {
     bool hit = false;
     glm::ivec2 pixel{0};
     PickHit at;
-    Space space = Space::Eye;            // the space actually used for lighting
+    Space space = Space::Eye;  // the space actually used for lighting
     SurfaceSample sample;
-    bool faces_away_from_light = false;  // n.l <= 0: only ambient light
-    bool faces_away_from_viewer = false; // n.v <= 0
+    bool faces_away_from_light = false;   // n.l <= 0: only ambient light
+    bool faces_away_from_viewer = false;  // n.v <= 0
 };
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel);

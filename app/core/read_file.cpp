@@ -7,7 +7,8 @@
 
 namespace shadelab {
 
-std::optional<std::string> read_whole_file(const std::filesystem::path& file, const std::string& kind, std::string& error) {
+std::optional<std::string> read_whole_file(const std::filesystem::path& file, const std::string& kind,
+                                           std::string& error) {
     std::error_code ignored;
     if (std::filesystem::is_directory(file, ignored)) {
         error = file.string() + ": cannot open: it is a directory, not " + kind;

@@ -8,6 +8,7 @@ namespace shadelab {
 
 // The file's bytes; or nullopt and error = "FILE: cannot open: reason", where a folder's reason is
 // "it is a directory, not KIND" (KIND e.g. "an OBJ file").
-std::optional<std::string> read_whole_file(const std::filesystem::path& file, const std::string& kind, std::string& error);
+std::optional<std::string> read_whole_file(const std::filesystem::path& file, const std::string& kind,
+                                           std::string& error);
 
 }  // namespace shadelab

@@ -27,16 +27,16 @@ static SurfaceSample light_at(const LightingInputs& in, const LightingFrame& fra
     return s;
 }
 
-SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh,
-                            std::size_t triangle, glm::vec3 barycentric) {
+SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh, std::size_t triangle,
+                            glm::vec3 barycentric) {
     const LightingInputs in = lighting_inputs(state);
     const glm::uvec3 corners = mesh.triangles[triangle];
     glm::vec3 position_at[3], normal_at[3];
     for (int i = 0; i < 3; ++i) {
         position_at[i] = to_space(frame, mesh.positions[corners[i]]);
-        normal_at[i] = frame.normal_to_space * mesh.normals[corners[i]];   // not normalised: interpolated as is
+        normal_at[i] = frame.normal_to_space * mesh.normals[corners[i]];  // not normalised: interpolated as is
     }
-    const auto interpolate = [&](const glm::vec3 (&values)[3]) {
+    const auto interpolate = [&](const glm::vec3(&values)[3]) {
         return barycentric.x * values[0] + barycentric.y * values[1] + barycentric.z * values[2];
     };
 

@@ -13,14 +13,14 @@
 namespace shadelab {
 
 struct SurfaceSample {
-    glm::vec3 position{0.0f};   // in the lighting space, where the vectors below were evaluated
+    glm::vec3 position{0.0f};  // in the lighting space, where the vectors below were evaluated
     glm::vec3 n{0.0f}, l{0.0f}, v{0.0f};
-    LightingTerms terms;        // the lighting equation at that point with n, l, v
-    glm::vec3 color{0.0f};      // what the shading model draws there (for Gouraud: interpolated)
+    LightingTerms terms;    // the lighting equation at that point with n, l, v
+    glm::vec3 color{0.0f};  // what the shading model draws there (for Gouraud: interpolated)
 };
 
-SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh,
-                            std::size_t triangle, glm::vec3 barycentric);
+SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh, std::size_t triangle,
+                            glm::vec3 barycentric);
 
 // The point of a triangle at barycentric coordinates, in object coordinates.
 glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 barycentric);

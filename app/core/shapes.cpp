@@ -47,9 +47,7 @@ void add_grid(Mesh& mesh, const glm::vec3& centre, const glm::vec3& u, const glm
 int grid_size(int tessellation) { return std::max(1, tessellation / 8); }
 
 // The fraction k/n of a full turn, in radians.
-float turn(int k, int n) {
-    return glm::two_pi<float>() * static_cast<float>(k) / static_cast<float>(n);
-}
+float turn(int k, int n) { return glm::two_pi<float>() * static_cast<float>(k) / static_cast<float>(n); }
 
 }  // namespace
 
@@ -60,8 +58,7 @@ Mesh make_sphere(int tessellation) {
     const int segments = std::max(3, tessellation);
     const int rings = std::max(2, tessellation / 2);
     const auto point = [](float theta, float phi) {
-        return glm::vec3(std::sin(theta) * std::sin(phi), std::cos(theta),
-                         std::sin(theta) * std::cos(phi));
+        return glm::vec3(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
     };
     Mesh mesh;
     const unsigned north = add_vertex(mesh, {0, 1, 0}, {0, 1, 0});
@@ -79,11 +76,9 @@ Mesh make_sphere(int tessellation) {
     for (unsigned j = 0; j < s; ++j) {
         mesh.triangles.emplace_back(north, ring_vertex(1, j), ring_vertex(1, j + 1));
         for (int i = 1; i + 1 < rings; ++i) {
-            add_quad(mesh, ring_vertex(i, j), ring_vertex(i + 1, j), ring_vertex(i + 1, j + 1),
-                     ring_vertex(i, j + 1));
+            add_quad(mesh, ring_vertex(i, j), ring_vertex(i + 1, j), ring_vertex(i + 1, j + 1), ring_vertex(i, j + 1));
         }
-        mesh.triangles.emplace_back(south, ring_vertex(rings - 1, j + 1),
-                                    ring_vertex(rings - 1, j));
+        mesh.triangles.emplace_back(south, ring_vertex(rings - 1, j + 1), ring_vertex(rings - 1, j));
     }
     return mesh;
 }
@@ -99,8 +94,7 @@ Mesh make_torus(int tessellation) {
     for (int i = 0; i < segments; ++i) {
         const glm::vec3 out(std::sin(turn(i, segments)), 0.0f, std::cos(turn(i, segments)));
         for (int j = 0; j < sides; ++j) {
-            const glm::vec3 n =
-                std::cos(turn(j, sides)) * out + std::sin(turn(j, sides)) * glm::vec3(0, 1, 0);
+            const glm::vec3 n = std::cos(turn(j, sides)) * out + std::sin(turn(j, sides)) * glm::vec3(0, 1, 0);
             add_vertex(mesh, kMajor * out + kMinor * n, n);
         }
     }
@@ -123,9 +117,8 @@ Mesh make_cube(int tessellation) {
     Mesh mesh;
     // For each face: its outward normal, then u and v with cross(u, v) = normal.
     const glm::vec3 faces[6][3] = {
-        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},
+        {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
     };
     for (const auto& face : faces) add_grid(mesh, face[0], face[1], face[2], n);
     for (glm::vec3& p : mesh.positions) p *= kCubeHalfSide;

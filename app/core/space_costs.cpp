@@ -5,7 +5,8 @@
 namespace shadelab {
 
 static int total(const std::vector<CostItem>& items) {
-    return std::accumulate(items.begin(), items.end(), 0, [](int sum, const CostItem& c) { return sum + c.multiplications; });
+    return std::accumulate(items.begin(), items.end(), 0,
+                           [](int sum, const CostItem& c) { return sum + c.multiplications; });
 }
 
 int SpaceCost::vertex_total() const { return total(per_vertex); }
@@ -40,14 +41,14 @@ static CostItem viewer_cost(Space space, Viewer viewer) {
 SpaceCost space_cost(Space space, LightAttach light, Viewer viewer) {
     SpaceCost c;
     switch (space) {
-        case Space::Object:
-            c.per_vertex = {{"gl_Position = PVM p_m", 1}, {"p_m, n_m used as given", 0}};
-            break;
+        case Space::Object: c.per_vertex = {{"gl_Position = PVM p_m", 1}, {"p_m, n_m used as given", 0}}; break;
         case Space::World:
-            c.per_vertex = {{"p_w = M p_m", 1}, {"gl_Position = PV p_w", 1}, {"n_w = N n_m (N: the normal matrix of M)", 1}};
+            c.per_vertex = {
+                {"p_w = M p_m", 1}, {"gl_Position = PV p_w", 1}, {"n_w = N n_m (N: the normal matrix of M)", 1}};
             break;
         case Space::Eye:
-            c.per_vertex = {{"p_e = VM p_m", 1}, {"gl_Position = P p_e", 1}, {"n_e = N n_m (N: the normal matrix of VM)", 1}};
+            c.per_vertex = {
+                {"p_e = VM p_m", 1}, {"gl_Position = P p_e", 1}, {"n_e = N n_m (N: the normal matrix of VM)", 1}};
             break;
         case Space::Clip:
             c.per_vertex = {{"p_c = PVM p_m (also gl_Position)", 1}, {"n_c = N n_m (N: the normal matrix of PVM)", 1}};

@@ -11,7 +11,7 @@
 namespace shadelab {
 
 struct CostItem {
-    std::string what;   // e.g. "n_w = M^-T n_m"
+    std::string what;  // e.g. "n_w = M^-T n_m"
     int multiplications;
 };
 

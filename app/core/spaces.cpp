@@ -55,7 +55,8 @@ LightingFrame make_lighting_frame(const LabState& state, float aspect) {
     f.local_viewer = state.viewer == Viewer::Local;
     if (f.space == Space::Object && singular) {
         f.space = Space::World;
-        f.warnings.push_back(singular_warning("M^-1 does not exist and object space cannot be used: lighting in world space instead"));
+        f.warnings.push_back(
+            singular_warning("M^-1 does not exist and object space cannot be used: lighting in world space instead"));
     }
 
     glm::mat4 to_space_matrix(1.0f);
@@ -82,7 +83,7 @@ LightingFrame make_lighting_frame(const LabState& state, float aspect) {
         case Space::Clip:
             to_space_matrix = projection * view * model;
             f.divide_by_w = true;
-            f.local_viewer = false;   // the eye is at infinity: both viewers give the same v
+            f.local_viewer = false;  // the eye is at infinity: both viewers give the same v
             f.view_dir = glm::vec3(0.0f, 0.0f, -1.0f);
             f.light = divide_by_w(projection * view * glm::vec4(light_world, 1.0f));
             break;
@@ -93,7 +94,8 @@ LightingFrame make_lighting_frame(const LabState& state, float aspect) {
         const NormalMatrix n = normal_matrix(glm::mat3(to_space_matrix), state.normal_transform);
         f.normal_to_space = n.matrix;
         if (n.fell_back_to_cofactor)
-            f.warnings.push_back(singular_warning("M^-T does not exist: normals are transformed by the cofactor matrix cof(M) instead"));
+            f.warnings.push_back(
+                singular_warning("M^-T does not exist: normals are transformed by the cofactor matrix cof(M) instead"));
     }
     return f;
 }

@@ -30,7 +30,7 @@ struct LightingFrame {
     std::vector<std::string> warnings;     // e.g. a singular M, and what was done instead
 };
 
-glm::vec3 light_world_position(const LabState& state);   // light.position taken from its frame
+glm::vec3 light_world_position(const LabState& state);  // light.position taken from its frame
 
 LightingFrame make_lighting_frame(const LabState& state, float aspect);
 

@@ -5,9 +5,7 @@
 
 namespace shadelab {
 
-glm::mat4 translation_matrix(const LabState& state) {
-    return glm::translate(glm::mat4(1.0f), state.translate);
-}
+glm::mat4 translation_matrix(const LabState& state) { return glm::translate(glm::mat4(1.0f), state.translate); }
 
 glm::mat4 rotation_matrix(const LabState& state) {
     const glm::vec3 r = glm::radians(state.rotate);

@@ -5,11 +5,11 @@
 
 namespace shadelab {
 
-glm::mat4 translation_matrix(const LabState& state);   // T
-glm::mat4 rotation_matrix(const LabState& state);      // R = Rz Ry Rx (x applied first)
-glm::mat4 scale_matrix(const LabState& state);         // S
-glm::mat4 model_matrix(const LabState& state);         // M = T R S
-glm::mat4 view_matrix(const Camera& camera);           // V, right-handed, looking down -z
+glm::mat4 translation_matrix(const LabState& state);  // T
+glm::mat4 rotation_matrix(const LabState& state);     // R = Rz Ry Rx (x applied first)
+glm::mat4 scale_matrix(const LabState& state);        // S
+glm::mat4 model_matrix(const LabState& state);        // M = T R S
+glm::mat4 view_matrix(const Camera& camera);          // V, right-handed, looking down -z
 // P, OpenGL clip conventions; camera.fov spans the view's shorter side (vertical when landscape).
 glm::mat4 projection_matrix(const Camera& camera, float aspect);
 
@@ -22,7 +22,7 @@ bool is_singular(const glm::mat3& a);
 
 struct NormalMatrix {
     glm::mat3 matrix{1.0f};
-    bool fell_back_to_cofactor = false;   // inverse-transpose asked for, but A is singular
+    bool fell_back_to_cofactor = false;  // inverse-transpose asked for, but A is singular
 };
 
 // The matrix that maps normals when points are mapped by A.

@@ -13,14 +13,14 @@ namespace shadelab {
 struct RequirementResult {
     std::string key;
     bool holds = false;
-    std::string value;   // the current value as text, or "undefined (nothing picked)"
-    std::string needs;   // "100..160", "at least 100", "at most 160", or the value equals asks for
-    std::string message() const;   // "blinn_exponent is 40, needs 100..160"
+    std::string value;            // the current value as text, or "undefined (nothing picked)"
+    std::string needs;            // "100..160", "at least 100", "at most 160", or the value equals asks for
+    std::string message() const;  // "blinn_exponent is 40, needs 100..160"
 };
 
 struct CheckResult {
-    bool passed = false;   // every requirement holds
-    std::vector<RequirementResult> requirements;   // in the order of the task
+    bool passed = false;                          // every requirement holds
+    std::vector<RequirementResult> requirements;  // in the order of the task
 };
 
 // Throws std::invalid_argument for a requirement whose key check_keys.h does not know (a parsed

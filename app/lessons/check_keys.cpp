@@ -6,12 +6,12 @@ const std::vector<ReadoutKey>& readout_keys() {
     using R = const Readout&;
     static const std::vector<ReadoutKey> keys{
         {"readout.hit", "whether the picked point is on the surface", ReadoutFlag([](R r) { return r.hit; })},
-        {"readout.n_dot_l", "n.l at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_l; }),
-         -1.0f, 1.0f},
-        {"readout.r_dot_v", "r.v at the picked point", ReadoutNumber([](R r) { return r.sample.terms.r_dot_v; }),
-         -1.0f, 1.0f},
-        {"readout.n_dot_h", "n.h at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_h; }),
-         -1.0f, 1.0f},
+        {"readout.n_dot_l", "n.l at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_l; }), -1.0f,
+         1.0f},
+        {"readout.r_dot_v", "r.v at the picked point", ReadoutNumber([](R r) { return r.sample.terms.r_dot_v; }), -1.0f,
+         1.0f},
+        {"readout.n_dot_h", "n.h at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_h; }), -1.0f,
+         1.0f},
         {"readout.specular_factor", "the specular factor S at the picked point",
          ReadoutNumber([](R r) { return r.sample.terms.specular_factor; }), 0.0f, 1.0f},
         {"readout.faces_away_from_light", "n.l <= 0 at the picked point (only ambient light)",

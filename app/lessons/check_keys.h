@@ -17,10 +17,10 @@ using ReadoutNumber = float (*)(const Readout&);
 using ReadoutFlag = bool (*)(const Readout&);
 
 struct ReadoutKey {
-    std::string name;      // "readout.n_dot_l"
-    std::string meaning;   // one line
+    std::string name;     // "readout.n_dot_l"
+    std::string meaning;  // one line
     std::variant<ReadoutNumber, ReadoutFlag> get;
-    float min = 0.0f;      // numbers: the range the value lies in
+    float min = 0.0f;  // numbers: the range the value lies in
     float max = 0.0f;
 };
 
@@ -39,9 +39,9 @@ public:
     static std::optional<CheckKey> find(std::string_view name);
 
     const std::string& name() const;
-    bool is_number() const;       // min/max apply: number and integer parameters, number readouts
-    bool allows_equals() const;   // all but non-integer numbers, which are compared with min/max
-    float min() const;            // the range of a number
+    bool is_number() const;      // min/max apply: number and integer parameters, number readouts
+    bool allows_equals() const;  // all but non-integer numbers, which are compared with min/max
+    float min() const;           // the range of a number
     float max() const;
 
     // The text form of a value for this key ("on" for "true", "blinn-phong", "64"), or nullopt

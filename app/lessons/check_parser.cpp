@@ -17,8 +17,8 @@ std::optional<std::vector<const toml::table*>> table_list(const toml::table& tab
     const toml::node* node = table.get(name);
     const auto* list = node ? node->as_array() : nullptr;
     if (!node || (list && list->empty())) {
-        errors.add(node ? node->source() : table.source(),
-                   "missing field '" + std::string(name) + "' " + where + " (expected at least one " + header + " table)");
+        errors.add(node ? node->source() : table.source(), "missing field '" + std::string(name) + "' " + where +
+                                                               " (expected at least one " + header + " table)");
         return std::nullopt;
     }
     if (!list || !list->is_array_of_tables()) {
@@ -54,7 +54,8 @@ void fit_to_key(const CheckKey& key, const toml::table& table, const std::string
     const auto text = equals ? scalar_text(*equals) : std::nullopt;
     if (!text) return;
     if (!key.allows_equals()) {
-        errors.add(equals->source(), name + ": '" + r.key + "' is a number, so compare it with min and/or max, not equals");
+        errors.add(equals->source(),
+                   name + ": '" + r.key + "' is a number, so compare it with min and/or max, not equals");
         return;
     }
     r.equals = key.text_form(*text);
@@ -73,22 +74,22 @@ std::optional<Requirement> parse_requirement(const toml::table& table, const std
     const bool has_range = table.contains("min") || table.contains("max");
     const toml::node* equals = table.get("equals");
     if (equals && !scalar_text(*equals)) report_type(*equals, "equals", "a string, number or boolean", where, errors);
-    if (!has_range && !equals && errors.count() == errors_before)   // not after a typo like `minn`
+    if (!has_range && !equals && errors.count() == errors_before)  // not after a typo like `minn`
         errors.add(table.source(), name + " has no condition (expected min and/or max, or equals)");
     if (equals && has_range)
-        errors.add(equals->source(), name + " has equals together with min/max (expected min and/or max, or equals alone)");
+        errors.add(equals->source(),
+                   name + " has equals together with min/max (expected min and/or max, or equals alone)");
     if (r.min && r.max && *r.min > *r.max)
-        errors.add(table.get("min")->source(), name + ": min (" + format_float(*r.min) + ") is greater than max (" +
-                                                   format_float(*r.max) + ")");
+        errors.add(table.get("min")->source(),
+                   name + ": min (" + format_float(*r.min) + ") is greater than max (" + format_float(*r.max) + ")");
 
     if (const auto key_name = string_field(table, "key", true, where, errors)) {
         r.key = *key_name;
-        if (const auto key = CheckKey::find(r.key))
-            fit_to_key(*key, table, name, r, errors);
+        if (const auto key = CheckKey::find(r.key)) fit_to_key(*key, table, name, r, errors);
         else
             errors.add(table.get("key")->source(), name + ": unknown key '" + r.key + "' (" +
-                                                       did_you_mean(r.key, check_key_names()) + "accepted: " +
-                                                       check_keys_accepted() + ")");
+                                                       did_you_mean(r.key, check_key_names()) +
+                                                       "accepted: " + check_keys_accepted() + ")");
     }
     if (errors.count() != errors_before) return std::nullopt;
     return r;
@@ -104,7 +105,8 @@ std::optional<Check> parse_task(const toml::table& table, const std::string& ste
     task.hint = string_field(table, "hint", false, where, errors).value_or("");
     const auto requirements = table_list(table, "require", "[[step.check.require]]", where, errors);
     for (std::size_t i = 0; requirements && i < requirements->size(); ++i)
-        if (auto r = parse_requirement(*(*requirements)[i], "requirement " + std::to_string(i + 1) + " of " + step, errors))
+        if (auto r = parse_requirement(*(*requirements)[i], "requirement " + std::to_string(i + 1) + " of " + step,
+                                       errors))
             task.requirements.push_back(std::move(*r));
     if (errors.count() != errors_before) return std::nullopt;
     return task;
@@ -117,10 +119,8 @@ std::optional<Answer> parse_answer(const toml::table& table, const std::string& 
     answer.text = string_field(table, "text", true, where, errors).value_or("");
     answer.explanation = string_field(table, "explanation", false, where, errors).value_or("");
     if (const toml::node* correct = table.get("correct")) {
-        if (const auto* flag = correct->as_boolean())
-            answer.correct = flag->get();
-        else
-            report_type(*correct, "correct", "true or false", where, errors);
+        if (const auto* flag = correct->as_boolean()) answer.correct = flag->get();
+        else report_type(*correct, "correct", "true or false", where, errors);
     }
     if (errors.count() != errors_before) return std::nullopt;
     return answer;
@@ -143,7 +143,8 @@ std::optional<Check> parse_question(const toml::table& table, const std::string&
     // Only once the answers are right, so a typo in `correct` is not reported twice.
     if (errors.count() == errors_before &&
         std::none_of(question.answers.begin(), question.answers.end(), [](const Answer& a) { return a.correct; }))
-        errors.add(table.source(), "the choice check of " + step + " has no correct answer (mark one with correct = true)");
+        errors.add(table.source(),
+                   "the choice check of " + step + " has no correct answer (mark one with correct = true)");
     if (errors.count() != errors_before) return std::nullopt;
     return question;
 }

@@ -23,17 +23,17 @@ struct Assignment {
 
 // One condition of a task: either min and/or max (numbers) or equals (the key's text form).
 struct Requirement {
-    std::string key;                     // a state key or a readout key (check_keys.h)
+    std::string key;  // a state key or a readout key (check_keys.h)
     std::optional<float> min;
     std::optional<float> max;
-    std::optional<std::string> equals;   // normalised: "on"/"off" for flags, "blinn-phong", "64"
+    std::optional<std::string> equals;  // normalised: "on"/"off" for flags, "blinn-phong", "64"
     bool operator==(const Requirement&) const = default;
 };
 
 struct Task {
     std::string task;
-    std::string success;   // shown once every requirement holds (may be empty)
-    std::string hint;      // may be empty
+    std::string success;  // shown once every requirement holds (may be empty)
+    std::string hint;     // may be empty
     std::vector<Requirement> requirements;
     bool operator==(const Task&) const = default;
 };
@@ -41,14 +41,14 @@ struct Task {
 struct Answer {
     std::string text;
     bool correct = false;
-    std::string explanation;   // may be empty
+    std::string explanation;  // may be empty
     bool operator==(const Answer&) const = default;
 };
 
 // A multiple-choice question (type = "choice" in the file).
 struct Question {
     std::string question;
-    std::vector<Answer> answers;   // at least 2, at least one correct
+    std::vector<Answer> answers;  // at least 2, at least one correct
     bool operator==(const Question&) const = default;
 };
 
@@ -57,11 +57,11 @@ using Check = std::variant<Task, Question>;
 // Self-contained: its state is the defaults plus its own assignments, never an earlier step's.
 struct Step {
     std::string title;
-    std::string text;            // Markdown
-    std::string teacher_notes;   // may be empty
-    std::vector<std::string> highlight;   // parameter names
-    std::optional<glm::vec3> pick;        // object coordinates
-    std::vector<Assignment> state;        // in the order of the file
+    std::string text;                    // Markdown
+    std::string teacher_notes;           // may be empty
+    std::vector<std::string> highlight;  // parameter names
+    std::optional<glm::vec3> pick;       // object coordinates
+    std::vector<Assignment> state;       // in the order of the file
     std::optional<Check> check;
     bool operator==(const Step&) const = default;
 };
@@ -69,8 +69,8 @@ struct Step {
 struct Lesson {
     std::string title;
     std::string summary;
-    std::vector<Step> steps;      // at least one
-    std::filesystem::path source; // the lesson file; OBJ paths are relative to its folder
+    std::vector<Step> steps;       // at least one
+    std::filesystem::path source;  // the lesson file; OBJ paths are relative to its folder
     bool operator==(const Lesson&) const = default;
 };
 

@@ -5,7 +5,6 @@
 #include "lessons/step_parser.h"
 #include "lessons/toml_fields.h"
 
-
 namespace shadelab {
 
 LessonLoadResult load_lesson(const std::filesystem::path& file) {

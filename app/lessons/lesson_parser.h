@@ -14,8 +14,8 @@
 namespace shadelab {
 
 struct LessonLoadResult {
-    std::optional<Lesson> lesson;      // set only when errors is empty
-    std::vector<std::string> errors;   // in the order of the file; "FILE: cannot open: reason" for the file itself
+    std::optional<Lesson> lesson;     // set only when errors is empty
+    std::vector<std::string> errors;  // in the order of the file; "FILE: cannot open: reason" for the file itself
 };
 
 LessonLoadResult load_lesson(const std::filesystem::path& file);

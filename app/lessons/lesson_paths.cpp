@@ -26,16 +26,14 @@ std::optional<std::string> check_lesson_mesh(const fs::path& lesson_file, const 
     const fs::path path(mesh);
     if (path.extension() != ".obj")
         return quoted + " is not accepted (expected " + find_param("mesh")->accepted() + ")";
-    if (path.has_root_path())
-        return quoted + " is an absolute path (OBJ paths are relative to the lesson's folder)";
+    if (path.has_root_path()) return quoted + " is an absolute path (OBJ paths are relative to the lesson's folder)";
     std::error_code error;
     const fs::path folder = fs::weakly_canonical(lesson_folder(lesson_file), error);
     const fs::path target = error ? fs::path() : fs::weakly_canonical(folder / path, error);
     if (error) return quoted + " cannot be resolved: " + error.message();
     if (!is_inside(folder, target))
         return quoted + " leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)";
-    if (!fs::exists(target, error))
-        return quoted + " does not exist (OBJ paths are relative to the lesson's folder)";
+    if (!fs::exists(target, error)) return quoted + " does not exist (OBJ paths are relative to the lesson's folder)";
     if (!fs::is_regular_file(target, error)) return quoted + " is not a file (expected an .obj file)";
     return std::nullopt;
 }

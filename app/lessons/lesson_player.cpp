@@ -46,7 +46,7 @@ const CheckResult* LessonPlayer::update_task(const LabState& state, const Readou
 QuestionResult LessonPlayer::answer(std::size_t index) {
     const auto* question = current().check ? std::get_if<Question>(&*current().check) : nullptr;
     if (!question) throw std::logic_error("step " + std::to_string(step_ + 1) + " has no question to answer");
-    QuestionResult result = evaluate_question(*question, index);   // throws for a bad index
+    QuestionResult result = evaluate_question(*question, index);  // throws for a bad index
     chosen_answer_ = index;
     if (result.correct) mark_passed();
     return result;
@@ -64,8 +64,8 @@ std::size_t LessonPlayer::passed_count() const {
 }
 
 std::size_t LessonPlayer::check_count() const {
-    return std::size_t(std::count_if(lesson_.steps.begin(), lesson_.steps.end(),
-                                     [](const Step& s) { return s.check.has_value(); }));
+    return std::size_t(
+        std::count_if(lesson_.steps.begin(), lesson_.steps.end(), [](const Step& s) { return s.check.has_value(); }));
 }
 
 void LessonPlayer::mark_passed() {

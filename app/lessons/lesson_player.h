@@ -21,7 +21,7 @@ public:
     LessonPlayer(Lesson lesson, std::optional<std::filesystem::path> progress_file);
 
     const Lesson& lesson() const { return lesson_; }
-    std::size_t step() const { return step_; }   // from 0
+    std::size_t step() const { return step_; }  // from 0
     std::size_t step_count() const { return lesson_.steps.size(); }
     const Step& current() const { return lesson_.steps[step_]; }
     // Where the student left off last time (0 for a new lesson).
@@ -47,7 +47,7 @@ public:
 
     bool passed(std::size_t step) const;
     std::size_t passed_count() const;
-    std::size_t check_count() const;   // steps that have a check
+    std::size_t check_count() const;  // steps that have a check
 
     // The last problem loading or saving progress (one line), if any.
     const std::optional<std::string>& progress_problem() const { return progress_problem_; }
@@ -58,8 +58,8 @@ private:
 
     Lesson lesson_;
     std::optional<std::filesystem::path> progress_file_;
-    std::string key_;        // lesson_key(lesson_.source)
-    Progress progress_;      // every lesson's, so saving keeps the others
+    std::string key_;    // lesson_key(lesson_.source)
+    Progress progress_;  // every lesson's, so saving keeps the others
     std::size_t step_ = 0;
     std::optional<CheckResult> task_result_;
     std::optional<std::size_t> chosen_answer_;

@@ -18,13 +18,15 @@ std::vector<ShelfEntry> lessons_beside(const fs::path& lesson_file) {
     std::sort(files.begin(), files.end());
     std::vector<ShelfEntry> shelf;
     for (const fs::path& file : files)
-        if (const LessonLoadResult loaded = load_lesson(file); loaded.lesson) shelf.push_back({file, loaded.lesson->title});
+        if (const LessonLoadResult loaded = load_lesson(file); loaded.lesson)
+            shelf.push_back({file, loaded.lesson->title});
     return shelf;
 }
 
 std::size_t shelf_index(const std::vector<ShelfEntry>& shelf, const fs::path& file) {
     const std::string key = lesson_key(file);
-    const auto found = std::find_if(shelf.begin(), shelf.end(), [&](const ShelfEntry& e) { return lesson_key(e.file) == key; });
+    const auto found = std::find_if(shelf.begin(), shelf.end(),
+                                    [&](const ShelfEntry& e) { return lesson_key(e.file) == key; });
     return std::size_t(found - shelf.begin());
 }
 

@@ -17,12 +17,12 @@ namespace shadelab {
 
 struct LessonProgress {
     std::size_t step_reached = 0;
-    std::set<std::size_t> passed_checks;   // indices of the steps whose check was passed
+    std::set<std::size_t> passed_checks;  // indices of the steps whose check was passed
     bool operator==(const LessonProgress&) const = default;
 };
 
 struct Progress {
-    std::map<std::string, LessonProgress> lessons;   // key: lesson_key(lesson file)
+    std::map<std::string, LessonProgress> lessons;  // key: lesson_key(lesson file)
     bool operator==(const Progress&) const = default;
 };
 
@@ -37,8 +37,8 @@ std::optional<std::filesystem::path> progress_file(std::string_view xdg_data_hom
 std::optional<std::filesystem::path> default_progress_file();
 
 struct ProgressLoadResult {
-    Progress progress;                    // empty when the file is missing or has a problem
-    std::optional<std::string> problem;   // one line, "FILE[:LINE:COLUMN]: ... (ignoring it)"
+    Progress progress;                   // empty when the file is missing or has a problem
+    std::optional<std::string> problem;  // one line, "FILE[:LINE:COLUMN]: ... (ignoring it)"
 };
 
 ProgressLoadResult load_progress(const std::filesystem::path& file);

@@ -5,7 +5,6 @@
 #include "lessons/step_state_parser.h"
 #include "lessons/suggest.h"
 
-
 namespace shadelab {
 
 namespace {
@@ -20,13 +19,13 @@ std::vector<std::string> parse_highlight(const toml::node& node, const std::stri
     for (const toml::node& element : *list) {
         const auto* name = element.as_string();
         if (!name)
-            errors.add(element.source(), step + " highlight: expected a parameter name (got " + type_phrase(element) + ")");
+            errors.add(element.source(),
+                       step + " highlight: expected a parameter name (got " + type_phrase(element) + ")");
         else if (!find_param(name->get()))
             errors.add(element.source(), step + " highlight: unknown parameter '" + name->get() + "' (" +
                                              did_you_mean(name->get(), param_names()) +
                                              "see `shadelab params` for the accepted names)");
-        else
-            names.push_back(name->get());
+        else names.push_back(name->get());
     }
     return names;
 }
@@ -77,18 +76,15 @@ Step parse_step(const toml::table& table, std::size_t step_number, const std::fi
     if (const toml::node* state = table.get("state")) {
         if (const auto* state_table = state->as_table())
             s.state = parse_step_state(*state_table, step, lesson_file, scratch, errors);
-        else
-            report_type(*state, "state", "a table ([step.state])", where, errors);
+        else report_type(*state, "state", "a table ([step.state])", where, errors);
     }
     if (const toml::node* pick = table.get("pick")) s.pick = parse_pick(*pick, step, scratch, errors);
     const toml::node& state_at = table.contains("state") ? *table.get("state") : table;
     for (const std::string& problem : validate(scratch)) errors.add(state_at.source(), step + " state: " + problem);
 
     if (const toml::node* check = table.get("check")) {
-        if (const auto* check_table = check->as_table())
-            s.check = parse_check(*check_table, step_number, errors);
-        else
-            report_type(*check, "check", "a table ([step.check])", where, errors);
+        if (const auto* check_table = check->as_table()) s.check = parse_check(*check_table, step_number, errors);
+        else report_type(*check, "check", "a table ([step.check])", where, errors);
     }
     return s;
 }

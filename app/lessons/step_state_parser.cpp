@@ -12,8 +12,8 @@ namespace shadelab {
 namespace {
 
 struct Leaf {
-    std::string key;                    // the full dotted name
-    toml::source_region name;           // where the key starts on the value's line
+    std::string key;           // the full dotted name
+    toml::source_region name;  // where the key starts on the value's line
     const toml::node* value;
 };
 
@@ -62,8 +62,9 @@ std::vector<Assignment> parse_step_state(const toml::table& table, const std::st
     std::vector<const toml::key*> path;
     std::vector<Leaf> leaves;
     collect_leaves(table, path, leaves);
-    std::stable_sort(leaves.begin(), leaves.end(),
-                     [](const Leaf& a, const Leaf& b) { return before(a.value->source().begin, b.value->source().begin); });
+    std::stable_sort(leaves.begin(), leaves.end(), [](const Leaf& a, const Leaf& b) {
+        return before(a.value->source().begin, b.value->source().begin);
+    });
 
     const std::string where = step_name + " state: ";
     std::map<std::string, toml::source_index> first_line;
@@ -71,8 +72,8 @@ std::vector<Assignment> parse_step_state(const toml::table& table, const std::st
     for (const Leaf& leaf : leaves) {
         const auto [earlier, is_new] = first_line.emplace(leaf.key, leaf.value->source().begin.line);
         if (!is_new) {
-            errors.add(leaf.name,
-                       where + "'" + leaf.key + "' is set twice (first on line " + std::to_string(earlier->second) + ")");
+            errors.add(leaf.name, where + "'" + leaf.key + "' is set twice (first on line " +
+                                      std::to_string(earlier->second) + ")");
             continue;
         }
         if (!find_param(leaf.key)) {

@@ -10,8 +10,8 @@
 namespace shadelab {
 
 void ErrorList::add(const toml::source_region& at, std::string message) {
-    entries_.push_back({std::max<toml::source_index>(at.begin.line, 1), std::max<toml::source_index>(at.begin.column, 1),
-                        std::move(message)});
+    entries_.push_back({std::max<toml::source_index>(at.begin.line, 1),
+                        std::max<toml::source_index>(at.begin.column, 1), std::move(message)});
 }
 
 void ErrorList::add_at_start(std::string message) { entries_.push_back({1, 1, std::move(message)}); }
@@ -43,8 +43,8 @@ std::string type_phrase(const toml::node& node) {
     return "nothing";
 }
 
-void check_fields(const toml::table& table, std::initializer_list<std::string_view> accepted,
-                  const std::string& where, ErrorList& errors) {
+void check_fields(const toml::table& table, std::initializer_list<std::string_view> accepted, const std::string& where,
+                  ErrorList& errors) {
     const std::vector<std::string> names(accepted.begin(), accepted.end());
     const std::string list = comma_list(names);
     for (auto&& [key, node] : table)
@@ -55,15 +55,16 @@ void check_fields(const toml::table& table, std::initializer_list<std::string_vi
 
 void report_type(const toml::node& node, std::string_view name, std::string_view what, const std::string& where,
                  ErrorList& errors) {
-    errors.add(node.source(), "field '" + std::string(name) + "' " + where + " must be " + std::string(what) + " (got " +
-                                  type_phrase(node) + ")");
+    errors.add(node.source(), "field '" + std::string(name) + "' " + where + " must be " + std::string(what) +
+                                  " (got " + type_phrase(node) + ")");
 }
 
 std::optional<std::string> string_field(const toml::table& table, std::string_view name, bool required,
                                         const std::string& where, ErrorList& errors) {
     const toml::node* node = table.get(name);
     if (!node) {
-        if (required) errors.add(table.source(), "missing field '" + std::string(name) + "' " + where + " (expected a string)");
+        if (required)
+            errors.add(table.source(), "missing field '" + std::string(name) + "' " + where + " (expected a string)");
         return std::nullopt;
     }
     if (const auto* text = node->as_string()) return text->get();
@@ -85,7 +86,7 @@ std::optional<std::string> scalar_text(const toml::node& node) {
     if (const auto* boolean = node.as_boolean()) return boolean->get() ? "true" : "false";
     if (const auto* number = node.as_floating_point()) {
         char buffer[32];
-        const auto result = std::to_chars(buffer, buffer + sizeof buffer, number->get());   // shortest exact form
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, number->get());  // shortest exact form
         return std::string(buffer, result.ptr);
     }
     return std::nullopt;

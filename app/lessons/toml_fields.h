@@ -17,7 +17,7 @@ class ErrorList {
 public:
     explicit ErrorList(std::string file) : file_(std::move(file)) {}
     void add(const toml::source_region& at, std::string message);
-    void add_at_start(std::string message);   // for the file as a whole: line 1, column 1
+    void add_at_start(std::string message);  // for the file as a whole: line 1, column 1
     bool empty() const { return entries_.empty(); }
     std::size_t count() const { return entries_.size(); }
     // "FILE:LINE:COLUMN: message", sorted by line and column (stable for the same place).
@@ -37,8 +37,8 @@ std::string type_phrase(const toml::node& node);
 
 // Reports each key of table not in accepted: "unknown field 'titel' in step 2 (did you mean
 // 'title'? accepted: title, text)".
-void check_fields(const toml::table& table, std::initializer_list<std::string_view> accepted,
-                  const std::string& where, ErrorList& errors);
+void check_fields(const toml::table& table, std::initializer_list<std::string_view> accepted, const std::string& where,
+                  ErrorList& errors);
 
 // Reports "field 'NAME' WHERE must be WHAT (got an integer)" at node.
 void report_type(const toml::node& node, std::string_view name, std::string_view what, const std::string& where,

@@ -17,12 +17,12 @@ public:
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-    bool resize(glm::ivec2 size);   // keeps the context (and its shaders, meshes); new buffer
+    bool resize(glm::ivec2 size);  // keeps the context (and its shaders, meshes); new buffer
     glm::ivec2 size() const { return size_; }
 
 private:
     HeadlessContext() = default;
-    void* context_ = nullptr;   // OSMesaContext
+    void* context_ = nullptr;  // OSMesaContext
     std::vector<unsigned char> buffer_;
     glm::ivec2 size_{0};
 };

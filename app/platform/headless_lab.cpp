@@ -25,7 +25,7 @@ Image HeadlessLab::frame(LabState& state) {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(size.x), float(size.y));
     io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-    io.DeltaTime = 1.0f / 60.0f;   // a fixed clock: frames do not depend on how fast they ran
+    io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: frames do not depend on how fast they ran
     imgui_->new_frame();
     view_->frame(state, size, imgui_->fonts());
     imgui_->render();

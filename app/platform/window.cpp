@@ -27,7 +27,7 @@ bool display_available() {
 
 namespace {
 
-constexpr int kSettleFrames = 3;   // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr int kSettleFrames = 3;  // ImGui sizes auto-fitting windows over the first frames (as headless)
 
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
@@ -55,7 +55,7 @@ private:
 
     GLFWwindow* window_;
     std::vector<KeyPress> key_presses_;
-    glm::ivec2 windowed_position_{0}, windowed_size_{0};   // kept on the way to fullscreen
+    glm::ivec2 windowed_position_{0}, windowed_size_{0};  // kept on the way to fullscreen
 };
 
 std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
@@ -63,8 +63,8 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);   // HiDPI: the window keeps its size in points
-    glfwWindowHint(GLFW_AUTO_ICONIFY, GLFW_FALSE);      // fullscreen on a projector stays up when focus moves
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window keeps its size in points
+    glfwWindowHint(GLFW_AUTO_ICONIFY, GLFW_FALSE);     // fullscreen on a projector stays up when focus moves
     GLFWwindow* window = glfwCreateWindow(size.x, size.y, "ShadeLab", nullptr, nullptr);
     if (!window) {
         std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
@@ -82,7 +82,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
 
 LabWindow::LabWindow(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, record_key);   // before ImGui's backend is installed, which chains to it
+    glfwSetKeyCallback(window_, record_key);  // before ImGui's backend is installed, which chains to it
 }
 
 void LabWindow::toggle_fullscreen() {
@@ -133,7 +133,7 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
         glfwPollEvents();
         glm::ivec2 framebuffer;
         glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
-        if (framebuffer.x == 0 || framebuffer.y == 0) {   // minimised
+        if (framebuffer.x == 0 || framebuffer.y == 0) {  // minimised
             glfwWaitEvents();
             continue;
         }

@@ -14,19 +14,19 @@
 namespace shadelab {
 
 struct WindowOptions {
-    glm::ivec2 size{1440, 900};          // in screen coordinates; HiDPI scales the framebuffer
-    int benchmark_frames = 0;            // > 0: render this many frames without vsync, print fps, exit
-    std::filesystem::path shaders;       // empty: find_shader_directory()
-    std::filesystem::path screenshot;    // set: after the layout settles, save the window as PNG and exit
-    std::filesystem::path save_state;    // set: write the final lab state there (key=value) on exit
-    bool fullscreen = false;             // on the primary monitor (F11 toggles it)
-    Look look;                           // multiplied by the monitor's content scale
-    std::optional<Lesson> lesson;        // opened in the lesson pane
+    glm::ivec2 size{1440, 900};        // in screen coordinates; HiDPI scales the framebuffer
+    int benchmark_frames = 0;          // > 0: render this many frames without vsync, print fps, exit
+    std::filesystem::path shaders;     // empty: find_shader_directory()
+    std::filesystem::path screenshot;  // set: after the layout settles, save the window as PNG and exit
+    std::filesystem::path save_state;  // set: write the final lab state there (key=value) on exit
+    bool fullscreen = false;           // on the primary monitor (F11 toggles it)
+    Look look;                         // multiplied by the monitor's content scale
+    std::optional<Lesson> lesson;      // opened in the lesson pane
     LessonOptions lesson_options;
-    std::vector<std::string> assignments;   // applied over the lesson's first step (--set)
+    std::vector<std::string> assignments;  // applied over the lesson's first step (--set)
 };
 
-bool display_available();   // DISPLAY or WAYLAND_DISPLAY is set
+bool display_available();  // DISPLAY or WAYLAND_DISPLAY is set
 
 // Runs until the window is closed; returns the exit status (1 if no window could be opened).
 int run_window(LabState state, const WindowOptions& options);

@@ -11,7 +11,7 @@ namespace {
 
 constexpr float kHeadBase = 1.0f - kArrowHeadLength;
 
-glm::vec2 around(float j) {   // the unit circle at segment j (fractions give mid-angles)
+glm::vec2 around(float j) {  // the unit circle at segment j (fractions give mid-angles)
     const float angle = glm::two_pi<float>() * j / float(kArrowSegments);
     return {std::cos(angle), std::sin(angle)};
 }
@@ -53,18 +53,17 @@ ArrowMesh make_unit_arrow() {
     const auto tail_centre = unsigned(m.positions.size());
     m.positions.emplace_back(0.0f);
     m.normals.push_back(back({}));
-    for (unsigned j = 0; j < unsigned(kArrowSegments); ++j) m.triangles.emplace_back(tail_centre, next(tail, j), tail + j);
+    for (unsigned j = 0; j < unsigned(kArrowSegments); ++j)
+        m.triangles.emplace_back(tail_centre, next(tail, j), tail + j);
     arrow.shaft_triangles = m.triangles.size();
 
     // Head: the base ring facing -z from the shaft out to the head radius, then the cone with
     // smooth normals perpendicular to its slant. Its bands shrink towards the tip, so only a tiny
     // last fan (one tip vertex per segment, with the mid-angle normal) shows any faceting.
     add_band(m, add_ring(m, kArrowShaftRadius, kHeadBase, back), add_ring(m, kArrowHeadRadius, kHeadBase, back));
-    const auto slant = [](glm::vec2 c) {
-        return glm::normalize(glm::vec3(kArrowHeadLength * c, kArrowHeadRadius));
-    };
+    const auto slant = [](glm::vec2 c) { return glm::normalize(glm::vec3(kArrowHeadLength * c, kArrowHeadRadius)); };
     unsigned ring = add_ring(m, kArrowHeadRadius, kHeadBase, slant);
-    for (const float fraction : {0.5f, 0.25f, 0.125f}) {   // of the head's radius still to go
+    for (const float fraction : {0.5f, 0.25f, 0.125f}) {  // of the head's radius still to go
         const unsigned inner = add_ring(m, fraction * kArrowHeadRadius, 1.0f - fraction * kArrowHeadLength, slant);
         add_band(m, ring, inner);
         ring = inner;
@@ -87,7 +86,7 @@ glm::mat3 frame_along(glm::vec3 n) {
 std::optional<glm::mat4> arrow_model_matrix(glm::vec3 origin, glm::vec3 direction, float length) {
     const float norm = glm::length(direction);
     if (!(norm > 1e-12f) || !std::isfinite(norm) || !(length > 0.0f) || !std::isfinite(length)) return std::nullopt;
-    const float width = std::max(length, kArrowMinShaftRadius / kArrowShaftRadius);   // scales x and y
+    const float width = std::max(length, kArrowMinShaftRadius / kArrowShaftRadius);  // scales x and y
     const glm::mat3 frame = frame_along(direction / norm);
     return glm::mat4(glm::vec4(frame[0] * width, 0.0f), glm::vec4(frame[1] * width, 0.0f),
                      glm::vec4(frame[2] * length, 0.0f), glm::vec4(origin, 1.0f));

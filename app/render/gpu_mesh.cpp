@@ -39,8 +39,8 @@ GpuMesh::GpuMesh(const Mesh& mesh) {
     flat.reserve(mesh.triangles.size() * 3);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3 corners = mesh.triangles[t];
-        const glm::vec3 centroid =
-            (mesh.positions[corners.x] + mesh.positions[corners.y] + mesh.positions[corners.z]) / 3.0f;
+        const glm::vec3 centroid = (mesh.positions[corners.x] + mesh.positions[corners.y] + mesh.positions[corners.z]) /
+                                   3.0f;
         for (int i = 0; i < 3; ++i) flat.push_back({mesh.positions[corners[i]], mesh.face_normal(t), centroid});
     }
     index_count_ = GLsizei(mesh.triangles.size() * 3);

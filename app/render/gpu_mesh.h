@@ -21,7 +21,7 @@ public:
 
 private:
     GLuint smooth_vertex_array_ = 0, flat_vertex_array_ = 0;
-    GLuint buffers_[3] = {};   // smooth vertices, smooth indices, flat vertices
+    GLuint buffers_[3] = {};  // smooth vertices, smooth indices, flat vertices
     GLsizei index_count_ = 0, flat_vertex_count_ = 0;
 };
 

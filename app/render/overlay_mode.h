@@ -5,9 +5,9 @@
 namespace shadelab {
 
 enum class OverlayMode {
-    Headlight,   // the arrows: lit by a light at the eye
-    Emissive,    // the light marker: its own colour, barely shaded
-    Halo,        // the marker's halo: a soft ring, blended
+    Headlight,  // the arrows: lit by a light at the eye
+    Emissive,   // the light marker: its own colour, barely shaded
+    Halo,       // the marker's halo: a soft ring, blended
 };
 
 }  // namespace shadelab

@@ -17,7 +17,7 @@ namespace {
 
 constexpr float kXrayBrightness = 0.35f;
 constexpr int kMarkerTessellation = 32;
-constexpr float kHaloSize = 2.4f;   // half-width of the halo's square, in marker radii
+constexpr float kHaloSize = 2.4f;  // half-width of the halo's square, in marker radii
 
 struct ColoredVertex {
     glm::vec3 position;
@@ -94,7 +94,7 @@ OverlayRenderer::~OverlayRenderer() {
 }
 
 OverlayRenderer::Shape OverlayRenderer::upload(const Mesh& mesh) {
-    std::vector<glm::vec3> corners;   // position, normal, position, normal, ...
+    std::vector<glm::vec3> corners;  // position, normal, position, normal, ...
     corners.reserve(mesh.triangles.size() * 6);
     for (const glm::uvec3& t : mesh.triangles)
         for (int i = 0; i < 3; ++i) {
@@ -151,7 +151,7 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
     struct Placed {
         glm::mat4 model;
         glm::vec3 color;
-        bool head_nearer;   // the eye is on the tip's side of the plane between shaft and head
+        bool head_nearer;  // the eye is on the tip's side of the plane between shaft and head
     };
     std::vector<Placed> placed;
     for (const Arrow& arrow : arrows)
@@ -163,9 +163,11 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
 
     const SavedState saved;
     use_solids(view_projection, eye, OverlayMode::Headlight);
-    const auto draw_arrow = [&](const Placed& p) {   // the nearer part last
+    const auto draw_arrow = [&](const Placed& p) {  // the nearer part last
         const auto shaft = [&] { draw(arrow_, p.model, 0, arrow_shaft_triangles_); };
-        const auto head = [&] { draw(arrow_, p.model, arrow_shaft_triangles_, arrow_.triangles - arrow_shaft_triangles_); };
+        const auto head = [&] {
+            draw(arrow_, p.model, arrow_shaft_triangles_, arrow_.triangles - arrow_shaft_triangles_);
+        };
         if (p.head_nearer) {
             shaft();
             head();
@@ -175,7 +177,7 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
         }
     };
 
-    glDepthMask(GL_FALSE);   // the x-ray: only where the scene hides the arrow
+    glDepthMask(GL_FALSE);  // the x-ray: only where the scene hides the arrow
     glDepthFunc(GL_GREATER);
     for (const Placed& p : placed) {
         solids_.set("u_color", kXrayBrightness * p.color);
@@ -225,7 +227,7 @@ void OverlayRenderer::draw_marker(glm::vec3 position, float radius, glm::vec3 co
     draw(sphere_, glm::scale(at, glm::vec3(radius)), 0, sphere_.triangles);
 
     const glm::vec3 to_eye = eye - position;
-    if (!(glm::length(to_eye) > radius)) return;   // the eye is inside the marker: no halo
+    if (!(glm::length(to_eye) > radius)) return;  // the eye is inside the marker: no halo
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);

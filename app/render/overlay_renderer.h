@@ -10,21 +10,21 @@
 namespace shadelab {
 
 struct Arrow {
-    glm::vec3 origin;      // where the arrow starts (a point on the surface)
-    glm::vec3 direction;   // need not be unit; zero -> not drawn
-    float length;          // world units, along normalize(direction)
-    glm::vec3 color;       // linear RGB
+    glm::vec3 origin;     // where the arrow starts (a point on the surface)
+    glm::vec3 direction;  // need not be unit; zero -> not drawn
+    float length;         // world units, along normalize(direction)
+    glm::vec3 color;      // linear RGB
 };
 
 struct LineSegment {
     glm::vec3 a, b;
-    glm::vec3 color;   // linear RGB
+    glm::vec3 color;  // linear RGB
 };
 
 // Each draw call leaves the GL state it found (depth, culling, blending, program, bindings).
 class OverlayRenderer {
 public:
-    explicit OverlayRenderer(const std::filesystem::path& shader_directory);   // throws ShaderError
+    explicit OverlayRenderer(const std::filesystem::path& shader_directory);  // throws ShaderError
     ~OverlayRenderer();
     OverlayRenderer(const OverlayRenderer&) = delete;
     OverlayRenderer& operator=(const OverlayRenderer&) = delete;
@@ -41,7 +41,7 @@ public:
     std::vector<std::string> undeclared_uniforms() const;
 
 private:
-    struct Shape {   // a static triangle list, position and normal per corner
+    struct Shape {  // a static triangle list, position and normal per corner
         GLuint vertex_array = 0;
         GLuint buffer = 0;
         GLsizei triangles = 0;
@@ -53,12 +53,12 @@ private:
     // Draws triangles [first, first + count) of shape with u_model = model.
     void draw(const Shape& shape, const glm::mat4& model, GLsizei first, GLsizei count);
 
-    ShaderProgram solids_;   // overlay.vert/.frag
-    ShaderProgram lines_;    // lines.vert/.frag
+    ShaderProgram solids_;  // overlay.vert/.frag
+    ShaderProgram lines_;   // lines.vert/.frag
     Shape arrow_, sphere_, halo_;
-    GLsizei arrow_shaft_triangles_ = 0;   // the shaft comes first in arrow_, then the head
+    GLsizei arrow_shaft_triangles_ = 0;  // the shaft comes first in arrow_, then the head
     GLuint line_vertex_array_ = 0, line_buffer_ = 0;
-    GLsizeiptr line_capacity_ = 0;   // bytes allocated in line_buffer_
+    GLsizeiptr line_capacity_ = 0;  // bytes allocated in line_buffer_
 };
 
 }  // namespace shadelab

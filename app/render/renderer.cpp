@@ -15,7 +15,7 @@ float split_divider_x(const LabState& state, Viewport viewport) {
 }
 
 Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
-    surface_program(Shading::Phong, Coloring::Lit);   // report shader errors now, not at the first frame
+    surface_program(Shading::Phong, Coloring::Lit);  // report shader errors now, not at the first frame
 }
 
 ShaderProgram& Renderer::surface_program(Shading shading, Coloring coloring) {
@@ -60,9 +60,8 @@ void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
 void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring coloring) {
     if (!mesh_) return;
     const glm::mat4 model = model_matrix(state);
-    const Camera viewer = viewing_camera(state, viewport.aspect());   // the lighting keeps state.camera
-    const glm::mat4 model_view_projection =
-        projection_matrix(viewer, viewport.aspect()) * view_matrix(viewer) * model;
+    const Camera viewer = viewing_camera(state, viewport.aspect());  // the lighting keeps state.camera
+    const glm::mat4 model_view_projection = projection_matrix(viewer, viewport.aspect()) * view_matrix(viewer) * model;
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

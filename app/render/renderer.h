@@ -27,7 +27,7 @@ class Renderer {
 public:
     explicit Renderer(const std::filesystem::path& shader_directory);
 
-    void set_mesh(const Mesh& mesh);   // uploads it; drawn until the next set_mesh
+    void set_mesh(const Mesh& mesh);  // uploads it; drawn until the next set_mesh
 
     // Clears the whole framebuffer to the state's background.
     static void clear(const LabState& state, glm::ivec2 framebuffer_size);

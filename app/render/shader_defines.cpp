@@ -35,7 +35,8 @@ std::optional<std::string> misnamed_constant(const std::string& name) {
 
 std::string shader_defines() {
     std::string defines;
-    for (const ShaderConstant& c : shader_constants()) defines += "#define " + c.name + " " + std::to_string(c.value) + "\n";
+    for (const ShaderConstant& c : shader_constants())
+        defines += "#define " + c.name + " " + std::to_string(c.value) + "\n";
     return defines;
 }
 

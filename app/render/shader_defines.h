@@ -10,8 +10,8 @@
 namespace shadelab {
 
 struct ShaderConstant {
-    std::string name;   // e.g. SHADING_FLAT
-    int value;          // e.g. int(Shading::Flat)
+    std::string name;  // e.g. SHADING_FLAT
+    int value;         // e.g. int(Shading::Flat)
 };
 
 // Each enum's values in order.

@@ -30,7 +30,7 @@ namespace {
 struct LogQueries {
     PFNGLGETSHADERIVPROC get_parameter;
     PFNGLGETSHADERINFOLOGPROC get_log;
-    GLenum status;   // GL_COMPILE_STATUS or GL_LINK_STATUS
+    GLenum status;  // GL_COMPILE_STATUS or GL_LINK_STATUS
 };
 
 // The info log when compiling or linking failed, else nothing.
@@ -42,7 +42,7 @@ std::optional<std::string> failure_log(GLuint object, const LogQueries& q) {
     q.get_parameter(object, GL_INFO_LOG_LENGTH, &length);
     std::string log(std::size_t(std::max(length, 1)), '\0');
     q.get_log(object, length, nullptr, log.data());
-    return std::string(log.c_str());   // up to the terminating NUL
+    return std::string(log.c_str());  // up to the terminating NUL
 }
 
 GLuint compile(GLenum stage, const fs::path& directory, const std::string& file, const ShaderSource& source) {
@@ -130,7 +130,8 @@ void ShaderProgram::set(const char* name, const glm::mat4& m) {
 std::vector<std::string> undeclared_uniforms(const std::vector<const ShaderProgram*>& programs) {
     std::vector<std::string> found;
     for (const ShaderProgram* program : programs)
-        for (const std::string& name : program->undeclared_uniforms()) found.push_back(program->description() + ": " + name);
+        for (const std::string& name : program->undeclared_uniforms())
+            found.push_back(program->description() + ": " + name);
     return found;
 }
 

@@ -40,7 +40,9 @@ std::string without_comments(std::string_view glsl) {
         } else if (glsl.compare(i, 2, "/*") == 0) {
             const std::size_t end = std::min(glsl.find("*/", i + 2), glsl.size() - 2);
             out += ' ';
-            out.append(std::size_t(std::count(glsl.begin() + std::ptrdiff_t(i), glsl.begin() + std::ptrdiff_t(end), '\n')), '\n');
+            out.append(
+                std::size_t(std::count(glsl.begin() + std::ptrdiff_t(i), glsl.begin() + std::ptrdiff_t(end), '\n')),
+                '\n');
             i = end + 1;
         } else {
             out += glsl[i];
@@ -124,7 +126,7 @@ std::string translate_log(const std::string& log, const ShaderSource& source, co
         if (std::sscanf(line.c_str(), "%u:%u(%u)%n", &index, &line_number, &column, &consumed) == 3) {
             const std::string file = index < source.files.size() ? source.files[index] : "?";
             line = (directory / file).string() + ":" + std::to_string(line_number) + ":" + std::to_string(column) +
-                   line.substr(std::size_t(consumed));   // the rest starts ": error: ..."
+                   line.substr(std::size_t(consumed));  // the rest starts ": error: ..."
         }
         out += line + "\n";
     }
@@ -139,7 +141,7 @@ std::set<std::string> declared_uniforms(std::string_view glsl) {
         const bool whole_word = (at == 0 || !is_identifier_char(text[at - 1])) && after < text.size() &&
                                 std::isspace(static_cast<unsigned char>(text[after]));
         if (!whole_word) continue;
-        const std::size_t end = text.find_first_of(";{", after);   // a uniform block ("{") declares no plain uniform
+        const std::size_t end = text.find_first_of(";{", after);  // a uniform block ("{") declares no plain uniform
         if (end == std::string::npos || text[end] != ';') continue;
         std::string_view declarators(text.data() + after, end - after);
         while (true) {

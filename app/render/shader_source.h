@@ -18,7 +18,7 @@ struct ShaderError : std::runtime_error {
 // GLSL 330 has no file names in #line, so each file gets a source-string number.
 struct ShaderSource {
     std::string text;
-    std::vector<std::string> files;   // index = source-string number
+    std::vector<std::string> files;  // index = source-string number
 };
 
 // defines: complete "#define ..." lines. Throws ShaderError for a file that cannot be read.

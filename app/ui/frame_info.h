@@ -11,14 +11,14 @@
 namespace shadelab {
 
 struct FrameInfo {
-    Readout readout;                        // hit == false when nothing is picked
-    Readout world_readout;                  // the same point lit in world space (how the arrows are drawn)
-    std::optional<glm::vec3> gpu_color;     // the lit surface's pixel under the pick, before overlays
-    std::vector<std::string> warnings;      // e.g. a singular model matrix
-    std::string mesh_error;                 // the last mesh that failed to load, and why
-    Viewport view;                          // the 3D view in framebuffer pixels (GL coordinates)
+    Readout readout;                     // hit == false when nothing is picked
+    Readout world_readout;               // the same point lit in world space (how the arrows are drawn)
+    std::optional<glm::vec3> gpu_color;  // the lit surface's pixel under the pick, before overlays
+    std::vector<std::string> warnings;   // e.g. a singular model matrix
+    std::string mesh_error;              // the last mesh that failed to load, and why
+    Viewport view;                       // the 3D view in framebuffer pixels (GL coordinates)
     glm::ivec2 framebuffer_size{1};
-    float pixels_per_point = 1.0f;          // framebuffer pixels per ImGui point (HiDPI)
+    float pixels_per_point = 1.0f;  // framebuffer pixels per ImGui point (HiDPI)
 
     // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
     float flip_y(float y) const { return float(framebuffer_size.y) - y; }

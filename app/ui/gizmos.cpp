@@ -10,7 +10,7 @@
 namespace shadelab {
 
 namespace {
-constexpr float kArrowLength = 0.55f;   // world units; the built-in meshes fit the unit sphere
+constexpr float kArrowLength = 0.55f;  // world units; the built-in meshes fit the unit sphere
 constexpr float kHedgehogLength = 0.12f;
 constexpr std::size_t kMaxHedgehogs = 1500;
 
@@ -114,7 +114,8 @@ void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const G
     overlays.draw_lines(g.hedgehogs, vp);
     const glm::vec3 viewer = viewing_camera(state, v.aspect()).eye;
     overlays.draw_arrows(g.arrows, vp, viewer);
-    if (state.show.gizmos && info.readout.hit) overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
+    if (state.show.gizmos && info.readout.hit)
+        overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
     if (state.show.observer) overlays.draw_marker(state.camera.eye, 0.07f, vector_styles()[2].color, vp, viewer);
 }
 
@@ -129,7 +130,7 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const float size = fonts.text->FontSize * 1.35f;
     const float points = 1.0f / info.pixels_per_point;
-    const Viewport& v = info.view;   // labels stay inside the 3D view, off the panel
+    const Viewport& v = info.view;  // labels stay inside the 3D view, off the panel
     const glm::vec2 corner = info.view_top_left() * points;
     list->PushClipRect(ImVec2(corner.x, corner.y),
                        ImVec2(float(v.origin.x + v.size.x) * points, corner.y + float(v.size.y) * points), true);
@@ -142,8 +143,9 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
     }
     if (state.show.gizmos && info.readout.hit) {
         if (const auto light = project_to_pixel(state, info, light_world_position(state)))
-            text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(light->x * points + 10, light->y * points - 8),
-                              to_imu32(state.light.color), "light");
+            text_with_outline(list, fonts.text, fonts.text->FontSize,
+                              ImVec2(light->x * points + 10, light->y * points - 8), to_imu32(state.light.color),
+                              "light");
     }
     if (state.show.observer)
         if (const auto eye = project_to_pixel(state, info, state.camera.eye))
@@ -169,9 +171,11 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
     // A small view (a thumbnail, a handout) gets one row of labels only, so the key covers little.
     if (float(info.view.size.y) * points < 24.0f * line) {
         float width = 0.0f;
-        for (const VectorStyle& s : styles) width += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
+        for (const VectorStyle& s : styles)
+            width += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
         const ImVec2 origin(left, bottom - line - 2);
-        list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 4), ImVec2(origin.x + width - 6, origin.y + line + 2), box_color, 4.0f);
+        list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 4), ImVec2(origin.x + width - 6, origin.y + line + 2),
+                            box_color, 4.0f);
         float x = origin.x;
         for (const VectorStyle& s : styles) {
             swatch(ImVec2(x, origin.y), s);
@@ -181,9 +185,10 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
         return;
     }
     const ImVec2 origin(left, bottom - line * float(styles.size()) - 8);
-    list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 6),
-                        ImVec2(origin.x + 230.0f * design_scale(fonts.text->FontSize), origin.y + line * float(styles.size()) + 2),
-                        box_color, 4.0f);
+    list->AddRectFilled(
+        ImVec2(origin.x - 6, origin.y - 6),
+        ImVec2(origin.x + 230.0f * design_scale(fonts.text->FontSize), origin.y + line * float(styles.size()) + 2),
+        box_color, 4.0f);
     for (std::size_t i = 0; i < styles.size(); ++i) {
         const ImVec2 at(origin.x, origin.y + line * float(i));
         swatch(at, styles[i]);

@@ -11,9 +11,9 @@
 namespace shadelab {
 
 struct VectorStyle {
-    const char* label;     // "n"
-    const char* meaning;   // "surface normal"
-    glm::vec3 color;       // linear RGB
+    const char* label;    // "n"
+    const char* meaning;  // "surface normal"
+    glm::vec3 color;      // linear RGB
 };
 
 // n, l, v, r, h in that order, and the correct normal drawn beside a wrong one.
@@ -21,7 +21,7 @@ const std::array<VectorStyle, 5>& vector_styles();
 const VectorStyle& correct_normal_style();
 
 struct Label {
-    glm::vec3 world;       // where (an arrow's tip)
+    glm::vec3 world;  // where (an arrow's tip)
     std::string text;
     glm::vec3 color;
 };
@@ -35,7 +35,8 @@ struct Gizmos {
 Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh);
 
 // Draws the overlays of a frame: hedgehogs, arrows, light marker (GL), then labels (ImGui).
-void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const Gizmos& gizmos, OverlayRenderer& overlays);
+void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const Gizmos& gizmos,
+                           OverlayRenderer& overlays);
 void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& gizmos, const UiFonts& fonts);
 void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 

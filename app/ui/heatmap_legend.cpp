@@ -30,8 +30,8 @@ ViewRect view_rect(const FrameInfo& info) {
 
 void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
     const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
-    list->AddRectFilled(ImVec2(at.x - 5, at.y - 3), ImVec2(at.x + size.x + 5, at.y + size.y + 3), IM_COL32(20, 22, 26, 200),
-                        4.0f);
+    list->AddRectFilled(ImVec2(at.x - 5, at.y - 3), ImVec2(at.x + size.x + 5, at.y + size.y + 3),
+                        IM_COL32(20, 22, 26, 200), 4.0f);
     list->AddText(font, font->FontSize, at, IM_COL32(235, 235, 235, 255), text);
 }
 
@@ -57,12 +57,12 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
 
     const char* title = "angle between the normal used and the correct one";
     float title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
-    if (title_width > box_width - 2.0f * pad) {   // a narrow view (large UI, both panels shown)
+    if (title_width > box_width - 2.0f * pad) {  // a narrow view (large UI, both panels shown)
         title = "error of the normal used";
         title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
     }
-    list->AddText(font, line, ImVec2(box_left + (box_width - title_width) * 0.5f, box_top + pad), IM_COL32(235, 235, 235, 255),
-                  title);
+    list->AddText(font, line, ImVec2(box_left + (box_width - title_width) * 0.5f, box_top + pad),
+                  IM_COL32(235, 235, 235, 255), title);
 
     const float bar_left = box_left + pad + label_room, bar_top = box_top + pad + line + 5.0f;
     for (int i = 0; i < kBarSegments; ++i) {
@@ -78,10 +78,13 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
     char text[16];
     for (int d = 0; d <= max_degrees; d += kTickDegrees) {
         const float x = bar_left + bar_width * float(d) / kHeatmapMaxDegrees;
-        list->AddLine(ImVec2(x, bar_top + bar_height), ImVec2(x, bar_top + bar_height + 4.0f), IM_COL32(220, 220, 220, 255));
-        std::snprintf(text, sizeof text, d == max_degrees ? "≥%d°" : "%d°", d);   // angles past the scale show its end colour
+        list->AddLine(ImVec2(x, bar_top + bar_height), ImVec2(x, bar_top + bar_height + 4.0f),
+                      IM_COL32(220, 220, 220, 255));
+        std::snprintf(text, sizeof text, d == max_degrees ? "≥%d°" : "%d°",
+                      d);  // angles past the scale show its end colour
         const float w = font->CalcTextSizeA(line, 1e9f, 0.0f, text).x;
-        list->AddText(font, line, ImVec2(x - w * 0.5f, bar_top + bar_height + 5.0f), IM_COL32(220, 220, 220, 255), text);
+        list->AddText(font, line, ImVec2(x - w * 0.5f, bar_top + bar_height + 5.0f), IM_COL32(220, 220, 220, 255),
+                      text);
     }
 }
 
@@ -94,7 +97,7 @@ void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFo
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), IM_COL32(240, 240, 240, 230), 2.0f);
     const float middle = (view.top + view.bottom) * 0.5f;
     list->AddRectFilled(ImVec2(x - 5.0f * ui, middle - 18.0f * ui), ImVec2(x + 5.0f * ui, middle + 18.0f * ui),
-                        IM_COL32(240, 240, 240, 230), 3.0f);   // the grip: drag it
+                        IM_COL32(240, 240, 240, 230), 3.0f);  // the grip: drag it
 
     const char* chosen = state.normal_transform == NormalTransform::Model      ? "chosen: M"
                          : state.normal_transform == NormalTransform::Cofactor ? "chosen: cof(M)"

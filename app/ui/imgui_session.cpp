@@ -17,15 +17,15 @@ constexpr const char* kFontDirectory = "/usr/share/fonts/truetype/dejavu/";
 
 const ImWchar* glyph_ranges() {
     static const ImWchar ranges[] = {
-        0x0020, 0x00FF,   // Basic Latin, Latin-1 (the middle dot, superscript 2)
-        0x0370, 0x03FF,   // Greek: alpha, theta ...
-        0x1D00, 0x1DBF,   // phonetic extensions: the superscript T of M^-T
-        0x2000, 0x206F,   // punctuation: dashes, bullets
-        0x2070, 0x209F,   // superscripts and subscripts
-        0x2190, 0x21FF,   // arrows
-        0x2200, 0x22FF,   // mathematical operators
-        0x25A0, 0x25FF,   // geometric shapes
-        0x2700, 0x27BF,   // dingbats: the ticks and crosses of lesson checks
+        0x0020, 0x00FF,  // Basic Latin, Latin-1 (the middle dot, superscript 2)
+        0x0370, 0x03FF,  // Greek: alpha, theta ...
+        0x1D00, 0x1DBF,  // phonetic extensions: the superscript T of M^-T
+        0x2000, 0x206F,  // punctuation: dashes, bullets
+        0x2070, 0x209F,  // superscripts and subscripts
+        0x2190, 0x21FF,  // arrows
+        0x2200, 0x22FF,  // mathematical operators
+        0x25A0, 0x25FF,  // geometric shapes
+        0x2700, 0x27BF,  // dingbats: the ticks and crosses of lesson checks
         0,
     };
     return ranges;
@@ -41,7 +41,7 @@ ImFont* load_font(std::initializer_list<const char*> files, float size) {
     }
     ImFontConfig config;
     config.SizePixels = size;
-    return io.Fonts->AddFontDefault(&config);   // still readable without fonts-dejavu-core
+    return io.Fonts->AddFontDefault(&config);  // still readable without fonts-dejavu-core
 }
 
 }  // namespace
@@ -50,11 +50,11 @@ ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale), p
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;   // the layout is a function of the window size, not of a saved file
+    io.IniFilename = nullptr;  // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
     io.UserData = &palette_;
     const float size = kDesignFontSize * ui_scale;
-    fonts_.text = load_font({"DejaVuSans.ttf"}, size);   // first: ImGui's default font
+    fonts_.text = load_font({"DejaVuSans.ttf"}, size);  // first: ImGui's default font
     fonts_.mono = load_font({"DejaVuSansMono.ttf"}, kDesignMonoFontSize * ui_scale);
     fonts_.bold = load_font({"DejaVuSans-Bold.ttf"}, size);
     fonts_.italic = load_font({"DejaVuSans-Oblique.ttf", "DejaVuSans.ttf"}, size);

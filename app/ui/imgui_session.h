@@ -17,13 +17,13 @@ inline float design_scale(float font_size) { return font_size / kDesignFontSize;
 // Every font has the same glyphs (Latin, Greek, maths). text is the first font loaded, so it is
 // ImGui's default; the others are for lesson text (markdown_view.h).
 struct UiFonts {
-    ImFont* text = nullptr;          // DejaVu Sans
-    ImFont* mono = nullptr;          // DejaVu Sans Mono, for numbers that line up and code
-    ImFont* bold = nullptr;          // DejaVu Sans Bold: **strong**, third-level headings
-    ImFont* italic = nullptr;        // DejaVu Sans Oblique: *emphasis* (regular if fonts-dejavu-extra is missing)
-    ImFont* bold_italic = nullptr;   // DejaVu Sans Bold Oblique: ***both*** (bold if missing)
-    ImFont* heading = nullptr;       // DejaVu Sans Bold at 1.35x: # headings
-    ImFont* heading2 = nullptr;      // DejaVu Sans Bold at 1.15x: ## headings
+    ImFont* text = nullptr;         // DejaVu Sans
+    ImFont* mono = nullptr;         // DejaVu Sans Mono, for numbers that line up and code
+    ImFont* bold = nullptr;         // DejaVu Sans Bold: **strong**, third-level headings
+    ImFont* italic = nullptr;       // DejaVu Sans Oblique: *emphasis* (regular if fonts-dejavu-extra is missing)
+    ImFont* bold_italic = nullptr;  // DejaVu Sans Bold Oblique: ***both*** (bold if missing)
+    ImFont* heading = nullptr;      // DejaVu Sans Bold at 1.35x: # headings
+    ImFont* heading2 = nullptr;     // DejaVu Sans Bold at 1.15x: ## headings
 };
 
 class ImGuiSession {
@@ -34,8 +34,8 @@ public:
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 
-    void new_frame();   // after the platform has set io.DisplaySize, io.DeltaTime and the input
-    void render();      // ImGui::Render and draw it into the current framebuffer
+    void new_frame();  // after the platform has set io.DisplaySize, io.DeltaTime and the input
+    void render();     // ImGui::Render and draw it into the current framebuffer
 
     const UiFonts& fonts() const { return fonts_; }
     float ui_scale() const { return ui_scale_; }
@@ -43,7 +43,7 @@ public:
 private:
     UiFonts fonts_;
     float ui_scale_;
-    Palette palette_;   // the theme's colours, found by palette() through io.UserData
+    Palette palette_;  // the theme's colours, found by palette() through io.UserData
 };
 
 }  // namespace shadelab

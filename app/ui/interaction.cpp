@@ -27,12 +27,12 @@ void handle_keys(LabState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     const std::vector<KeyPress> presses = std::move(ui.keys_pressed);
     ui.keys_pressed.clear();
-    if (io.WantTextInput) return;   // typing in a field
+    if (io.WantTextInput) return;  // typing in a field
     const auto pressed = [&](int key) {
         return std::any_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == key && !p.ctrl; });
     };
-    const bool question_mark =
-        std::any_of(presses.begin(), presses.end(), [](const KeyPress& p) { return p.key == keys::kSlash && p.shift; });
+    const bool question_mark = std::any_of(presses.begin(), presses.end(),
+                                           [](const KeyPress& p) { return p.key == keys::kSlash && p.shift; });
     if (pressed(keys::digit('1'))) s.shading = Shading::Flat;
     if (pressed(keys::digit('2'))) s.shading = Shading::Gouraud;
     if (pressed(keys::digit('3'))) s.shading = Shading::Phong;
@@ -101,8 +101,8 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
 
     if (ui.drag == Drag::None && free) {
         const bool left = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
-        const bool pan = ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ImGui::IsMouseClicked(ImGuiMouseButton_Middle) ||
-                         (left && io.KeyShift);
+        const bool pan = ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+                         ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (left && io.KeyShift);
         if (pan) {
             ui.drag = Drag::Pan;
         } else if (left && s.show.split && std::abs(mouse.x - split_divider_x(s, info.view)) <= kDividerGrabPixels) {
@@ -128,7 +128,8 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
             if (const auto hit = pick_at(mouse)) s.pick = Pick{true, hit->object_position};
             break;
         case Drag::SplitDivider:
-            s.show.split_position = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f, 1.0f);
+            s.show.split_position = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f,
+                                               1.0f);
             break;
         case Drag::None: break;
     }

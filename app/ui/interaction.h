@@ -14,7 +14,7 @@ struct Shortcut {
     const char* keys;
     const char* action;
 };
-const std::vector<Shortcut>& shortcuts();   // for the help overlay
+const std::vector<Shortcut>& shortcuts();  // for the help overlay
 
 // pick_at: the surface hit under a framebuffer pixel (top-left origin), if any.
 void handle_input(LabState& state, UiState& ui, const FrameInfo& info,

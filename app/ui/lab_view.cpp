@@ -18,7 +18,8 @@ LabView::LabView(const std::filesystem::path& shader_directory)
 
 Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
     const PanelWidths widths = panel_widths(ui, side_pane);
-    const int panel = int(std::lround(widths.panel * pixels_per_point)), pane = int(std::lround(widths.pane * pixels_per_point));
+    const int panel = int(std::lround(widths.panel * pixels_per_point)),
+              pane = int(std::lround(widths.pane * pixels_per_point));
     return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
 }
 
@@ -37,7 +38,7 @@ void LabView::sync_mesh(LabState& state) {
     if (!loaded.mesh) {
         info_.mesh_error = loaded.errors.front() + (loaded.errors.size() > 1 ? " (and more)" : "");
         if (!mesh_name_.empty()) {
-            state.mesh = mesh_name_;   // keep showing the mesh we have
+            state.mesh = mesh_name_;  // keep showing the mesh we have
             return;
         }
         state.mesh = "sphere";
@@ -71,8 +72,8 @@ std::optional<glm::vec3> LabView::surface_pixel_at_pick(const LabState& state) c
     if (!info_.readout.hit) return std::nullopt;
     const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position);
     if (!pixel) return std::nullopt;
-    const glm::ivec2 p(int(pixel->x), info_.framebuffer_size.y - 1 - int(pixel->y));   // the GL row of that pixel
-    const Viewport& v = info_.view;   // outside it lie the panels, not the surface
+    const glm::ivec2 p(int(pixel->x), info_.framebuffer_size.y - 1 - int(pixel->y));  // the GL row of that pixel
+    const Viewport& v = info_.view;  // outside it lie the panels, not the surface
     if (p.x < v.origin.x || p.y < v.origin.y || p.x >= v.origin.x + v.size.x || p.y >= v.origin.y + v.size.y)
         return std::nullopt;
     return Renderer::read_pixel(p);
@@ -92,7 +93,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     });
     if (side_pane) side_pane->update(state, ui);
     ui.step_request = 0;
-    sync_mesh(state);   // a shortcut or the side pane may have changed it
+    sync_mesh(state);  // a shortcut or the side pane may have changed it
     info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
     update_readout(state);
     if (side_pane) side_pane->observe(state, info_);

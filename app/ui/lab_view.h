@@ -29,7 +29,7 @@ public:
     bool pick_pixel(LabState& state, glm::vec2 pixel);
 
     UiState ui;
-    SidePane* side_pane = nullptr;   // shown at the left while the panels are (not owned)
+    SidePane* side_pane = nullptr;  // shown at the left while the panels are (not owned)
     const FrameInfo& info() const { return info_; }
 
     // The 3D view's rectangle for a framebuffer, between the side pane and the panel when shown.
@@ -45,7 +45,7 @@ private:
     Renderer renderer_;
     OverlayRenderer overlays_;
     Mesh mesh_;
-    std::string mesh_name_;   // what mesh_ was built from
+    std::string mesh_name_;  // what mesh_ was built from
     int mesh_tessellation_ = 0;
     FrameInfo info_;
 };

@@ -26,7 +26,8 @@ void step_strip(LessonPlayer& player, LabState& state) {
     const float size = ImGui::GetFrameHeight();
     const float right = ImGui::GetContentRegionAvail().x + ImGui::GetCursorPosX();
     for (std::size_t i = 0; i < player.step_count(); ++i) {
-        const std::string label = (player.passed(i) ? std::string("✓") : std::to_string(i + 1)) + "##step" + std::to_string(i);
+        const std::string label = (player.passed(i) ? std::string("✓") : std::to_string(i + 1)) + "##step" +
+                                  std::to_string(i);
         const bool current = i == player.step();
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, palette().current_step);
         if (player.passed(i)) ImGui::PushStyleColor(ImGuiCol_Text, current ? ImVec4(1, 1, 1, 1) : palette().pass);
@@ -34,7 +35,8 @@ void step_strip(LessonPlayer& player, LabState& state) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", player.lesson().steps[i].title.c_str());
         if (player.passed(i)) ImGui::PopStyleColor();
         if (current) ImGui::PopStyleColor();
-        const float next_right = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x + size * 1.2f;
+        const float next_right = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x +
+                                 size * 1.2f;
         if (i + 1 < player.step_count() && next_right < right) ImGui::SameLine();
     }
 }
@@ -96,7 +98,8 @@ void question_view(LessonPlayer& player, const Question& question, const UiFonts
         if (chosen != i) continue;
         ImGui::Indent();
         const std::string verdict = a.correct ? "✓ Right." : "✗ Not quite.";
-        colored_wrapped(a.correct ? palette().pass : palette().fail, verdict + (a.explanation.empty() ? "" : " " + a.explanation));
+        colored_wrapped(a.correct ? palette().pass : palette().fail,
+                        verdict + (a.explanation.empty() ? "" : " " + a.explanation));
         ImGui::Unindent();
     }
 }
@@ -168,7 +171,7 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
     const ShelfEntry* next = next_lesson();
     if (navigation(*player_, state, next != nullptr) && next) {
         open(next->file, state);
-        return;   // the next frame draws the new lesson
+        return;  // the next frame draws the new lesson
     }
     if (player_->progress_problem()) warning_box(player_->progress_problem()->c_str());
     ImGui::Separator();

@@ -14,8 +14,8 @@
 namespace shadelab {
 
 struct LessonOptions {
-    std::optional<std::filesystem::path> progress_file;   // nullopt: nothing is saved
-    std::optional<std::size_t> step;                      // from 0; nullopt: where the student left off
+    std::optional<std::filesystem::path> progress_file;  // nullopt: nothing is saved
+    std::optional<std::size_t> step;                     // from 0; nullopt: where the student left off
     bool teacher_notes = false;
 };
 
@@ -32,16 +32,16 @@ public:
     float width_in_points() const override { return 390.0f; }
 
 private:
-    void open(const std::filesystem::path& file, LabState& state);   // another lesson, where it was left
+    void open(const std::filesystem::path& file, LabState& state);  // another lesson, where it was left
     void lesson_chooser(LabState& state);
     const ShelfEntry* next_lesson() const;
 
     std::unique_ptr<LessonPlayer> player_;
     LessonOptions options_;
-    std::vector<ShelfEntry> shelf_;   // the lessons in the same folder
-    std::string open_error_;          // the last lesson that failed to open, and why
+    std::vector<ShelfEntry> shelf_;  // the lessons in the same folder
+    std::string open_error_;         // the last lesson that failed to open, and why
     bool show_hint_ = false;
-    std::size_t drawn_step_ = 0;   // a new step starts scrolled to the top
+    std::size_t drawn_step_ = 0;  // a new step starts scrolled to the top
 };
 
 }  // namespace shadelab

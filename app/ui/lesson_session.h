@@ -20,7 +20,7 @@ public:
     LessonSession(const LessonSession&) = delete;
     LessonSession& operator=(const LessonSession&) = delete;
 
-    LessonPlayer& player() { return pane_.player(); }   // the lesson shown now (the student may switch)
+    LessonPlayer& player() { return pane_.player(); }  // the lesson shown now (the student may switch)
 
 private:
     LabView& view_;

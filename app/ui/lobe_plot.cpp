@@ -17,12 +17,14 @@ namespace shadelab {
 
 namespace {
 
-constexpr float kMaxDegrees = 90.0f;   // the x axis: θ = ∠(r,v) from 0 to 90°
+constexpr float kMaxDegrees = 90.0f;  // the x axis: θ = ∠(r,v) from 0 to 90°
 constexpr int kTickDegrees = 15;
 
 // S against θ: Phong (r·v)^α = cos^α(θ); Blinn-Phong (n·h)^α' with ∠(n,h) = θ/2 in the plane of incidence.
 float phong_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta))), alpha); }
-float blinn_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta) * 0.5f)), alpha); }
+float blinn_lobe(float theta, float alpha) {
+    return std::pow(std::max(0.0f, std::cos(glm::radians(theta) * 0.5f)), alpha);
+}
 
 float degrees_of(float cosine) { return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f))); }
 
@@ -68,7 +70,7 @@ void draw_axes(ImDrawList* list, const PlotArea& a) {
 
 void draw_curve(ImDrawList* list, const PlotArea& a, float (*lobe)(float, float), float exponent, ImU32 color,
                 float thickness) {
-    const int samples = std::max(2, int(a.max.x - a.min.x));   // one per point of width
+    const int samples = std::max(2, int(a.max.x - a.min.x));  // one per point of width
     ImVector<ImVec2> points;
     points.resize(samples + 1);
     for (int i = 0; i <= samples; ++i) {
@@ -96,14 +98,17 @@ void legend_row(const char* text, ImU32 color, float thickness) {
 
 std::string pick_caption(const LabState& state, float theta_phong, float theta_blinn) {
     char text[256];
-    std::snprintf(text, sizeof text, "At the pick: ∠(r,v) = %.1f°, Phong S = %.3f;  2∠(n,h) = %.1f°, Blinn-Phong S = %.3f.",
+    std::snprintf(text, sizeof text,
+                  "At the pick: ∠(r,v) = %.1f°, Phong S = %.3f;  2∠(n,h) = %.1f°, Blinn-Phong S = %.3f.",
                   double(theta_phong), double(phong_lobe(theta_phong, state.exponent)), double(theta_blinn),
                   double(blinn_lobe(theta_blinn, blinn_exponent(state))));
     std::string caption = text;
-    if (theta_phong > kMaxDegrees || theta_blinn > kMaxDegrees) caption += " Angles past 90° are off the plot (S = 0 for Phong).";
+    if (theta_phong > kMaxDegrees || theta_blinn > kMaxDegrees)
+        caption += " Angles past 90° are off the plot (S = 0 for Phong).";
     if (state.mistake.unnormalized_halfway)
-        caption += " With h = ½(l+v) unnormalised, 2·acos(n·h) overstates the angle: the Blinn-Phong marker shows the S "
-                   "actually used.";
+        caption +=
+            " With h = ½(l+v) unnormalised, 2·acos(n·h) overstates the angle: the Blinn-Phong marker shows the S "
+            "actually used.";
     return caption;
 }
 
@@ -113,8 +118,8 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     const float font = ImGui::GetFontSize();
     const float alpha = state.exponent, alpha_blinn = blinn_exponent(state);
     const bool phong_in_use = state.lighting == Lighting::Phong;
-    const ImU32 phong_color = to_imu32(vector_styles()[3].color);   // r: Phong measures r·v
-    const ImU32 blinn_color = to_imu32(vector_styles()[4].color);   // h: Blinn-Phong measures n·h
+    const ImU32 phong_color = to_imu32(vector_styles()[3].color);  // r: Phong measures r·v
+    const ImU32 blinn_color = to_imu32(vector_styles()[4].color);  // h: Blinn-Phong measures n·h
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = ImGui::GetContentRegionAvail().x, height = 170.0f * design_scale(font);
@@ -138,13 +143,16 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     if (readout.hit) {
         theta_phong = degrees_of(readout.sample.terms.r_dot_v);
         theta_blinn = 2.0f * degrees_of(readout.sample.terms.n_dot_h);
-        if (theta_blinn <= kMaxDegrees) draw_marker(list, area, theta_blinn, blinn_lobe(theta_blinn, alpha_blinn), blinn_color);
-        if (theta_phong <= kMaxDegrees) draw_marker(list, area, theta_phong, phong_lobe(theta_phong, alpha), phong_color);
+        if (theta_blinn <= kMaxDegrees)
+            draw_marker(list, area, theta_blinn, blinn_lobe(theta_blinn, alpha_blinn), blinn_color);
+        if (theta_phong <= kMaxDegrees)
+            draw_marker(list, area, theta_phong, phong_lobe(theta_phong, alpha), phong_color);
     }
     list->PopClipRect();
 
     if (hovered) {
-        const float theta = std::clamp((ImGui::GetIO().MousePos.x - area.min.x) / (area.max.x - area.min.x), 0.0f, 1.0f) *
+        const float theta = std::clamp((ImGui::GetIO().MousePos.x - area.min.x) / (area.max.x - area.min.x), 0.0f,
+                                       1.0f) *
                             kMaxDegrees;
         list->AddLine(area.at(theta, 0.0f), area.at(theta, 1.0f), IM_COL32(255, 255, 255, 90));
         ImGui::SetTooltip("θ = %.1f°\nPhong  cos^α(θ) = %.3f\nBlinn-Phong  cos^α'(θ/2) = %.3f", double(theta),
@@ -154,12 +162,11 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     char text[96];
     std::snprintf(text, sizeof text, "Phong  cosᵅ(θ),  α = %g%s", double(alpha), phong_in_use ? "  (in use)" : "");
     legend_row(text, phong_color, phong_in_use ? 3.5f : 1.5f);
-    std::snprintf(text, sizeof text, "Blinn-Phong  cosᵅ'(θ/2),  α' = %g%s", double(alpha_blinn), phong_in_use ? "" : "  (in use)");
+    std::snprintf(text, sizeof text, "Blinn-Phong  cosᵅ'(θ/2),  α' = %g%s", double(alpha_blinn),
+                  phong_in_use ? "" : "  (in use)");
     legend_row(text, blinn_color, phong_in_use ? 1.5f : 3.5f);
-    if (readout.hit)
-        note_text(pick_caption(state, theta_phong, theta_blinn).c_str());
-    else
-        note_text("Pick a point to mark it on both curves.");
+    if (readout.hit) note_text(pick_caption(state, theta_phong, theta_blinn).c_str());
+    else note_text("Pick a point to mark it on both curves.");
 }
 
 }  // namespace shadelab

@@ -43,10 +43,10 @@ std::string decode_entity(std::string_view entity) {
         std::uint32_t value = 0;
         for (std::size_t i = hex ? 3 : 2; i + 1 < entity.size(); ++i) {
             const char c = entity[i];
-            const int digit = c >= '0' && c <= '9'   ? c - '0'
+            const int digit = c >= '0' && c <= '9'          ? c - '0'
                               : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
                               : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                                              : -1;
+                                                            : -1;
             if (digit < 0) return std::string(entity);
             value = std::min<std::uint32_t>(value * (hex ? 16u : 10u) + std::uint32_t(digit), 0x110000);
         }
@@ -54,9 +54,12 @@ std::string decode_entity(std::string_view entity) {
         append_utf8(out, value);
         return out;
     }
-    struct Named { std::string_view name; std::string_view text; };
+    struct Named {
+        std::string_view name;
+        std::string_view text;
+    };
     static constexpr Named kNamed[] = {
-        {"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"},
+        {"&amp;", "&"},       {"&lt;", "<"},          {"&gt;", ">"},         {"&quot;", "\""},      {"&apos;", "'"},
         {"&nbsp;", "\u00A0"}, {"&middot;", "\u00B7"}, {"&times;", "\u00D7"}, {"&alpha;", "\u03B1"},
     };
     for (const Named& n : kNamed)
@@ -65,9 +68,9 @@ std::string decode_entity(std::string_view entity) {
 }
 
 std::string_view bullet_for_depth(std::size_t depth) {
-    if (depth <= 1) return "\u2022";   // •
-    if (depth == 2) return "\u25E6";   // ◦
-    return "\u2023";                   // ‣
+    if (depth <= 1) return "\u2022";  // •
+    if (depth == 2) return "\u25E6";  // ◦
+    return "\u2023";                  // ‣
 }
 
 class BlockBuilder {
@@ -76,99 +79,123 @@ public:
 
     void enter_block(MD_BLOCKTYPE type, void* detail) {
         switch (type) {
-        case MD_BLOCK_QUOTE: close_leaf(); ++quote_depth_; break;
-        case MD_BLOCK_UL: {
-            close_leaf();
-            const auto* ul = static_cast<const MD_BLOCK_UL_DETAIL*>(detail);
-            lists_.push_back(ListFrame{false, 1, '.', ul->is_tight != 0});
-            break;
-        }
-        case MD_BLOCK_OL: {
-            close_leaf();
-            const auto* ol = static_cast<const MD_BLOCK_OL_DETAIL*>(detail);
-            lists_.push_back(ListFrame{true, ol->start, ol->mark_delimiter, ol->is_tight != 0});
-            break;
-        }
-        case MD_BLOCK_LI:
-            close_leaf();
-            if (!lists_.empty()) {
-                ListFrame& list = lists_.back();
-                pending_marker_ = list.ordered ? std::to_string(list.next_number++) + list.delimiter
-                                               : std::string(bullet_for_depth(lists_.size()));
+            case MD_BLOCK_QUOTE:
+                close_leaf();
+                ++quote_depth_;
+                break;
+            case MD_BLOCK_UL: {
+                close_leaf();
+                const auto* ul = static_cast<const MD_BLOCK_UL_DETAIL*>(detail);
+                lists_.push_back(ListFrame{false, 1, '.', ul->is_tight != 0});
+                break;
             }
-            break;
-        case MD_BLOCK_HR: close_leaf(); open_leaf(BlockKind::Rule); close_leaf(); break;
-        case MD_BLOCK_H:
-            open_leaf(BlockKind::Heading);
-            blocks.back().heading_level = int(static_cast<const MD_BLOCK_H_DETAIL*>(detail)->level);
-            break;
-        case MD_BLOCK_CODE: open_leaf(BlockKind::CodeBlock); break;
-        case MD_BLOCK_P:
-        case MD_BLOCK_HTML: open_leaf(BlockKind::Paragraph); break;
-        default: break;   // the document, and tables (not enabled)
+            case MD_BLOCK_OL: {
+                close_leaf();
+                const auto* ol = static_cast<const MD_BLOCK_OL_DETAIL*>(detail);
+                lists_.push_back(ListFrame{true, ol->start, ol->mark_delimiter, ol->is_tight != 0});
+                break;
+            }
+            case MD_BLOCK_LI:
+                close_leaf();
+                if (!lists_.empty()) {
+                    ListFrame& list = lists_.back();
+                    pending_marker_ = list.ordered ? std::to_string(list.next_number++) + list.delimiter
+                                                   : std::string(bullet_for_depth(lists_.size()));
+                }
+                break;
+            case MD_BLOCK_HR:
+                close_leaf();
+                open_leaf(BlockKind::Rule);
+                close_leaf();
+                break;
+            case MD_BLOCK_H:
+                open_leaf(BlockKind::Heading);
+                blocks.back().heading_level = int(static_cast<const MD_BLOCK_H_DETAIL*>(detail)->level);
+                break;
+            case MD_BLOCK_CODE: open_leaf(BlockKind::CodeBlock); break;
+            case MD_BLOCK_P:
+            case MD_BLOCK_HTML: open_leaf(BlockKind::Paragraph); break;
+            default: break;  // the document, and tables (not enabled)
         }
     }
 
     void leave_block(MD_BLOCKTYPE type) {
         switch (type) {
-        case MD_BLOCK_QUOTE: close_leaf(); if (quote_depth_ > 0) --quote_depth_; break;
-        case MD_BLOCK_UL:
-        case MD_BLOCK_OL: close_leaf(); if (!lists_.empty()) lists_.pop_back(); break;
-        case MD_BLOCK_LI:
-            close_leaf();
-            if (!pending_marker_.empty()) { open_leaf(BlockKind::Paragraph); close_leaf(); }   // an empty item
-            break;
-        case MD_BLOCK_CODE:
-            if (in_leaf_ && !blocks.back().runs.empty()) {
-                std::string& text = blocks.back().runs.back().text;
-                while (!text.empty() && text.back() == '\n') text.pop_back();
-            }
-            close_leaf();
-            break;
-        case MD_BLOCK_H:
-        case MD_BLOCK_P:
-        case MD_BLOCK_HTML: close_leaf(); break;
-        default: break;
+            case MD_BLOCK_QUOTE:
+                close_leaf();
+                if (quote_depth_ > 0) --quote_depth_;
+                break;
+            case MD_BLOCK_UL:
+            case MD_BLOCK_OL:
+                close_leaf();
+                if (!lists_.empty()) lists_.pop_back();
+                break;
+            case MD_BLOCK_LI:
+                close_leaf();
+                if (!pending_marker_.empty()) {
+                    open_leaf(BlockKind::Paragraph);
+                    close_leaf();
+                }  // an empty item
+                break;
+            case MD_BLOCK_CODE:
+                if (in_leaf_ && !blocks.back().runs.empty()) {
+                    std::string& text = blocks.back().runs.back().text;
+                    while (!text.empty() && text.back() == '\n') text.pop_back();
+                }
+                close_leaf();
+                break;
+            case MD_BLOCK_H:
+            case MD_BLOCK_P:
+            case MD_BLOCK_HTML: close_leaf(); break;
+            default: break;
         }
     }
 
     void enter_span(MD_SPANTYPE type, void* detail) {
         switch (type) {
-        case MD_SPAN_STRONG: ++strong_; break;
-        case MD_SPAN_EM: ++emphasis_; break;
-        case MD_SPAN_CODE: ++code_; break;
-        case MD_SPAN_A: {
-            const MD_ATTRIBUTE& href = static_cast<const MD_SPAN_A_DETAIL*>(detail)->href;
-            links_.emplace_back(href.text ? std::string(href.text, href.size) : std::string());
-            break;
-        }
-        default: break;   // images show their alt text as plain text
+            case MD_SPAN_STRONG: ++strong_; break;
+            case MD_SPAN_EM: ++emphasis_; break;
+            case MD_SPAN_CODE: ++code_; break;
+            case MD_SPAN_A: {
+                const MD_ATTRIBUTE& href = static_cast<const MD_SPAN_A_DETAIL*>(detail)->href;
+                links_.emplace_back(href.text ? std::string(href.text, href.size) : std::string());
+                break;
+            }
+            default: break;  // images show their alt text as plain text
         }
     }
 
     void leave_span(MD_SPANTYPE type) {
         switch (type) {
-        case MD_SPAN_STRONG: if (strong_ > 0) --strong_; break;
-        case MD_SPAN_EM: if (emphasis_ > 0) --emphasis_; break;
-        case MD_SPAN_CODE: if (code_ > 0) --code_; break;
-        case MD_SPAN_A: if (!links_.empty()) links_.pop_back(); break;
-        default: break;
+            case MD_SPAN_STRONG:
+                if (strong_ > 0) --strong_;
+                break;
+            case MD_SPAN_EM:
+                if (emphasis_ > 0) --emphasis_;
+                break;
+            case MD_SPAN_CODE:
+                if (code_ > 0) --code_;
+                break;
+            case MD_SPAN_A:
+                if (!links_.empty()) links_.pop_back();
+                break;
+            default: break;
         }
     }
 
     void text(MD_TEXTTYPE type, std::string_view text) {
         switch (type) {
-        case MD_TEXT_BR: append("\n", /*hard_break=*/true); break;
-        case MD_TEXT_SOFTBR: append(" "); break;
-        case MD_TEXT_NULLCHAR: append("\uFFFD"); break;
-        case MD_TEXT_ENTITY: append(decode_entity(text)); break;
-        case MD_TEXT_CODE: {
-            std::string expanded;   // DejaVu has no tab glyph
-            for (char c : text) expanded += c == '\t' ? std::string("    ") : std::string(1, c);
-            append(expanded);
-            break;
-        }
-        default: append(text); break;
+            case MD_TEXT_BR: append("\n", /*hard_break=*/true); break;
+            case MD_TEXT_SOFTBR: append(" "); break;
+            case MD_TEXT_NULLCHAR: append("\uFFFD"); break;
+            case MD_TEXT_ENTITY: append(decode_entity(text)); break;
+            case MD_TEXT_CODE: {
+                std::string expanded;  // DejaVu has no tab glyph
+                for (char c : text) expanded += c == '\t' ? std::string("    ") : std::string(1, c);
+                append(expanded);
+                break;
+            }
+            default: append(text); break;
         }
     }
 
@@ -196,7 +223,7 @@ private:
     void close_leaf() { in_leaf_ = false; }
 
     void append(std::string_view text, bool hard_break = false) {
-        if (!in_leaf_) open_leaf(BlockKind::Paragraph);   // the text of a tight list item has no <p>
+        if (!in_leaf_) open_leaf(BlockKind::Paragraph);  // the text of a tight list item has no <p>
         MarkdownBlock& block = blocks.back();
         TextRun run;
         run.text = std::string(text);
@@ -248,7 +275,7 @@ std::vector<MarkdownBlock> parse_markdown_blocks(std::string_view markdown) {
     };
     // md4c takes an unsigned size; lesson texts are far below 4 GiB, longer input is cut.
     const auto size = MD_SIZE(std::min<std::size_t>(markdown.size(), UINT_MAX));
-    md_parse(markdown.data(), size, &parser, &builder);   // fails only when out of memory: keep what was built
+    md_parse(markdown.data(), size, &parser, &builder);  // fails only when out of memory: keep what was built
     return std::move(builder.blocks);
 }
 

@@ -12,11 +12,11 @@
 namespace shadelab {
 
 struct TextRun {
-    std::string text;        // UTF-8; "\n" alone is a hard line break
-    bool strong = false;     // **bold**
-    bool emphasis = false;   // *oblique*
-    bool code = false;       // `inline code` (or the text of a code block)
-    bool link = false;       // [text](url): the text, with url below
+    std::string text;       // UTF-8; "\n" alone is a hard line break
+    bool strong = false;    // **bold**
+    bool emphasis = false;  // *oblique*
+    bool code = false;      // `inline code` (or the text of a code block)
+    bool link = false;      // [text](url): the text, with url below
     std::string url;
     bool operator==(const TextRun&) const = default;
 };
@@ -25,12 +25,12 @@ enum class BlockKind { Paragraph, Heading, CodeBlock, Rule };
 
 struct MarkdownBlock {
     BlockKind kind = BlockKind::Paragraph;
-    int heading_level = 0;   // 1..6 for headings
-    int list_depth = 0;      // how many lists this block is inside (0: none)
-    std::string marker;      // "•" or "3." on the first block of a list item, else empty
-    int quote_depth = 0;     // how many block quotes this block is inside
-    bool tight = false;      // the block belongs to a tight list item: no gap before the next item
-    std::vector<TextRun> runs;   // adjacent runs of the same style are merged; a code block has one
+    int heading_level = 0;      // 1..6 for headings
+    int list_depth = 0;         // how many lists this block is inside (0: none)
+    std::string marker;         // "•" or "3." on the first block of a list item, else empty
+    int quote_depth = 0;        // how many block quotes this block is inside
+    bool tight = false;         // the block belongs to a tight list item: no gap before the next item
+    std::vector<TextRun> runs;  // adjacent runs of the same style are merged; a code block has one
 };
 
 // The md4c parser flags of that dialect, for every reader of lesson Markdown.

@@ -48,12 +48,14 @@ public:
     bool fits(float width) const { return x() + width <= max_width_; }
 
     void new_line() { lines.emplace_back(); }
-    void ensure_line() { if (lines.empty()) new_line(); }
+    void ensure_line() {
+        if (lines.empty()) new_line();
+    }
 
     void place(std::size_t run, std::string_view text, float width) {
         ensure_line();
         LaidOutLine& line = lines.back();
-        if (!line.pieces.empty() && line.pieces.back().run == run) {   // one draw call per style
+        if (!line.pieces.empty() && line.pieces.back().run == run) {  // one draw call per style
             line.pieces.back().text += text;
             line.pieces.back().width += width;
         } else {
@@ -73,11 +75,14 @@ public:
                 const std::size_t next = std::min(text.size(), end + utf8_sequence_length((unsigned char)text[end]));
                 const float candidate = measure_(runs_[atom.run], text.substr(start, next - start));
                 if (end > start && !fits(candidate)) break;
-                if (end == start && !fits(candidate) && x() > 0.0f) break;   // not even one code point: next line
+                if (end == start && !fits(candidate) && x() > 0.0f) break;  // not even one code point: next line
                 end = next;
                 width = candidate;
             }
-            if (end == start) { new_line(); continue; }
+            if (end == start) {
+                new_line();
+                continue;
+            }
             place(atom.run, text.substr(start, end - start), width);
             start = end;
             if (start < text.size()) new_line();
@@ -102,8 +107,8 @@ std::size_t utf8_sequence_length(unsigned char lead) {
 std::vector<LaidOutLine> wrap_runs(const std::vector<TextRun>& runs, float max_width, const MeasureText& measure) {
     const std::vector<Atom> atoms = split_into_atoms(runs);
     LineBuilder builder(max_width, runs, measure);
-    bool wrapped_line = false;   // the current line began at a wrap: its leading spaces are dropped
-    std::vector<Atom> spaces;    // the spaces before the next word, placed only if a word follows
+    bool wrapped_line = false;  // the current line began at a wrap: its leading spaces are dropped
+    std::vector<Atom> spaces;   // the spaces before the next word, placed only if a word follows
     std::size_t i = 0;
     while (i < atoms.size()) {
         const Atom& atom = atoms[i];

@@ -18,14 +18,14 @@ namespace shadelab {
 using MeasureText = std::function<float(const TextRun& run, std::string_view text)>;
 
 struct PlacedText {
-    std::size_t run = 0;   // index into the runs laid out
+    std::size_t run = 0;  // index into the runs laid out
     std::string text;
-    float x = 0.0f;        // from the start of the line
+    float x = 0.0f;  // from the start of the line
     float width = 0.0f;
 };
 
 struct LaidOutLine {
-    std::vector<PlacedText> pieces;   // left to right; may be empty (an empty line of a code block)
+    std::vector<PlacedText> pieces;  // left to right; may be empty (an empty line of a code block)
     float width = 0.0f;
 };
 

@@ -16,7 +16,7 @@ namespace shadelab {
 namespace {
 
 // The look.
-constexpr ImU32 kCodeColor = IM_COL32(240, 190, 140, 255);        // warm, apart from the grey text
+constexpr ImU32 kCodeColor = IM_COL32(240, 190, 140, 255);  // warm, apart from the grey text
 constexpr ImU32 kCodeBackground = IM_COL32(255, 255, 255, 22);
 constexpr ImU32 kCodeBlockBackground = IM_COL32(0, 0, 0, 90);
 constexpr ImU32 kLinkColor = IM_COL32(110, 175, 255, 255);
@@ -25,13 +25,13 @@ constexpr ImU32 kRuleColor = IM_COL32(120, 120, 130, 160);
 constexpr ImU32 kMarkerColor = IM_COL32(175, 180, 190, 255);
 
 struct Metrics {
-    float em;               // the text font's size
-    float line_spacing;     // line height / font size
-    float paragraph_gap;    // between blocks
-    float tight_gap;        // between the items of a tight list
-    float list_indent;      // per list level
-    float quote_indent;     // per quote level
-    float code_padding;     // inside a code block
+    float em;             // the text font's size
+    float line_spacing;   // line height / font size
+    float paragraph_gap;  // between blocks
+    float tight_gap;      // between the items of a tight list
+    float list_indent;    // per list level
+    float quote_indent;   // per quote level
+    float code_padding;   // inside a code block
 };
 
 Metrics metrics_for(const UiFonts& fonts) {
@@ -94,8 +94,7 @@ float draw_block(const MarkdownBlock& block, ImVec2 origin, float width, const U
     const float height = float(std::max<std::size_t>(lines.size(), 1)) * line_height + 2.0f * inset;
 
     if (code_block)
-        list->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), kCodeBlockBackground,
-                            0.3f * m.em);
+        list->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), kCodeBlockBackground, 0.3f * m.em);
     if (!block.marker.empty()) {
         ImFont* font = or_text(fonts.text, fonts);
         const float marker_width = text_width(font, block.marker);
@@ -108,13 +107,14 @@ float draw_block(const MarkdownBlock& block, ImVec2 origin, float width, const U
             const TextRun& run = block.runs[piece.run];
             ImFont* font = font_for(run, block, fonts);
             const float x = origin.x + inset + piece.x;
-            const float y = top + leading + ascent - font->Ascent;   // baselines line up across fonts
+            const float y = top + leading + ascent - font->Ascent;  // baselines line up across fonts
             ImU32 color = run.link ? kLinkColor : text_color;
             if (run.code && !code_block) {
                 color = kCodeColor;
                 // The background reaches a little past the text, into the neighbouring spaces.
                 const float pad = 0.15f * m.em;
-                const ImVec2 min(x - pad, y - 0.05f * m.em), max(x + piece.width + pad, y + font->FontSize + 0.1f * m.em);
+                const ImVec2 min(x - pad, y - 0.05f * m.em),
+                    max(x + piece.width + pad, y + font->FontSize + 0.1f * m.em);
                 list->AddRectFilled(min, max, kCodeBackground, 0.25f * m.em);
             } else if (code_block) {
                 color = kCodeColor;

@@ -62,7 +62,7 @@ void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts)
     const bool singular = is_singular(m);
     const NormalTransform chosen = s.normal_transform;
     const bool inverse_transpose = chosen == NormalTransform::InverseTranspose;
-    const char* in_use = s.space == Space::Object ? nullptr : "in use";   // object space uses n_m as given
+    const char* in_use = s.space == Space::Object ? nullptr : "in use";  // object space uses n_m as given
     note_text("Points are mapped by M, normals by M⁻ᵀ and then renormalised, so only the direction of "
               "the normal matrix matters.");
 
@@ -70,10 +70,8 @@ void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts)
     ImGui::PushFont(fonts.mono);
     ImGui::Text("det M = %s", fixed(det).c_str());
     ImGui::PopFont();
-    if (singular)
-        warning_box("M⁻ᵀ does not exist (det M = 0): the cofactor matrix still gives a direction.");
-    else
-        matrix_grid("M⁻ᵀ", glm::transpose(glm::inverse(m)), fonts, inverse_transpose ? in_use : nullptr);
+    if (singular) warning_box("M⁻ᵀ does not exist (det M = 0): the cofactor matrix still gives a direction.");
+    else matrix_grid("M⁻ᵀ", glm::transpose(glm::inverse(m)), fonts, inverse_transpose ? in_use : nullptr);
     const bool cofactor_in_use = chosen == NormalTransform::Cofactor || (inverse_transpose && singular);
     matrix_grid("cof(M)", cofactor(m), fonts, cofactor_in_use ? in_use : nullptr);
     note_text("cof(M) = det(M)·M⁻ᵀ: the same direction as M⁻ᵀ, cheaper (three cross products), and "

@@ -192,7 +192,8 @@ void vec3_slider(LabState& s, PanelState& panel, const char* name, const char* l
     const glm::vec3 before = v;
     const bool changed = ImGui::SliderFloat3(label, &v.x, -shown_range, shown_range, format);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min), double(p->max));
+        ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min),
+                          double(p->max));
     frame_if_highlighted(panel, name);
     if (!changed) return;
     v = glm::clamp(v, p->min, p->max);
@@ -331,7 +332,7 @@ PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
     PanelWidths w{ui.show_panel ? ui.panel_width * growth : 0.0f,
                   ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f};
     const float room = kMostOfTheWidthForPanels * ImGui::GetIO().DisplaySize.x;
-    if (room > 0.0f && w.panel + w.pane > room) {   // a small window: both give way, the 3D view stays
+    if (room > 0.0f && w.panel + w.pane > room) {  // a small window: both give way, the 3D view stays
         const float shrink = room / (w.panel + w.pane);
         w.panel *= shrink;
         w.pane *= shrink;
@@ -339,12 +340,14 @@ PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
     return w;
 }
 
-void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const FrameInfo& info,
+                    const UiFonts& fonts) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
     ImGui::Begin("##side pane", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoTitleBar);
     pane.draw(s, ui, info, fonts);
     ImGui::End();
 }
@@ -353,40 +356,49 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
-    ImGui::Begin("ShadeLab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Begin("ShadeLab", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());
     if (!info.mesh_error.empty()) warning_box(info.mesh_error.c_str());
     PanelState& panel = ui.panel;
     const bool highlight_changed = ui.highlight != panel.highlight;
-    if (highlight_changed) {   // a new step: open its groups, bring its first control into view
+    if (highlight_changed) {  // a new step: open its groups, bring its first control into view
         panel.highlight = ui.highlight;
         panel.scroll_to_highlight = true;
     }
     const auto group = [&](const char* title, std::initializer_list<const char*> keys, bool open_at_first) {
-        const bool wanted = std::any_of(keys.begin(), keys.end(), [&](const char* k) { return is_highlighted(panel, k); });
-        if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);   // once: the student may close it again
+        const bool wanted = std::any_of(keys.begin(), keys.end(),
+                                        [&](const char* k) { return is_highlighted(panel, k); });
+        if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);  // once: the student may close it again
         if (wanted) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
         const bool open = ImGui::CollapsingHeader(title, open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
         if (wanted) ImGui::PopStyleColor();
         return open;
     };
     if (group("Readout at the pick", {"pick.active", "pick.position"}, true)) draw_readout(s, info, fonts);
-    if (group("Shading and lighting", {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"}, true))
+    if (group("Shading and lighting",
+              {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"}, true))
         shading_group(s, panel, info);
     if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s, panel);
     if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s, panel);
     if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, fonts);
-    if (group("Light and material", {"light.attach", "light.position", "light.color", "material.color", "material.ka",
-                                     "material.kd", "material.ks"}, false))
+    if (group("Light and material",
+              {"light.attach", "light.position", "light.color", "material.color", "material.ka", "material.kd",
+               "material.ks"},
+              false))
         light_group(s, panel);
     if (group("Mesh", {"mesh", "tessellation"}, false)) mesh_group(s, ui, info);
-    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false)) camera_group(s, panel);
-    if (group("Overlays", {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
-                           "show.split_position"}, false))
+    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false))
+        camera_group(s, panel);
+    if (group("Overlays",
+              {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
+               "show.split_position"},
+              false))
         overlays_group(s, panel);
-    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false)) mistakes_group(s, panel);
+    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false))
+        mistakes_group(s, panel);
     ImGui::PopItemWidth();
     ImGui::End();
 }

@@ -19,6 +19,7 @@ PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // A side pane docked at the left edge, as tall as the window.
-void draw_side_pane(SidePane& pane, float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
+void draw_side_pane(SidePane& pane, float width, LabState& state, UiState& ui, const FrameInfo& info,
+                    const UiFonts& fonts);
 
 }  // namespace shadelab

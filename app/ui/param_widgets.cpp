@@ -12,7 +12,8 @@ namespace shadelab {
 namespace {
 
 void tooltip(const Param& p) {
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s = %s", p.meaning.c_str(), p.name.c_str(), p.accepted().c_str());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\n%s = %s", p.meaning.c_str(), p.name.c_str(), p.accepted().c_str());
 }
 
 // Exponents span orders of magnitude: a logarithmic slider gives the useful low range room.
@@ -26,55 +27,55 @@ bool param_widget(LabState& state, PanelState& panel, const char* name, const ch
     const char* shown = label ? label : p->name.c_str();
     ImGui::PushID(p->name.c_str());
     ImGui::BeginGroup();
-    bool changed = std::visit(
-        Overloaded{
-            [&](const EnumAccess& a) {
-                int value = a.get(state);
-                bool any = false;
-                ImGui::TextUnformatted(shown);
+    const Overloaded draw_widget{
+        [&](const EnumAccess& a) {
+            int value = a.get(state);
+            bool any = false;
+            ImGui::TextUnformatted(shown);
+            tooltip(*p);
+            for (std::size_t i = 0; i < p->words.size(); ++i) {
+                if (i > 0) ImGui::SameLine();
+                if (ImGui::RadioButton(p->words[i].c_str(), &value, int(i))) any = true;
                 tooltip(*p);
-                for (std::size_t i = 0; i < p->words.size(); ++i) {
-                    if (i > 0) ImGui::SameLine();
-                    if (ImGui::RadioButton(p->words[i].c_str(), &value, int(i))) any = true;
-                    tooltip(*p);
-                }
-                if (any) a.set(state, value);
-                return any;
-            },
-            [&](const BoolAccess& a) {
-                const bool c = ImGui::Checkbox(shown, &a(state));
-                tooltip(*p);
-                return c;
-            },
-            [&](const FloatAccess& a) {
-                const ImGuiSliderFlags flags = is_logarithmic(*p) ? ImGuiSliderFlags_Logarithmic : 0;
-                const bool c = ImGui::SliderFloat(shown, &a(state), p->min, p->max, "%.3g", flags | ImGuiSliderFlags_AlwaysClamp);
-                tooltip(*p);
-                return c;
-            },
-            [&](const IntAccess& a) {
-                const bool c = ImGui::SliderInt(shown, &a(state), int(p->min), int(p->max), "%d", ImGuiSliderFlags_AlwaysClamp);
-                tooltip(*p);
-                return c;
-            },
-            [&](const Vec3Access& a) {
-                glm::vec3& v = a(state);
-                bool c = false;
-                if (p->type == ParamType::Color)
-                    c = ImGui::ColorEdit3(shown, &v.x, ImGuiColorEditFlags_Float);
-                else
-                    c = ImGui::DragFloat3(shown, &v.x, (p->max - p->min) / 1000.0f, p->min, p->max, "%.2f",
-                                          ImGuiSliderFlags_AlwaysClamp);
-                tooltip(*p);
-                return c;
-            },
-            [&](const MeshAccess& a) {
-                ImGui::Text("%s: %s", shown, a(state).c_str());
-                tooltip(*p);
-                return false;
-            },
+            }
+            if (any) a.set(state, value);
+            return any;
         },
-        p->access);
+        [&](const BoolAccess& a) {
+            const bool c = ImGui::Checkbox(shown, &a(state));
+            tooltip(*p);
+            return c;
+        },
+        [&](const FloatAccess& a) {
+            const ImGuiSliderFlags flags = is_logarithmic(*p) ? ImGuiSliderFlags_Logarithmic : 0;
+            const bool c = ImGui::SliderFloat(shown, &a(state), p->min, p->max, "%.3g",
+                                              flags | ImGuiSliderFlags_AlwaysClamp);
+            tooltip(*p);
+            return c;
+        },
+        [&](const IntAccess& a) {
+            const bool c = ImGui::SliderInt(shown, &a(state), int(p->min), int(p->max), "%d",
+                                            ImGuiSliderFlags_AlwaysClamp);
+            tooltip(*p);
+            return c;
+        },
+        [&](const Vec3Access& a) {
+            glm::vec3& v = a(state);
+            bool c = false;
+            if (p->type == ParamType::Color) c = ImGui::ColorEdit3(shown, &v.x, ImGuiColorEditFlags_Float);
+            else
+                c = ImGui::DragFloat3(shown, &v.x, (p->max - p->min) / 1000.0f, p->min, p->max, "%.2f",
+                                      ImGuiSliderFlags_AlwaysClamp);
+            tooltip(*p);
+            return c;
+        },
+        [&](const MeshAccess& a) {
+            ImGui::Text("%s: %s", shown, a(state).c_str());
+            tooltip(*p);
+            return false;
+        },
+    };
+    bool changed = std::visit(draw_widget, p->access);
     ImGui::EndGroup();
     frame_if_highlighted(panel, p->name);
     ImGui::PopID();

@@ -48,8 +48,7 @@ void right_aligned_header(const UiFonts& fonts, const char* const* names, int co
 
 void where(const LabState& state, const Readout& r) {
     ImGui::Text("Lit in %s space", space_name(r.space));
-    if (r.space != state.space)
-        note_text("(object space was asked for, but M is singular: world space is used)");
+    if (r.space != state.space) note_text("(object space was asked for, but M is singular: world space is used)");
     if (r.space == Space::Object || r.space == Space::Clip)
         note_text("The arrows in the view are drawn in world space; the numbers below are in this space.");
 }
@@ -218,7 +217,7 @@ void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts
             for (const auto& [name, color] : rows) {
                 ImGui::TableNextRow();
                 ImGui::TableSetColumnIndex(0);
-                ImGui::AlignTextToFramePadding();   // level with the swatch
+                ImGui::AlignTextToFramePadding();  // level with the swatch
                 ImGui::TextUnformatted(name);
                 ImGui::TableSetColumnIndex(1);
                 swatch(name, color);

@@ -16,7 +16,7 @@ public:
     virtual void observe(const LabState& state, const FrameInfo& info) = 0;
     // After the 3D view, inside an ImGui window that fills the pane.
     virtual void draw(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts) = 0;
-    virtual float width_in_points() const = 0;   // before the font's growth (like UiState::panel_width)
+    virtual float width_in_points() const = 0;  // before the font's growth (like UiState::panel_width)
 };
 
 }  // namespace shadelab

@@ -18,8 +18,8 @@ void warning_box(const char* text) {
     ImDrawList* list = ImGui::GetWindowDrawList();
     list->AddRectFilled(top, bottom, IM_COL32(90, 62, 14, 150), 4.0f);
     list->AddRect(top, bottom, ImGui::GetColorU32(palette().warning), 4.0f);
-    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad), ImGui::GetColorU32(palette().warning),
-                  text, nullptr, width - 2.0f * pad);
+    list->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(top.x + pad, top.y + pad),
+                  ImGui::GetColorU32(palette().warning), text, nullptr, width - 2.0f * pad);
 }
 
 void note_text(const char* text) {

@@ -5,9 +5,9 @@
 
 namespace shadelab {
 
-void warning_box(const char* text);   // amber text in an amber frame, wrapped to the panel
-void note_text(const char* text);     // a quieter wrapped line: explanations, hints
-void status_text(const char* text);   // an amber wrapped line: what is happening at the pick
-std::string fixed(float value, int decimals = 3, int width = 0);   // printf %*.*f, never "-0.000"
+void warning_box(const char* text);  // amber text in an amber frame, wrapped to the panel
+void note_text(const char* text);    // a quieter wrapped line: explanations, hints
+void status_text(const char* text);  // an amber wrapped line: what is happening at the pick
+std::string fixed(float value, int decimals = 3, int width = 0);  // printf %*.*f, never "-0.000"
 
 }  // namespace shadelab

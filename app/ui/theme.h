@@ -23,7 +23,7 @@ struct Look {
     float ui_scale = 1.0f;
     Theme theme = Theme::Dark;
 };
-constexpr float kPresenterUiScale = 1.5f;    // --present: readable from the back row
+constexpr float kPresenterUiScale = 1.5f;  // --present: readable from the back row
 
 // Sets ImGui's style for the theme, its sizes multiplied by ui_scale.
 void apply_theme(Theme theme, float ui_scale);

@@ -19,22 +19,22 @@ enum class Drag { None, Orbit, Pan, MovePick, SplitDivider };
 
 // What the panel remembers between frames.
 struct PanelState {
-    bool uniform_scale = false;           // the Model section's lock: moving one scale slider sets all three
-    std::vector<std::string> highlight;   // UiState::highlight as the panel draws it; when that changes,
-    bool scroll_to_highlight = false;     // its groups open and its first control scrolls into view, once
+    bool uniform_scale = false;          // the Model section's lock: moving one scale slider sets all three
+    std::vector<std::string> highlight;  // UiState::highlight as the panel draws it; when that changes,
+    bool scroll_to_highlight = false;    // its groups open and its first control scrolls into view, once
 };
 
 struct UiState {
-    bool show_panel = true;       // the panels: the controls on the right, a side pane on the left
-    bool show_side_pane = true;   // the side pane (the lesson) while the panels are shown
+    bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
+    bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
     bool show_help = false;
-    float panel_width = 380.0f;   // in points (before the UI scale)
+    float panel_width = 380.0f;  // in points (before the UI scale)
     Drag drag = Drag::None;
-    glm::vec2 drag_last{0.0f};    // framebuffer pixels
-    std::string obj_path_field;   // the mesh path being typed in the panel
-    std::vector<KeyPress> keys_pressed;   // filled by the platform, used and cleared by each frame
-    int step_request = 0;                 // lesson steps to move by (arrows, page up/down); the pane clears it
-    std::vector<std::string> highlight;   // parameter names the panel draws attention to (a lesson step's)
+    glm::vec2 drag_last{0.0f};           // framebuffer pixels
+    std::string obj_path_field;          // the mesh path being typed in the panel
+    std::vector<KeyPress> keys_pressed;  // filled by the platform, used and cleared by each frame
+    int step_request = 0;                // lesson steps to move by (arrows, page up/down); the pane clears it
+    std::vector<std::string> highlight;  // parameter names the panel draws attention to (a lesson step's)
     PanelState panel;
 };
 

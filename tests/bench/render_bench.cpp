@@ -21,7 +21,7 @@
 #include "platform/headless_context.h"
 #include "render/gl.h"
 #include "render/renderer.h"
-#include "render/shader_program.h"   // ShaderError
+#include "render/shader_program.h"  // ShaderError
 
 #include <benchmark/benchmark.h>
 
@@ -46,7 +46,7 @@ using namespace shadelab;
 struct Lab {
     std::unique_ptr<HeadlessContext> context;
     std::unique_ptr<Renderer> renderer;
-    int tessellation = -1;   // of the uploaded sphere
+    int tessellation = -1;  // of the uploaded sphere
 };
 
 Lab* shared_lab(std::string& error) {

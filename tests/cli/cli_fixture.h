@@ -40,19 +40,19 @@ std::string read_file(const std::filesystem::path& path);
 
 // Expects exit status 2, exactly one stderr line per entry of expected (each containing its
 // text, in order), nothing on stdout, and no file written.
-#define EXPECT_BAD_INPUT(result, ...)                                                           \
-    do {                                                                                        \
-        const ::shadelab::test::ProcessResult& r_ = (result);                                   \
-        const std::vector<std::string> expected_{__VA_ARGS__};                                  \
-        EXPECT_FALSE(r_.timed_out);                                                             \
-        EXPECT_EQ(r_.exit_code, 2) << r_.err;                                                   \
-        const auto lines_ = ::shadelab::test::split_lines(r_.err);                              \
-        ASSERT_EQ(lines_.size(), expected_.size()) << r_.err;                                   \
-        for (std::size_t i_ = 0; i_ < expected_.size(); ++i_)                                   \
-            EXPECT_NE(lines_[i_].find(expected_[i_]), std::string::npos)                        \
+#define EXPECT_BAD_INPUT(result, ...)                                                                 \
+    do {                                                                                              \
+        const ::shadelab::test::ProcessResult& r_ = (result);                                         \
+        const std::vector<std::string> expected_{__VA_ARGS__};                                        \
+        EXPECT_FALSE(r_.timed_out);                                                                   \
+        EXPECT_EQ(r_.exit_code, 2) << r_.err;                                                         \
+        const auto lines_ = ::shadelab::test::split_lines(r_.err);                                    \
+        ASSERT_EQ(lines_.size(), expected_.size()) << r_.err;                                         \
+        for (std::size_t i_ = 0; i_ < expected_.size(); ++i_)                                         \
+            EXPECT_NE(lines_[i_].find(expected_[i_]), std::string::npos)                              \
                 << "line " << i_ << ": " << lines_[i_] << "\nexpected to contain: " << expected_[i_]; \
-        EXPECT_EQ(r_.out, "");                                                                  \
-        EXPECT_EQ(outputs(), std::set<std::string>{});                                          \
+        EXPECT_EQ(r_.out, "");                                                                        \
+        EXPECT_EQ(outputs(), std::set<std::string>{});                                                \
     } while (false)
 
 }  // namespace shadelab::test

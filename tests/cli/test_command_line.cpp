@@ -24,7 +24,8 @@ TEST_F(CommandLine, EverySubcommandHasItsHelp) {
 TEST_F(CommandLine, RenderHelpShowsItsOptions) {
     const auto r = shadelab({"render", "--help"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const char* option : {"--out FILE.png", "--size WxH", "--pick X,Y", "--lesson FILE", "--set KEY=VALUE", "--present"})
+    for (const char* option :
+         {"--out FILE.png", "--size WxH", "--pick X,Y", "--lesson FILE", "--set KEY=VALUE", "--present"})
         EXPECT_TRUE(contains(r.out, option)) << option << " in\n" << r.out;
     EXPECT_FALSE(contains(r.out, "--save-state")) << "a window option";
 }
@@ -32,7 +33,8 @@ TEST_F(CommandLine, RenderHelpShowsItsOptions) {
 TEST_F(CommandLine, TheMainHelpListsEverySubcommand) {
     const auto r = shadelab({"--help"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const std::string& subcommand : kSubcommands) EXPECT_TRUE(contains(r.out, "\n  " + subcommand + " ")) << subcommand;
+    for (const std::string& subcommand : kSubcommands)
+        EXPECT_TRUE(contains(r.out, "\n  " + subcommand + " ")) << subcommand;
     const auto all = shadelab({"--help-all"});
     ASSERT_EQ(all.exit_code, 0) << all.err;
     EXPECT_TRUE(contains(all.out, "--out-dir DIR")) << "shots' options too";
@@ -52,7 +54,8 @@ TEST_F(CommandLine, AValueMissingBeforeTheNextOptionIsNamedAndTheRestIsRead) {
 }
 
 TEST_F(CommandLine, AValueMayFollowAnEqualsSign) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--size=abc", "--out=a.png"}), "shadelab render: --size 'abc' is not accepted");
+    EXPECT_BAD_INPUT(shadelab({"render", "--size=abc", "--out=a.png"}),
+                     "shadelab render: --size 'abc' is not accepted");
 }
 
 TEST_F(CommandLine, AnUnknownOptionIsReportedWithoutItsValue) {
@@ -73,7 +76,8 @@ TEST_F(CommandLine, AnUnknownOptionGetsTheLikelySpelling) {
 TEST_F(CommandLine, AWordWhereNoneIsTakenIsNamed) {
     EXPECT_BAD_INPUT(shadelab({"render", "picture.png", "--out", "a.png"}),
                      "shadelab render: 'picture.png' is not accepted: render takes options only");
-    EXPECT_BAD_INPUT(shadelab({"params", "shading"}), "shadelab params: 'shading' is not accepted: params takes no arguments");
+    EXPECT_BAD_INPUT(shadelab({"params", "shading"}),
+                     "shadelab params: 'shading' is not accepted: params takes no arguments");
     EXPECT_BAD_INPUT(shadelab({"script", "a.script", "b.script"}),
                      "shadelab script: 'b.script' is not accepted: script takes one script file");
 }

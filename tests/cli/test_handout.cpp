@@ -64,7 +64,7 @@ std::string base64_decode(const std::string& text) {
     int count_bits = 0;
     for (char c : text) {
         const std::size_t value = alphabet.find(c);
-        if (value == std::string::npos) break;   // '=' padding or the end
+        if (value == std::string::npos) break;  // '=' padding or the end
         bits = (bits << 6) | unsigned(value);
         count_bits += 6;
         if (count_bits >= 8) {
@@ -130,7 +130,8 @@ TEST_F(HandoutTest, TheAnswerKeyComesAfterTheStepsWithTheCorrectAnswers) {
     EXPECT_LT(html.find("Which is right?"), key);
     EXPECT_LT(html.find("<li>Right one</li>"), key) << "the answers are listed with the question";
     const std::string answers = html.substr(key);
-    EXPECT_NE(answers.find("class=\"correct\"><span class=\"mark\">✓</span>B. Right one"), std::string::npos) << answers;
+    EXPECT_NE(answers.find("class=\"correct\"><span class=\"mark\">✓</span>B. Right one"), std::string::npos)
+        << answers;
     EXPECT_NE(answers.find("Because it is right."), std::string::npos);
     EXPECT_EQ(html.find("Because it is right."), key + answers.find("Because it is right.")) << "only in the key";
     EXPECT_NE(answers.find("Well done: big."), std::string::npos);

@@ -35,8 +35,10 @@ TEST_F(LessonOptions, TheUiScaleHasARange) {
 }
 
 TEST_F(LessonOptions, TheLessonPaneIsDrawnBesideTheViewWithUi) {
-    const auto plain = shadelab({"render", "--lesson", kLesson, "--step", "3", "--size", "1000x600", "--out", "view.png"});
-    const auto with_pane = shadelab({"render", "--ui", "--lesson", kLesson, "--step", "3", "--size", "1000x600", "--out", "ui.png"});
+    const auto plain = shadelab(
+        {"render", "--lesson", kLesson, "--step", "3", "--size", "1000x600", "--out", "view.png"});
+    const auto with_pane = shadelab(
+        {"render", "--ui", "--lesson", kLesson, "--step", "3", "--size", "1000x600", "--out", "ui.png"});
     ASSERT_EQ(plain.exit_code, 0) << plain.err;
     ASSERT_EQ(with_pane.exit_code, 0) << with_pane.err;
     const auto view = read_png(path("view.png")), ui = read_png(path("ui.png"));
@@ -47,7 +49,8 @@ TEST_F(LessonOptions, TheLessonPaneIsDrawnBesideTheViewWithUi) {
 
 TEST_F(LessonOptions, PresenterModeIsHighContrast) {
     const auto dark = shadelab({"render", "--ui", "--lesson", kLesson, "--size", "1200x700", "--out", "dark.png"});
-    const auto present = shadelab({"render", "--ui", "--present", "--lesson", kLesson, "--size", "1200x700", "--out", "present.png"});
+    const auto present = shadelab(
+        {"render", "--ui", "--present", "--lesson", kLesson, "--size", "1200x700", "--out", "present.png"});
     ASSERT_EQ(dark.exit_code, 0) << dark.err;
     ASSERT_EQ(present.exit_code, 0) << present.err;
     const auto a = read_png(path("dark.png")), b = read_png(path("present.png"));

@@ -26,7 +26,8 @@ TEST_F(ObjErrors, IndexOutOfRangeNamesFileAndLine) {
 TEST_F(ObjErrors, EveryBadLineIsReported) {
     write_input("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\ncstype bezier\nf 1 2\nf 1 2 3\n");
     EXPECT_BAD_INPUT(shadelab({"render", "--set", "mesh=two.obj", "--size", "16x16", "--out", "a.png"}),
-                     "shadelab: two.obj:4: unknown keyword 'cstype'", "shadelab: two.obj:5: 'f' needs at least 3 corners");
+                     "shadelab: two.obj:4: unknown keyword 'cstype'",
+                     "shadelab: two.obj:5: 'f' needs at least 3 corners");
 }
 
 TEST_F(ObjErrors, FileWithoutFacesIsRefused) {
@@ -38,7 +39,8 @@ TEST_F(ObjErrors, FileWithoutFacesIsRefused) {
 TEST_F(ObjErrors, PathWithoutObjExtensionIsRefused) {
     write_input("model.txt", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     EXPECT_BAD_INPUT(shadelab({"render", "--set", "mesh=model.txt", "--size", "16x16", "--out", "a.png"}),
-                     "shadelab: mesh: 'model.txt' is not accepted: expected sphere, torus, cube, plane, teapot or a path to an .obj file");
+                     "shadelab: mesh: 'model.txt' is not accepted: expected sphere, torus, cube, plane, teapot or a "
+                     "path to an .obj file");
 }
 
 TEST_F(ObjErrors, GoodObjRenders) {

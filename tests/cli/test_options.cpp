@@ -7,8 +7,9 @@ namespace {
 using Options = CliTest;
 
 TEST_F(Options, SizeWithZeroSideIsRefused) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--size", "0x10", "--out", "a.png"}),
-                     "shadelab render: --size '0x10' is not accepted: expected WxH, each side from 1 to 8192 (for example 800x600)");
+    EXPECT_BAD_INPUT(
+        shadelab({"render", "--size", "0x10", "--out", "a.png"}),
+        "shadelab render: --size '0x10' is not accepted: expected WxH, each side from 1 to 8192 (for example 800x600)");
 }
 
 TEST_F(Options, SizeAboveTheMaximumIsRefused) {
@@ -32,7 +33,8 @@ TEST_F(Options, MissingOutIsRefused) {
 }
 
 TEST_F(Options, OutNotEndingInPngIsRefused) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--out", "picture.jpg"}), "shadelab render: --out 'picture.jpg' must end in .png");
+    EXPECT_BAD_INPUT(shadelab({"render", "--out", "picture.jpg"}),
+                     "shadelab render: --out 'picture.jpg' must end in .png");
 }
 
 TEST_F(Options, OutIntoMissingFolderNamesThePath) {
@@ -46,9 +48,9 @@ TEST_F(Options, OutThatIsAFolderIsRefused) {
 }
 
 TEST_F(Options, ReportIntoMissingFolderWritesNothing) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--size", "16x16", "--pick", "8,8", "--report", "no_such_folder/r.json",
-                               "--out", "a.png"}),
-                     "shadelab: no_such_folder/r.json: cannot write");
+    EXPECT_BAD_INPUT(
+        shadelab({"render", "--size", "16x16", "--pick", "8,8", "--report", "no_such_folder/r.json", "--out", "a.png"}),
+        "shadelab: no_such_folder/r.json: cannot write");
 }
 
 TEST_F(Options, FailedOutLeavesNoReportBehind) {
@@ -60,7 +62,8 @@ TEST_F(Options, FailedOutLeavesNoReportBehind) {
 
 TEST_F(Options, PickOutsideTheImageIsRefused) {
     const std::string expected =
-        "shadelab render: --pick '64,10' is not accepted: expected X,Y with 0 <= X < 64 and 0 <= Y < 48 (column, row from the top-left)";
+        "shadelab render: --pick '64,10' is not accepted: expected X,Y with 0 <= X < 64 and 0 <= Y < 48 (column, row "
+        "from the top-left)";
     EXPECT_BAD_INPUT(shadelab({"render", "--size", "64x48", "--pick", "64,10", "--out", "a.png"}), expected);
     EXPECT_BAD_INPUT(shadelab({"render", "--size", "64x48", "--pick", "10,48", "--out", "a.png"}), "--pick '10,48'");
     EXPECT_BAD_INPUT(shadelab({"render", "--size", "64x48", "--pick", "-1,0", "--out", "a.png"}), "--pick '-1,0'");
@@ -71,7 +74,8 @@ TEST_F(Options, PickIsCheckedAgainstSizeGivenAfterIt) {
 }
 
 TEST_F(Options, PickWithThreeNumbersIsRefused) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--pick", "1,2,3", "--out", "a.png"}), "shadelab render: --pick '1,2,3' is not accepted");
+    EXPECT_BAD_INPUT(shadelab({"render", "--pick", "1,2,3", "--out", "a.png"}),
+                     "shadelab render: --pick '1,2,3' is not accepted");
 }
 
 TEST_F(Options, ReportWithoutPickIsRefused) {
@@ -89,7 +93,8 @@ TEST_F(Options, UnknownOptionIsNamedWithTheAcceptedOnes) {
 
 TEST_F(Options, UnknownCommandListsTheCommands) {
     EXPECT_BAD_INPUT(shadelab({"draw", "--out", "a.png"}),
-                     "shadelab: unknown command 'draw' (accepted: render, params, check-lesson, shots, script, handout, --help, --version)");
+                     "shadelab: unknown command 'draw' (accepted: render, params, check-lesson, shots, script, "
+                     "handout, --help, --version)");
 }
 
 }  // namespace

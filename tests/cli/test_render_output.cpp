@@ -30,7 +30,9 @@ void expect_png(const std::filesystem::path& file, std::uint32_t width, std::uin
     EXPECT_EQ(bytes.substr(bytes.size() - 8, 4), "IEND");
 }
 
-glm::vec3 vec3_of(const nlohmann::json& j) { return {j.at(0).get<float>(), j.at(1).get<float>(), j.at(2).get<float>()}; }
+glm::vec3 vec3_of(const nlohmann::json& j) {
+    return {j.at(0).get<float>(), j.at(1).get<float>(), j.at(2).get<float>()};
+}
 
 TEST_F(RenderOutput, WritesPngOfRequestedSize) {
     const auto r = shadelab({"render", "--size", "48x20", "--out", "a.png"});
@@ -46,11 +48,12 @@ TEST_F(RenderOutput, ReplacesAnExistingPng) {
     const auto r = shadelab({"render", "--size", "20x10", "--out", "a.png"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_png(path("a.png"), 20, 10);
-    EXPECT_EQ(outputs(), std::set<std::string>{});   // only the (replaced) a.png, no temporary beside it
+    EXPECT_EQ(outputs(), std::set<std::string>{});  // only the (replaced) a.png, no temporary beside it
 }
 
 TEST_F(RenderOutput, PickAtCentreReportsEveryField) {
-    const auto r = shadelab({"render", "--plain", "--size", "64x48", "--pick", "32,24", "--report", "r.json", "--out", "a.png"});
+    const auto r = shadelab(
+        {"render", "--plain", "--size", "64x48", "--pick", "32,24", "--report", "r.json", "--out", "a.png"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(outputs(), (std::set<std::string>{"a.png", "r.json"}));
     const auto j = nlohmann::json::parse(read_file(path("r.json")));
@@ -60,16 +63,17 @@ TEST_F(RenderOutput, PickAtCentreReportsEveryField) {
     ASSERT_EQ(j.at("hit"), true);
     EXPECT_EQ(j.at("pixel"), nlohmann::json({32, 24}));
     EXPECT_EQ(j.at("space"), "eye");
-    const glm::vec3 n = vec3_of(j["n"]), l = vec3_of(j["l"]), v = vec3_of(j["v"]), rv = vec3_of(j["r"]), h = vec3_of(j["h"]);
+    const glm::vec3 n = vec3_of(j["n"]), l = vec3_of(j["l"]), v = vec3_of(j["v"]), rv = vec3_of(j["r"]),
+                    h = vec3_of(j["h"]);
     const std::pair<const char*, glm::vec3> unit_vectors[] = {{"n", n}, {"l", l}, {"v", v}, {"r", rv}, {"h", h}};
     for (const auto& [name, u] : unit_vectors)
         EXPECT_NEAR(glm::length(u), 1.0f, 1e-3f) << name << " is not unit length";
     EXPECT_NEAR(j["n_dot_l"].get<float>(), glm::dot(n, l), 1e-3f);
     EXPECT_NEAR(j["r_dot_v"].get<float>(), glm::dot(rv, v), 1e-3f);
     EXPECT_NEAR(j["n_dot_h"].get<float>(), glm::dot(n, h), 1e-3f);
-    EXPECT_LT(glm::length(rv - (2.0f * glm::dot(n, l) * n - l)), 1e-3f);   // r = 2(n.l)n - l
-    EXPECT_LT(glm::length(h - glm::normalize(l + v)), 1e-3f);               // h = (l+v)/|l+v|
-    EXPECT_GT(glm::dot(n, v), 0.9f);   // the centre of the sphere faces the camera
+    EXPECT_LT(glm::length(rv - (2.0f * glm::dot(n, l) * n - l)), 1e-3f);  // r = 2(n.l)n - l
+    EXPECT_LT(glm::length(h - glm::normalize(l + v)), 1e-3f);             // h = (l+v)/|l+v|
+    EXPECT_GT(glm::dot(n, v), 0.9f);                                      // the centre of the sphere faces the camera
     // The pixel shows the colour the CPU reference computes there (8-bit rounding aside).
     EXPECT_LT(glm::length(vec3_of(j["pixel_color"]) - vec3_of(j["color"])), 0.02f) << j.dump();
 }

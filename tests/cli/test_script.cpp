@@ -19,43 +19,41 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 }  // namespace
 
 TEST_F(CliTest, ScriptSyntaxErrorsNameTheirLinesAndRunNothing) {
-    write_input("bad.script",
-                "# a comment, then a blank line\n"
-                "\n"
-                "jump 3\n"
-                "set shadng=phong\n"
-                "capture fine.png\n"
-                "click 2000 10\n"
-                "key hyper\n"
-                "expect colour=red\n"
-                "expect blinn_exponent 160..100\n"
-                "size 640x480\n"
-                "drag 1 1 2 2 sideways\n"
-                "lesson missing.toml\n"
-                "capture picture.jpg\n");
-    EXPECT_BAD_INPUT(shadelab({"script", "bad.script", "--out-dir", "out"}),
-                     "bad.script:3: unknown action 'jump' (accepted: size, lesson, set,",
-                     "bad.script:4: unknown key 'shadng'",
-                     "bad.script:6: click: pixel 2000 10 is not accepted: expected X Y with 0 <= X < 1280 and 0 <= Y < 800",
-                     "bad.script:7: key 'hyper' is not accepted (accepted: a..z, 0..9, tab,",
-                     "bad.script:8: expect: unknown key 'colour' (accepted: ",
-                     "bad.script:9: expect: 'blinn_exponent 160..100' is not accepted (expected MIN..MAX, two numbers with MIN <= MAX)",
-                     "bad.script:10: size must come before every other action",
-                     "bad.script:11: drag: 'sideways' is not accepted (drag X1 Y1 X2 Y2 [right|shift] [steps N])",
-                     "bad.script:12: lesson missing.toml cannot be used: ",
-                     "bad.script:13: capture 'picture.jpg' must end in .png");
+    write_input("bad.script", "# a comment, then a blank line\n"
+                              "\n"
+                              "jump 3\n"
+                              "set shadng=phong\n"
+                              "capture fine.png\n"
+                              "click 2000 10\n"
+                              "key hyper\n"
+                              "expect colour=red\n"
+                              "expect blinn_exponent 160..100\n"
+                              "size 640x480\n"
+                              "drag 1 1 2 2 sideways\n"
+                              "lesson missing.toml\n"
+                              "capture picture.jpg\n");
+    EXPECT_BAD_INPUT(
+        shadelab({"script", "bad.script", "--out-dir", "out"}),
+        "bad.script:3: unknown action 'jump' (accepted: size, lesson, set,", "bad.script:4: unknown key 'shadng'",
+        "bad.script:6: click: pixel 2000 10 is not accepted: expected X Y with 0 <= X < 1280 and 0 <= Y < 800",
+        "bad.script:7: key 'hyper' is not accepted (accepted: a..z, 0..9, tab,",
+        "bad.script:8: expect: unknown key 'colour' (accepted: ",
+        "bad.script:9: expect: 'blinn_exponent 160..100' is not accepted (expected MIN..MAX, two numbers with MIN <= "
+        "MAX)",
+        "bad.script:10: size must come before every other action",
+        "bad.script:11: drag: 'sideways' is not accepted (drag X1 Y1 X2 Y2 [right|shift] [steps N])",
+        "bad.script:12: lesson missing.toml cannot be used: ", "bad.script:13: capture 'picture.jpg' must end in .png");
 }
 
 TEST_F(CliTest, ScriptFailedExpectationsSayWhatDifferedAndTheScriptGoesOn) {
-    write_input("s.script",
-                "set shading=gouraud\n"
-                "expect shading=phong\n"
-                "expect shading=gouraud\n"
-                "set blinn_exponent=40\n"
-                "expect blinn_exponent 100..160\n"
-                "expect nothing-picked\n"
-                "expect readout.n_dot_l >= 0.5\n"
-                "capture after.png\n");
+    write_input("s.script", "set shading=gouraud\n"
+                            "expect shading=phong\n"
+                            "expect shading=gouraud\n"
+                            "set blinn_exponent=40\n"
+                            "expect blinn_exponent 100..160\n"
+                            "expect nothing-picked\n"
+                            "expect readout.n_dot_l >= 0.5\n"
+                            "capture after.png\n");
     const auto r = shadelab({"script", "s.script", "--out-dir", "out"});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     const auto lines = split_lines(r.err);
@@ -65,7 +63,7 @@ TEST_F(CliTest, ScriptFailedExpectationsSayWhatDifferedAndTheScriptGoesOn) {
     EXPECT_EQ(lines[2], "s.script:7: expect readout.n_dot_l >= 0.5: readout.n_dot_l is undefined (nothing picked), "
                         "needs at least 0.5");
     EXPECT_TRUE(contains(lines[3], "3 of 5 expectations failed")) << lines[3];
-    EXPECT_EQ(outputs(), (std::set<std::string>{"out", "out/after.png"}));   // the line after the failures ran
+    EXPECT_EQ(outputs(), (std::set<std::string>{"out", "out/after.png"}));  // the line after the failures ran
 }
 
 TEST_F(CliTest, ScriptCaptureIsAPngOfTheScriptsSize) {
@@ -82,24 +80,24 @@ TEST_F(CliTest, ScriptCaptureIsAPngOfTheScriptsSize) {
 TEST_F(CliTest, ScriptLessonsPassAndFailWithoutSavingProgress) {
     const std::filesystem::path data = make_input_folder("data");
     ASSERT_EQ(setenv("XDG_DATA_HOME", data.c_str(), 1), 0);
-    write_input("s.script",
-                "lesson " + kLessons + "01-welcome.toml step 4\n"
-                "expect check failing\n"
-                "set material.ks=0\n"
-                "expect check passed\n"
-                "key right\n"
-                "expect step 5\n"
-                "answer 2\n"
-                "expect answer right\n"
-                "expect check passed\n");
+    write_input("s.script", "lesson " + kLessons +
+                                "01-welcome.toml step 4\n"
+                                "expect check failing\n"
+                                "set material.ks=0\n"
+                                "expect check passed\n"
+                                "key right\n"
+                                "expect step 5\n"
+                                "answer 2\n"
+                                "expect answer right\n"
+                                "expect check passed\n");
     const auto r = shadelab({"script", "s.script"});
     unsetenv("XDG_DATA_HOME");
     EXPECT_EQ(r.exit_code, 2) << r.err;
     const auto lines = split_lines(r.err);
     ASSERT_EQ(lines.size(), 2u) << r.err;
     EXPECT_EQ(lines[0], "s.script:8: expect answer right: answer 2 is wrong");
-    EXPECT_EQ(lines[1], "s.script:9: expect check: step 5 has no task");   // a script that cannot go on
-    EXPECT_EQ(outputs(), std::set<std::string>{});                         // no progress in data/
+    EXPECT_EQ(lines[1], "s.script:9: expect check: step 5 has no task");  // a script that cannot go on
+    EXPECT_EQ(outputs(), std::set<std::string>{});                        // no progress in data/
 }
 
 TEST_F(CliTest, ScriptLessonActionsNeedALessonAndTheRightKindOfStep) {

@@ -18,12 +18,14 @@ TEST_F(SetErrors, ValueOutOfRangeNamesTheRange) {
 
 TEST_F(SetErrors, VectorWithTwoComponentsIsRefused) {
     const auto r = shadelab({"render", "--set", "scale=1,2", "--out", "a.png"});
-    EXPECT_BAD_INPUT(r, "shadelab render: --set scale: '1,2' is not accepted: expected three numbers x,y,z, each in [-10, 10]");
+    EXPECT_BAD_INPUT(
+        r, "shadelab render: --set scale: '1,2' is not accepted: expected three numbers x,y,z, each in [-10, 10]");
 }
 
 TEST_F(SetErrors, MisspelledChoiceListsTheChoices) {
     const auto r = shadelab({"render", "--set", "shading=gourad", "--out", "a.png"});
-    EXPECT_BAD_INPUT(r, "shadelab render: --set shading: 'gourad' is not accepted: expected one of flat, gouraud, phong");
+    EXPECT_BAD_INPUT(r,
+                     "shadelab render: --set shading: 'gourad' is not accepted: expected one of flat, gouraud, phong");
 }
 
 TEST_F(SetErrors, AssignmentWithoutEqualsIsRefused) {
@@ -37,8 +39,8 @@ TEST_F(SetErrors, SetWithoutValueIsRefused) {
 }
 
 TEST_F(SetErrors, EveryProblemGetsItsOwnLine) {
-    const auto r = shadelab({"render", "--set", "colour=1", "--set", "exponent=0", "--set", "scale=1,2",
-                             "--set", "shading=gourad", "--size", "abc"});
+    const auto r = shadelab({"render", "--set", "colour=1", "--set", "exponent=0", "--set", "scale=1,2", "--set",
+                             "shading=gourad", "--size", "abc"});
     EXPECT_BAD_INPUT(r, "--size 'abc' is not accepted", "unknown key 'colour'", "exponent: '0'", "scale: '1,2'",
                      "shading: 'gourad'", "render needs --out FILE.png");
 }

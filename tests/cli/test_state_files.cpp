@@ -36,8 +36,8 @@ glm::vec3 corner_color(const std::filesystem::path& png) {
 }
 
 TEST_F(StateFiles, StateFileIsApplied) {
-    const auto r = shadelab({"render", "--plain", "--size", "32x24", "--state", kData + "green_background.state",
-                             "--out", "a.png"});
+    const auto r = shadelab(
+        {"render", "--plain", "--size", "32x24", "--state", kData + "green_background.state", "--out", "a.png"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(corner_color(path("a.png")), glm::vec3(0, 1, 0));
 }
@@ -52,11 +52,11 @@ TEST_F(StateFiles, SetOverridesStateWhereverItComes) {
 
 TEST_F(StateFiles, ReportShowsStateAndOverride) {
     write_input("s.state", "shading=flat\nlighting=blinn-phong\nviewer=infinite\n");
-    const auto r = shadelab({"render", "--size", "32x24", "--state", "s.state", "--set", "shading=gouraud",
-                             "--pick", "16,12", "--report", "r.json", "--out", "a.png"});
+    const auto r = shadelab({"render", "--size", "32x24", "--state", "s.state", "--set", "shading=gouraud", "--pick",
+                             "16,12", "--report", "r.json", "--out", "a.png"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(read_file(path("r.json")));
-    EXPECT_EQ(j.at("shading"), "gouraud");      // from --set
+    EXPECT_EQ(j.at("shading"), "gouraud");       // from --set
     EXPECT_EQ(j.at("lighting"), "blinn-phong");  // from the file
     EXPECT_EQ(j.at("viewer"), "infinite");       // from the file
     EXPECT_EQ(outputs(), (std::set<std::string>{"a.png", "r.json"}));

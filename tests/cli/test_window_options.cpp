@@ -17,10 +17,11 @@ TEST_F(WindowOptions, AMissingLessonIsNamed) {
 }
 
 TEST_F(WindowOptions, EveryBadValueIsALine) {
-    EXPECT_BAD_INPUT(shadelab({"--size", "abc", "--benchmark-frames", "0", "--screenshot", "shot.jpg", "--set", "colour=1"}),
-                     "shadelab: --size 'abc' is not accepted: expected WxH, each side from 1 to 8192 (for example 1440x900)",
-                     "shadelab: --benchmark-frames '0' is not accepted: expected a positive integer",
-                     "shadelab: --screenshot 'shot.jpg' must end in .png", "shadelab: --set unknown key 'colour'");
+    EXPECT_BAD_INPUT(
+        shadelab({"--size", "abc", "--benchmark-frames", "0", "--screenshot", "shot.jpg", "--set", "colour=1"}),
+        "shadelab: --size 'abc' is not accepted: expected WxH, each side from 1 to 8192 (for example 1440x900)",
+        "shadelab: --benchmark-frames '0' is not accepted: expected a positive integer",
+        "shadelab: --screenshot 'shot.jpg' must end in .png", "shadelab: --set unknown key 'colour'");
 }
 
 TEST_F(WindowOptions, AnUnknownOptionGetsTheLikelySpelling) {

@@ -5,7 +5,7 @@
 using namespace shadelab;
 
 TEST(CameraControl, OrbitKeepsTheDistanceAndTurnsAboutUp) {
-    const Camera c;   // eye (0,0,3) looking at the origin
+    const Camera c;  // eye (0,0,3) looking at the origin
     const Camera turned = orbit(c, 90.0f, 0.0f);
     EXPECT_NEAR(glm::length(turned.eye - turned.target), 3.0f, 1e-5f);
     EXPECT_NEAR(turned.eye.x, 3.0f, 1e-5f);
@@ -43,5 +43,5 @@ TEST(CameraControl, TheObserverStepsBackForANarrowView) {
     };
     EXPECT_FLOAT_EQ(distance(16.0f / 9.0f), distance(4.0f / 3.0f));
     EXPECT_NEAR(distance(1.0f), distance(4.0f / 3.0f) * 4.0f / 3.0f, 1e-4f);
-    EXPECT_NEAR(distance(0.5f), distance(1.0f), 1e-4f);   // below 1 the field of view spans the width
+    EXPECT_NEAR(distance(0.5f), distance(1.0f), 1e-4f);  // below 1 the field of view spans the width
 }

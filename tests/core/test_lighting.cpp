@@ -35,7 +35,8 @@ TEST(Lighting, PhongTermsByHand) {
     expect_near(t.ambient, {0.1f, 0.05f, 0.025f});
     expect_near(t.diffuse, {0.7f * kRoot2, 0.35f * kRoot2, 0.175f * kRoot2});
     expect_near(t.specular, {0.25f, 0.25f, 0.25f});
-    expect_near(t.color, {0.1f + 0.7f * kRoot2 + 0.25f, 0.05f + 0.35f * kRoot2 + 0.25f, 0.025f + 0.175f * kRoot2 + 0.25f});
+    expect_near(t.color,
+                {0.1f + 0.7f * kRoot2 + 0.25f, 0.05f + 0.35f * kRoot2 + 0.25f, 0.025f + 0.175f * kRoot2 + 0.25f});
 }
 
 TEST(Lighting, BlinnPhongUsesTheNormalisedHalfway) {
@@ -53,7 +54,7 @@ TEST(Lighting, UnnormalisedHalfwayIsTheClassicMistake) {
     in.normalize_halfway = false;
     const LightingTerms t = evaluate_lighting(in, kN, kL, kV);
     expect_near(t.h, 0.5f * (kL + kV));
-    EXPECT_LT(glm::length(t.h), 0.93f);   // |(l+v)/2| = cos(22.5 deg): too short, so too dim
+    EXPECT_LT(glm::length(t.h), 0.93f);  // |(l+v)/2| = cos(22.5 deg): too short, so too dim
     EXPECT_NEAR(t.specular_factor, std::pow(0.5f * (kRoot2 + 1.0f), 8.0f), 1e-6f);
 }
 

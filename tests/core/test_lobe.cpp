@@ -51,7 +51,7 @@ TEST(Lobe, FourTimesTheExponentGivesAboutPhongsLobe) {
     // ln cos^α θ and ln cos^4α (θ/2) agree to second order in θ: the curves nearly coincide.
     const float alpha = 32.0f;
     for (float theta = 0.0f; theta <= 90.0f; theta += 1.0f) {
-        const glm::vec3 l = in_plane(30.0f), v = in_plane(theta - 30.0f);   // r at −30°, so ∠(r,v) = θ
+        const glm::vec3 l = in_plane(30.0f), v = in_plane(theta - 30.0f);  // r at −30°, so ∠(r,v) = θ
         const float phong = light(Lighting::Phong, alpha, l, v).specular_factor;
         const float blinn = light(Lighting::BlinnPhong, 4.0f * alpha, l, v).specular_factor;
         EXPECT_NEAR(phong, std::pow(std::cos(glm::radians(theta)), alpha), 1e-4f) << "θ = " << theta;

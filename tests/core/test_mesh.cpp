@@ -75,8 +75,7 @@ float front_facing_fraction(const Mesh& mesh, int grid) {
             for (int z = -1; z <= 1; ++z) {
                 if (x == 0 && y == 0 && z == 0) continue;
                 const glm::vec3 d = -glm::normalize(glm::vec3(x, y, z));
-                const glm::vec3 up =
-                    std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+                const glm::vec3 up = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
                 const glm::vec3 right = glm::normalize(glm::cross(d, up));
                 const glm::vec3 down = glm::cross(d, right);
                 for (int i = 0; i < grid; ++i) {
@@ -102,8 +101,7 @@ glm::vec3 knob_top(const Mesh& mesh) {
 }
 
 Mesh one_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    return Mesh{
-        {a, b, c}, {glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1)}, {{0, 1, 2}}};
+    return Mesh{{a, b, c}, {glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1)}, {{0, 1, 2}}};
 }
 
 TEST(MeshTest, FaceNormalFollowsTheWinding) {
@@ -162,8 +160,7 @@ TEST(MeshTest, FitUnitSphereOnlyCentresASinglePoint) {
 }
 
 TEST(MeshTest, BuiltinMeshesAreListedInUiOrder) {
-    EXPECT_EQ(builtin_mesh_names(),
-              (std::vector<std::string>{"sphere", "torus", "cube", "plane", "teapot"}));
+    EXPECT_EQ(builtin_mesh_names(), (std::vector<std::string>{"sphere", "torus", "cube", "plane", "teapot"}));
     for (const std::string& name : builtin_mesh_names()) EXPECT_TRUE(is_builtin_mesh(name));
     EXPECT_FALSE(is_builtin_mesh("Sphere"));
     EXPECT_FALSE(is_builtin_mesh(""));
@@ -216,9 +213,7 @@ TEST(ShapeTest, TorusCountsRadiiAndOutwardFaces) {
     EXPECT_EQ(mesh.triangles.size(), 2u * 16u * 8u);
     EXPECT_EQ(make_torus(4).positions.size(), 4u * 3u);
     // The centre of the tube's cross-section nearest to p.
-    const auto tube_centre = [](glm::vec3 p) {
-        return 0.7f * glm::normalize(glm::vec3(p.x, 0, p.z));
-    };
+    const auto tube_centre = [](glm::vec3 p) { return 0.7f * glm::normalize(glm::vec3(p.x, 0, p.z)); };
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::vec3 p = mesh.positions[i];
         EXPECT_NEAR(glm::length(p - tube_centre(p)), 0.3f, 1e-5f);
@@ -241,9 +236,9 @@ TEST(ShapeTest, CubeFacesAreFlatGridsWithHardEdges) {
         const glm::vec3 n = mesh.normals[i];
         EXPECT_FLOAT_EQ(std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z), 1.0f);  // an axis
         EXPECT_FLOAT_EQ(glm::dot(mesh.positions[i], n), 0.6f);                    // on its face
-        EXPECT_LE(std::max({std::fabs(mesh.positions[i].x), std::fabs(mesh.positions[i].y),
-                            std::fabs(mesh.positions[i].z)}),
-                  0.6f);
+        EXPECT_LE(
+            std::max({std::fabs(mesh.positions[i].x), std::fabs(mesh.positions[i].y), std::fabs(mesh.positions[i].z)}),
+            0.6f);
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         for (unsigned v : {mesh.triangles[t].x, mesh.triangles[t].y, mesh.triangles[t].z}) {
@@ -282,8 +277,7 @@ TEST(TeapotTest, CountsFollowTheTessellation) {
     for (const auto& [tessellation, n] : {std::pair{12, 3}, {16, 4}, {40, 10}}) {
         const Mesh mesh = make_teapot(tessellation);
         EXPECT_EQ(mesh.positions.size(), static_cast<std::size_t>(32 * n * n));
-        EXPECT_EQ(mesh.triangles.size(),
-                  static_cast<std::size_t>(64 * (n - 1) * (n - 1) - 8 * (n - 1)));
+        EXPECT_EQ(mesh.triangles.size(), static_cast<std::size_t>(64 * (n - 1) * (n - 1) - 8 * (n - 1)));
     }
 }
 

@@ -84,8 +84,7 @@ TEST(ObjLoaderTest, NegativeIndicesCountBackFromTheLatestVertex) {
 
 TEST(ObjLoaderTest, EveryCornerFormIsRead) {
     const std::string head = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
-    for (const char* face :
-         {"f 1 2 3", "f 1/1 2/2 3/3", "f 1//1 2//1 3//1", "f 1/1/1 2/2/1 3/3/1"}) {
+    for (const char* face : {"f 1 2 3", "f 1/1 2/2 3/3", "f 1//1 2//1 3//1", "f 1/1/1 2/2/1 3/3/1"}) {
         SCOPED_TRACE(face);
         const Mesh mesh = parse_ok(head + face + "\n");
         ASSERT_EQ(mesh.triangles.size(), 1u);
@@ -112,9 +111,8 @@ TEST(ObjLoaderTest, GivenNormalsAreUsedAsGivenButNormalised) {
 
 TEST(ObjLoaderTest, VerticesAreSplitPerPositionAndNormal) {
     // Position 1 with normal 1, with normal 2, and with none; position 2 and 3 shared.
-    const Mesh mesh = parse_ok(
-        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 1 0\n"
-        "f 1//1 2 3\nf 1//2 3 2\nf 1 2 3\nf 1//1 2 3\n");
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 1 0\n"
+                               "f 1//1 2 3\nf 1//2 3 2\nf 1 2 3\nf 1//1 2 3\n");
     EXPECT_EQ(mesh.positions.size(), 5u);
     EXPECT_EQ(mesh.triangles.size(), 4u);
     EXPECT_EQ(mesh.triangles[3], mesh.triangles[0]);
@@ -137,15 +135,12 @@ TEST(ObjLoaderTest, CornersWithoutNormalsGetAreaWeightedNormals) {
 
 TEST(ObjLoaderTest, EachMalformedFileGivesItsExactMessage) {
     const std::string corner_forms = " (v, v/vt, v//vn or v/vt/vn, with whole-number indices)";
-    const std::string after_three_v =
-        " is out of range: 3 'v' lines come before it "
-        "(accepted: 1 to 3, or -1 to -3 counting back)";
+    const std::string after_three_v = " is out of range: 3 'v' lines come before it "
+                                      "(accepted: 1 to 3, or -1 to -3 counting back)";
     const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-        {"bad_number.obj",
-         {":3: 'v' needs 3 numbers, got 'a b' (x y z, optionally followed by w or r g b)"}},
+        {"bad_number.obj", {":3: 'v' needs 3 numbers, got 'a b' (x y z, optionally followed by w or r g b)"}},
         {"index_zero.obj", {":4: index 0 is invalid: OBJ indices start at 1 (or are negative)"}},
-        {"index_out_of_range.obj",
-         {":4: 'v' index 9" + after_three_v, ":5: 'v' index -4" + after_three_v}},
+        {"index_out_of_range.obj", {":4: 'v' index 9" + after_three_v, ":5: 'v' index -4" + after_three_v}},
         {"two_corners.obj",
          {":3: 'f' needs at least 3 corners, got 2 "
           "(e.g. 'f 1 2 3'; polygons with more corners are split into triangles)"}},
@@ -160,11 +155,9 @@ TEST(ObjLoaderTest, EachMalformedFileGivesItsExactMessage) {
          {":1: 'v' coordinates must be finite, got 'nan 0 0' (x y z)",
           ":2: 'v' coordinates must be finite, got '0 inf 0' (x y z)",
           ":3: 'v' coordinates must be finite, got '0 0 1e39' (x y z)"}},
-        {"zero_normal.obj",
-         {":4: 'vn' '0 0 0' has no direction (a normal needs x y z, not all zero)"}},
+        {"zero_normal.obj", {":4: 'vn' '0 0 0' has no direction (a normal needs x y z, not all zero)"}},
         {"malformed_corner.obj",
-         {":4: face corner '1/1/1/1' is malformed" + corner_forms,
-          ":5: face corner '1//' is malformed" + corner_forms,
+         {":4: face corner '1/1/1/1' is malformed" + corner_forms, ":5: face corner '1//' is malformed" + corner_forms,
           ":6: 'v' index 'x' is not a whole number" + corner_forms}},
     };
     for (const auto& [file, messages] : cases) {
@@ -182,44 +175,38 @@ TEST(ObjLoaderTest, MoreErrorsThanTheCapAreCounted) {
     text += "f 1 2 3\n";
     const std::vector<std::string> errors = parse_errors(text);
     ASSERT_EQ(errors.size(), kMaxObjErrors + 1);
-    EXPECT_EQ(errors[19],
-              "test.obj:20: 'v' needs 3 numbers, got '1 2' "
-              "(x y z, optionally followed by w or r g b)");
+    EXPECT_EQ(errors[19], "test.obj:20: 'v' needs 3 numbers, got '1 2' "
+                          "(x y z, optionally followed by w or r g b)");
     EXPECT_EQ(errors[20], "test.obj: ... and 10 more errors");
 }
 
 TEST(ObjLoaderTest, UnreadableFilesSayWhy) {
-    EXPECT_EQ(
-        load_obj(kData + "missing.obj").errors,
-        std::vector<std::string>{kData + "missing.obj: cannot open: No such file or directory"});
-    EXPECT_EQ(
-        load_obj(kData).errors,
-        std::vector<std::string>{kData + ": cannot open: it is a directory, not an OBJ file"});
+    EXPECT_EQ(load_obj(kData + "missing.obj").errors,
+              std::vector<std::string>{kData + "missing.obj: cannot open: No such file or directory"});
+    EXPECT_EQ(load_obj(kData).errors,
+              std::vector<std::string>{kData + ": cannot open: it is a directory, not an OBJ file"});
     EXPECT_EQ(parse_errors(""),
-              std::vector<std::string>{
-                  "test.obj: no faces (an OBJ mesh needs 'f' lines, e.g. 'f 1 2 3')"});
+              std::vector<std::string>{"test.obj: no faces (an OBJ mesh needs 'f' lines, e.g. 'f 1 2 3')"});
 }
 
 TEST(ObjLoaderTest, LongQuotedTextIsCut) {
     const std::vector<std::string> errors = parse_errors(std::string(1000, 'x') + "\nf 1 2 3\n");
     ASSERT_FALSE(errors.empty());
-    EXPECT_EQ(errors[0],
-              "test.obj:1: unknown keyword '" + std::string(40, 'x') +
-                  "...' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
+    EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(40, 'x') +
+                             "...' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
 }
 
 TEST(ObjLoaderTest, LargeGridLoadsInOnePass) {
     constexpr int kSide = 200;  // 40 000 vertices, about 80 000 triangles
     std::string text;
     for (int j = 0; j < kSide; ++j) {
-        for (int i = 0; i < kSide; ++i)
-            text += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
+        for (int i = 0; i < kSide; ++i) text += "v " + std::to_string(i) + " " + std::to_string(j) + " 0\n";
     }
     for (int j = 0; j + 1 < kSide; ++j) {
         for (int i = 0; i + 1 < kSide; ++i) {
             const int a = j * kSide + i + 1;
-            text += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " +
-                    std::to_string(a + kSide + 1) + " " + std::to_string(a + kSide) + "\n";
+            text += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + kSide + 1) + " " +
+                    std::to_string(a + kSide) + "\n";
         }
     }
     const Mesh mesh = parse_ok(text);
@@ -231,9 +218,8 @@ TEST(ObjLoaderTest, LargeGridLoadsInOnePass) {
 TEST(ObjLoaderTest, DamagedFilesNeverCrashOrGiveNaN) {
     // A small valid file with random bytes overwritten: either errors and no mesh, or a mesh
     // that is finite with unit normals.
-    const std::string original =
-        "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 2\nvn 0 0 -1\nvn 1 1 0\n"
-        "f 1//1 2//1 3//2 4//2\nf -1 -2 -3\n";
+    const std::string original = "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 2\nvn 0 0 -1\nvn 1 1 0\n"
+                                 "f 1//1 2//1 3//2 4//2\nf -1 -2 -3\n";
     const std::string alphabet = "0123456789-+./ eEnaifvtx#\n\t";
     std::mt19937 random(12345);
     for (int trial = 0; trial < 2000; ++trial) {

@@ -15,11 +15,12 @@ TEST(Params, EveryNameIsUniqueAndFindable) {
 }
 
 TEST(Params, TheLightingModelSceneAndCameraKeysExist) {
-    for (const char* key : {"shading", "lighting", "exponent", "blinn_exponent", "viewer", "space", "normal_transform",
-                            "scale", "rotate", "translate", "mesh", "tessellation", "light.position", "light.attach",
-                            "light.color", "material.color", "material.ka", "material.kd", "material.ks",
-                            "camera.eye", "camera.target", "camera.up", "camera.fov", "camera.near", "camera.far",
-                            "background"})
+    for (const char* key :
+         {"shading",          "lighting",     "exponent",      "blinn_exponent", "viewer",      "space",
+          "normal_transform", "scale",        "rotate",        "translate",      "mesh",        "tessellation",
+          "light.position",   "light.attach", "light.color",   "material.color", "material.ka", "material.kd",
+          "material.ks",      "camera.eye",   "camera.target", "camera.up",      "camera.fov",  "camera.near",
+          "camera.far",       "background"})
         EXPECT_NE(find_param(key), nullptr) << key;
 }
 
@@ -107,7 +108,8 @@ TEST(Params, FormatRoundTripsExactly) {
 
 TEST(Params, StateTextReportsFileAndLine) {
     LabState s;
-    const auto errors = apply_state_text(s, "# a comment\n\nshading=flat  # trailing\nspace=screen\nfoo=1\n", "my.state");
+    const auto errors = apply_state_text(s, "# a comment\n\nshading=flat  # trailing\nspace=screen\nfoo=1\n",
+                                         "my.state");
     ASSERT_EQ(errors.size(), 2u);
     EXPECT_EQ(errors[0], "my.state:4: space: 'screen' is not accepted: expected one of object, world, eye, clip");
     EXPECT_EQ(errors[1], "my.state:5: unknown key 'foo' (see `shadelab params` for the accepted keys)");
@@ -125,7 +127,7 @@ TEST(Params, ValidateCatchesRelationsBetweenParameters) {
     EXPECT_NE(errors[0].find("camera.near"), std::string::npos);
     EXPECT_NE(errors[1].find("camera.eye and camera.target"), std::string::npos);
     LabState t;
-    t.camera.up = {0, 0, 1};   // parallel to the default view direction
+    t.camera.up = {0, 0, 1};  // parallel to the default view direction
     EXPECT_EQ(validate(t).size(), 1u);
 }
 

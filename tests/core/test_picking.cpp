@@ -38,7 +38,7 @@ TEST(Picking, HitPointLiesOnTheTransformedSurface) {
     for (glm::ivec2 pixel : {glm::ivec2{400, 300}, glm::ivec2{500, 280}, glm::ivec2{330, 320}}) {
         const Readout r = make_readout(s, sphere, {800, 600}, pixel);
         ASSERT_TRUE(r.hit) << pixel.x;
-        EXPECT_NEAR(glm::length(r.at.object_position), 1.0f, 1e-3f);   // on the unit sphere, in object space
+        EXPECT_NEAR(glm::length(r.at.object_position), 1.0f, 1e-3f);  // on the unit sphere, in object space
         const glm::vec3 world = model * glm::vec4(r.at.object_position, 1.0f);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(world[i], r.at.world_position[i], 1e-4f);
         // and on the ray through the pixel
@@ -50,7 +50,7 @@ TEST(Picking, HitPointLiesOnTheTransformedSurface) {
 
 TEST(Picking, ReadoutSaysWhenThePointFacesAwayFromTheLight) {
     LabState s;
-    s.light.position = {0, 0, -5};   // behind the sphere
+    s.light.position = {0, 0, -5};  // behind the sphere
     const Readout r = make_readout(s, make_sphere(32), {800, 600}, glm::ivec2{400, 300});
     ASSERT_TRUE(r.hit);
     EXPECT_TRUE(r.faces_away_from_light);

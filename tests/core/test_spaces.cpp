@@ -77,7 +77,7 @@ TEST(Spaces, ClipSpaceDistortsTheAngles) {
     const SurfaceSample clip = sample(state_in(Space::Clip, uniform, Viewer::Infinite));
     EXPECT_GT(std::abs(clip.terms.n_dot_l - eye.terms.n_dot_l), 0.01f);
     const LightingFrame f = make_lighting_frame(state_in(Space::Clip, uniform, Viewer::Local), 1.0f);
-    EXPECT_FALSE(f.local_viewer);   // the eye is at infinity in clip space
+    EXPECT_FALSE(f.local_viewer);  // the eye is at infinity in clip space
     EXPECT_EQ(f.view_dir, glm::vec3(0, 0, -1));
 }
 
@@ -105,7 +105,8 @@ TEST(Spaces, LightAttachment) {
 
 TEST(Spaces, SingularModelNeverGivesNaN) {
     for (Space space : {Space::Object, Space::World, Space::Eye, Space::Clip})
-        for (NormalTransform nt : {NormalTransform::InverseTranspose, NormalTransform::Model, NormalTransform::Cofactor}) {
+        for (NormalTransform nt :
+             {NormalTransform::InverseTranspose, NormalTransform::Model, NormalTransform::Cofactor}) {
             LabState s = state_in(space, {1, 0, 1}, Viewer::Local);
             s.normal_transform = nt;
             const LightingFrame f = make_lighting_frame(s, 1.0f);
@@ -140,7 +141,7 @@ TEST(Shading, GouraudInterpolatesClampedVertexColoursFlatUsesTheFaceNormal) {
     flat.shading = Shading::Flat;
     const SurfaceSample a = shade_surface(flat, f, mesh, 0, {1, 0, 0});
     const SurfaceSample c = shade_surface(flat, f, mesh, 0, {0.1f, 0.1f, 0.8f});
-    EXPECT_EQ(a.color, c.color);   // one colour for the whole triangle
+    EXPECT_EQ(a.color, c.color);  // one colour for the whole triangle
     const glm::vec3 face = glm::normalize(f.normal_to_space * mesh.face_normal(0));
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.n[i], face[i], 1e-6f);
 }

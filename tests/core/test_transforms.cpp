@@ -9,8 +9,8 @@ using namespace shadelab;
 namespace {
 void expect_parallel(glm::vec3 a, glm::vec3 b, float sign = 1.0f) {
     const glm::vec3 ua = glm::normalize(a), ub = glm::normalize(b);
-    EXPECT_NEAR(glm::dot(ua, ub), sign, 1e-5f) << "(" << a.x << "," << a.y << "," << a.z << ") vs (" << b.x << ","
-                                               << b.y << "," << b.z << ")";
+    EXPECT_NEAR(glm::dot(ua, ub), sign, 1e-5f)
+        << "(" << a.x << "," << a.y << "," << a.z << ") vs (" << b.x << "," << b.y << "," << b.z << ")";
 }
 LabState with_scale(glm::vec3 scale) {
     LabState s;
@@ -87,8 +87,8 @@ TEST(Transforms, TheFieldOfViewSpansTheShorterSide) {
     camera.fov = 60.0f;
     const float t = std::tan(glm::radians(30.0f));
     const glm::mat4 wide = projection_matrix(camera, 2.0f), tall = projection_matrix(camera, 0.5f);
-    EXPECT_NEAR(wide[1][1], 1.0f / t, 1e-5f);          // vertical: the shorter side
+    EXPECT_NEAR(wide[1][1], 1.0f / t, 1e-5f);  // vertical: the shorter side
     EXPECT_NEAR(wide[0][0], 1.0f / (2.0f * t), 1e-5f);
-    EXPECT_NEAR(tall[0][0], 1.0f / t, 1e-5f);          // horizontal: now the shorter side
+    EXPECT_NEAR(tall[0][0], 1.0f / t, 1e-5f);  // horizontal: now the shorter side
     EXPECT_NEAR(tall[1][1], 1.0f / (2.0f * t), 1e-5f);
 }

@@ -9,8 +9,8 @@
 
 namespace shadelab::test {
 
-constexpr int kGoldenTolerance = 3;         // per channel, 0..255
-constexpr double kGoldenBudget = 0.001;     // fraction of pixels allowed to exceed it
+constexpr int kGoldenTolerance = 3;      // per channel, 0..255
+constexpr double kGoldenBudget = 0.001;  // fraction of pixels allowed to exceed it
 
 // tests/golden in the source tree.
 std::filesystem::path golden_directory();

@@ -38,8 +38,9 @@ std::vector<std::string> extra_arguments(const fs::path& state_file) {
         if (line.rfind("#!", 0) == 0) {
             std::istringstream words(line.substr(2));
             for (std::string word; words >> word;)
-                args.push_back(!args.empty() && args.back() == "--lesson" ? (fs::path(SHADELAB_SOURCE_DIR) / word).string()
-                                                                          : word);
+                args.push_back(!args.empty() && args.back() == "--lesson"
+                                   ? (fs::path(SHADELAB_SOURCE_DIR) / word).string()
+                                   : word);
         }
     return args;
 }
@@ -57,7 +58,8 @@ TEST_P(Golden, MatchesTheReviewedImage) {
     const fs::path actual_file = output_dir / (name + ".actual.png");
 
     std::vector<std::string> args = extra_arguments(state_file);
-    for (const std::string& a : {std::string("--state"), state_file.string(), std::string("--out"), actual_file.string()})
+    for (const std::string& a :
+         {std::string("--state"), state_file.string(), std::string("--out"), actual_file.string()})
         args.push_back(a);
     std::vector<std::string> errors;
     const RenderOptions options = parse_render_options(args, errors);
@@ -76,7 +78,9 @@ TEST_P(Golden, MatchesTheReviewedImage) {
 }
 
 // Without state files there would be no test above to fail.
-TEST(GoldenFiles, ThereAreStatesToRender) { EXPECT_FALSE(golden_names().empty()) << "no .state file in " << kGoldenDir; }
+TEST(GoldenFiles, ThereAreStatesToRender) {
+    EXPECT_FALSE(golden_names().empty()) << "no .state file in " << kGoldenDir;
+}
 
 INSTANTIATE_TEST_SUITE_P(Goldens, Golden, ::testing::ValuesIn(golden_names()),
                          [](const ::testing::TestParamInfo<std::string>& golden) { return golden.param; });

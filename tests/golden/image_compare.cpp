@@ -22,7 +22,7 @@ ImageComparison compare_images(const Image& expected, const Image& actual, int t
                 ++c.differing_pixels;
                 d[0] = 255, d[1] = 0, d[2] = 0;
             } else {
-                const auto grey = std::uint8_t((a[0] + a[1] + a[2]) / 9);   // a third of the luminance
+                const auto grey = std::uint8_t((a[0] + a[1] + a[2]) / 9);  // a third of the luminance
                 d[0] = d[1] = d[2] = grey;
             }
             d[3] = 255;

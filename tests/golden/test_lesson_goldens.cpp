@@ -47,8 +47,7 @@ std::set<std::string> step_images_of(const fs::path& folder, const std::string& 
     const std::string prefix = stem + "-step";
     for (const auto& entry : fs::directory_iterator(folder)) {
         const std::string name = entry.path().filename().string();
-        if (name.rfind(prefix, 0) == 0 && name.size() > 4 && name.substr(name.size() - 4) == ".png")
-            names.insert(name);
+        if (name.rfind(prefix, 0) == 0 && name.size() > 4 && name.substr(name.size() - 4) == ".png") names.insert(name);
     }
     return names;
 }
@@ -80,7 +79,8 @@ TEST_P(LessonGoldens, EveryStepMatchesItsReviewedImage) {
         SHADELAB_EXE, {"shots", lesson_file.string(), "--out-dir", kShotDir.string(), "--size", kShotSize}, {},
         std::chrono::seconds(300));
     ASSERT_EQ(run.exit_code, 0) << "shadelab shots " << lesson_file.string() << " failed (signal " << run.signal
-                                << (run.timed_out ? ", timed out" : "") << "):\n" << run.err;
+                                << (run.timed_out ? ", timed out" : "") << "):\n"
+                                << run.err;
 
     std::set<std::string> expected_goldens;
     if (test::updating_goldens()) fs::create_directories(kLessonGoldenDir);
@@ -118,22 +118,25 @@ TEST_P(LessonGoldens, EveryStepMatchesItsReviewedImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, LessonGoldens, ::testing::ValuesIn(lesson_stems()),
-                         [](const ::testing::TestParamInfo<std::string>& lesson) { return test_name_for(lesson.param); });
+                         [](const ::testing::TestParamInfo<std::string>& lesson) {
+                             return test_name_for(lesson.param);
+                         });
 
 // Without lessons there would be no test above to fail.
-TEST(LessonGoldenFiles, ThereAreLessonsToShoot) { EXPECT_FALSE(lesson_stems().empty()) << "no lesson in " << kLessonDir.string(); }
+TEST(LessonGoldenFiles, ThereAreLessonsToShoot) {
+    EXPECT_FALSE(lesson_stems().empty()) << "no lesson in " << kLessonDir.string();
+}
 
 // A golden whose lesson file is gone (renamed or deleted) belongs to no test above.
 TEST(LessonGoldenFiles, EachBelongsToALesson) {
     const std::vector<std::string> stems = lesson_stems();
     ASSERT_TRUE(fs::is_directory(kLessonGoldenDir) || test::updating_goldens())
         << kLessonGoldenDir.string() << " is missing: run ./lab update-goldens and review the images";
-    if (!fs::is_directory(kLessonGoldenDir)) return;   // updating: the lesson tests create it
+    if (!fs::is_directory(kLessonGoldenDir)) return;  // updating: the lesson tests create it
     for (const auto& entry : fs::directory_iterator(kLessonGoldenDir)) {
         const std::string name = entry.path().filename().string();
-        const bool has_lesson = std::any_of(stems.begin(), stems.end(), [&](const std::string& stem) {
-            return name.rfind(stem + "-step", 0) == 0;
-        });
+        const bool has_lesson = std::any_of(
+            stems.begin(), stems.end(), [&](const std::string& stem) { return name.rfind(stem + "-step", 0) == 0; });
         if (has_lesson) continue;
         if (test::updating_goldens()) {
             fs::remove(entry.path());

@@ -43,16 +43,16 @@ TEST(ApplyStep, StepsAreSelfContained) {
     expected.scale = {1.0f, 0.5f, 1.0f};
     expected.normal_transform = NormalTransform::Model;
     const LabState second = apply_step(LabState{}, lesson, 1);
-    EXPECT_EQ(second, expected);   // nothing of step 1 (lighting, mesh, pick) carries over
+    EXPECT_EQ(second, expected);  // nothing of step 1 (lighting, mesh, pick) carries over
     EXPECT_EQ(apply_step(LabState{}, lesson, 2), LabState{});
-    EXPECT_EQ(apply_step(LabState{}, lesson, 1), second);   // "reset this step" is the same every time
+    EXPECT_EQ(apply_step(LabState{}, lesson, 1), second);  // "reset this step" is the same every time
 }
 
 TEST(ApplyStep, KeepsWhatTheBaseSetsAndTheStepDoesNot) {
     const Lesson lesson = good_lesson();
     LabState base;
     base.background = {1.0f, 1.0f, 1.0f};
-    base.mesh = "models/elsewhere.obj";   // not the step's: left alone
+    base.mesh = "models/elsewhere.obj";  // not the step's: left alone
     const LabState state = apply_step(base, lesson, 2);
     EXPECT_EQ(state, base);
     EXPECT_EQ(apply_step(base, lesson, 0).background, base.background);

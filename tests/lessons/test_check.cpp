@@ -12,9 +12,11 @@ using namespace shadelab;
 
 namespace {
 
-const Task kBlinnTask{"Match the highlights", "Yes.", "Drag alpha'.",
-                      {{"blinn_exponent", 100.0f, 160.0f, std::nullopt},
-                       {"lighting", std::nullopt, std::nullopt, "blinn-phong"}}};
+const Task kBlinnTask{
+    "Match the highlights",
+    "Yes.",
+    "Drag alpha'.",
+    {{"blinn_exponent", 100.0f, 160.0f, std::nullopt}, {"lighting", std::nullopt, std::nullopt, "blinn-phong"}}};
 
 std::vector<std::string> messages(const CheckResult& result) {
     std::vector<std::string> lines;
@@ -53,7 +55,7 @@ TEST(EvaluateTask, PassesOnlyWhenAllHold) {
     CheckResult result = evaluate_task(kBlinnTask, state, Readout{});
     EXPECT_FALSE(result.passed);
     EXPECT_TRUE(result.requirements[1].holds);
-    state.blinn_exponent = 160.0f;   // the bounds are inclusive
+    state.blinn_exponent = 160.0f;  // the bounds are inclusive
     result = evaluate_task(kBlinnTask, state, Readout{});
     EXPECT_TRUE(result.passed);
     EXPECT_EQ(messages(result), (std::vector<std::string>{"blinn_exponent is 160, needs 100..160",
@@ -63,7 +65,9 @@ TEST(EvaluateTask, PassesOnlyWhenAllHold) {
 }
 
 TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
-    const Task task{"t", "", "",
+    const Task task{"t",
+                    "",
+                    "",
                     {{"material.ks", 0.6f, std::nullopt, std::nullopt},
                      {"tessellation", std::nullopt, 32.0f, std::nullopt},
                      {"show.lobe_plot", std::nullopt, std::nullopt, "on"},
@@ -71,10 +75,10 @@ TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
                      {"mesh", std::nullopt, std::nullopt, "teapot"}}};
     LabState state;
     EXPECT_EQ(messages(evaluate_task(task, state, Readout{})),
-              (std::vector<std::string>{"material.ks is 0.5, needs at least 0.6", "tessellation is 64, needs at most 32",
-                                        "show.lobe_plot is off, needs on", "scale is 1,1,1, needs 1,0.5,1",
-                                        "mesh is sphere, needs teapot"}));
-    state.material.ks = 0.6f;   // 0.6 as a float, compared as a float
+              (std::vector<std::string>{"material.ks is 0.5, needs at least 0.6",
+                                        "tessellation is 64, needs at most 32", "show.lobe_plot is off, needs on",
+                                        "scale is 1,1,1, needs 1,0.5,1", "mesh is sphere, needs teapot"}));
+    state.material.ks = 0.6f;  // 0.6 as a float, compared as a float
     state.tessellation = 32;
     state.show.lobe_plot = true;
     state.scale = {1.0f, 0.5f, 1.0f};
@@ -83,16 +87,18 @@ TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
 }
 
 TEST(EvaluateTask, ReadoutValuesAreUndefinedWithNothingPicked) {
-    const Task task{"t", "", "",
+    const Task task{"t",
+                    "",
+                    "",
                     {{"readout.hit", std::nullopt, std::nullopt, "on"},
                      {"readout.n_dot_l", 0.5f, std::nullopt, std::nullopt},
                      {"readout.faces_away_from_light", std::nullopt, std::nullopt, "off"}}};
     const CheckResult nothing = evaluate_task(task, LabState{}, Readout{});
     EXPECT_FALSE(nothing.passed);
-    EXPECT_EQ(messages(nothing), (std::vector<std::string>{
-                                     "readout.hit is off, needs on",
-                                     "readout.n_dot_l is undefined (nothing picked), needs at least 0.5",
-                                     "readout.faces_away_from_light is undefined (nothing picked), needs off"}));
+    EXPECT_EQ(messages(nothing),
+              (std::vector<std::string>{"readout.hit is off, needs on",
+                                        "readout.n_dot_l is undefined (nothing picked), needs at least 0.5",
+                                        "readout.faces_away_from_light is undefined (nothing picked), needs off"}));
 
     EXPECT_TRUE(evaluate_task(task, LabState{}, hit_readout(0.75f)).passed);
     EXPECT_EQ(messages(evaluate_task(task, LabState{}, hit_readout(-0.25f))),
@@ -101,20 +107,23 @@ TEST(EvaluateTask, ReadoutValuesAreUndefinedWithNothingPicked) {
 }
 
 TEST(EvaluateTask, WorksOnARealReadout) {
-    LabState state;   // sphere seen from +z, light up and to the right
+    LabState state;  // sphere seen from +z, light up and to the right
     const Mesh mesh = make_builtin_mesh(state.mesh, state.tessellation);
     const glm::ivec2 size{64, 64};
     const Readout readout = make_readout(state, mesh, size, size / 2);
     ASSERT_TRUE(readout.hit);
-    const Task task{"t", "", "", {{"readout.n_dot_l", 0.0f, 1.0f, std::nullopt},
-                                  {"readout.specular_factor", 0.0f, 1.0f, std::nullopt}}};
+    const Task task{
+        "t",
+        "",
+        "",
+        {{"readout.n_dot_l", 0.0f, 1.0f, std::nullopt}, {"readout.specular_factor", 0.0f, 1.0f, std::nullopt}}};
     const CheckResult result = evaluate_task(task, state, readout);
     EXPECT_TRUE(result.passed);
     // Shown as the panel prints numbers: three decimals at most, trailing zeros dropped.
     const std::string n_dot_l = result.requirements[0].value;
     EXPECT_LE(n_dot_l.size() - n_dot_l.find('.'), 4u) << n_dot_l;
     EXPECT_NEAR(std::stof(n_dot_l), readout.sample.terms.n_dot_l, 0.0005f);
-    EXPECT_LT(readout.sample.terms.specular_factor, 0.0005f);   // far from the highlight: 1e-9 reads "0"
+    EXPECT_LT(readout.sample.terms.specular_factor, 0.0005f);  // far from the highlight: 1e-9 reads "0"
     EXPECT_EQ(result.requirements[1].value, "0");
 }
 
@@ -147,8 +156,8 @@ TEST(CheckKeys, TextFormsFollowTheParameter) {
 
 TEST(EvaluateQuestion, SaysWhetherCorrectWithTheExplanation) {
     const Question question{"Which matrix transforms normals correctly?",
-                              {{"M", false, "M tilts normals under a nonuniform scale."},
-                               {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
+                            {{"M", false, "M tilts normals under a nonuniform scale."},
+                             {"M^-T", true, "It keeps normals perpendicular to transformed tangents."}}};
     const QuestionResult wrong = evaluate_question(question, 0);
     EXPECT_FALSE(wrong.correct);
     EXPECT_EQ(wrong.explanation, "M tilts normals under a nonuniform scale.");

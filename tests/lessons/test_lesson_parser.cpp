@@ -117,11 +117,11 @@ TEST(LessonParser, GoodLessonParsesWithEveryField) {
     EXPECT_EQ(first.highlight, (std::vector<std::string>{"lighting", "blinn_exponent"}));
     EXPECT_EQ(first.pick, glm::vec3(0.35f, 0.45f, 0.82f));
     const std::vector<Assignment> state{
-        {"lighting", "blinn-phong"},    {"exponent", "32"},          {"camera.eye", "0,0,3"},
-        {"camera.target", "0,0.5,0"},   {"show.lobe_plot", "true"},  {"material.ks", "0.75"},
+        {"lighting", "blinn-phong"},        {"exponent", "32"},         {"camera.eye", "0,0,3"},
+        {"camera.target", "0,0.5,0"},       {"show.lobe_plot", "true"}, {"material.ks", "0.75"},
         {"mesh", "models/tetrahedron.obj"}, {"light.attach", "camera"},
     };
-    EXPECT_EQ(first.state, state);   // in the order of the file, whatever the TOML spelling
+    EXPECT_EQ(first.state, state);  // in the order of the file, whatever the TOML spelling
     ASSERT_TRUE(first.check && std::holds_alternative<Task>(*first.check));
     const Task& task = std::get<Task>(*first.check);
     EXPECT_EQ(task.task, "Make the Blinn-Phong highlight as small as the Phong one.");
@@ -130,7 +130,7 @@ TEST(LessonParser, GoodLessonParsesWithEveryField) {
     const std::vector<Requirement> requirements{
         {"blinn_exponent", 100.0f, 160.5f, std::nullopt},
         {"lighting", std::nullopt, std::nullopt, "blinn-phong"},
-        {"show.lobe_plot", std::nullopt, std::nullopt, "on"},   // normalised to the text form
+        {"show.lobe_plot", std::nullopt, std::nullopt, "on"},  // normalised to the text form
         {"readout.n_dot_h", 0.9f, std::nullopt, std::nullopt},
     };
     EXPECT_EQ(task.requirements, requirements);
@@ -174,8 +174,9 @@ TEST(LessonParser, EveryBadLessonFileHasExpectedErrors) {
 TEST(LessonParser, ParseUsesTheGivenFileForMessagesAndPaths) {
     const std::string text = "title = \"T\"\n[[step]]\ntitle = \"S\"\ntext = \"x\"\n[step.state]\nmesh = \"m.obj\"\n";
     const LessonLoadResult missing = parse_lesson(text, "/no/such/folder/lesson.toml");
-    EXPECT_EQ(missing.errors, (std::vector<std::string>{"/no/such/folder/lesson.toml:6:8: step 1 state: mesh 'm.obj' "
-                                                        "does not exist (OBJ paths are relative to the lesson's folder)"}));
+    EXPECT_EQ(missing.errors,
+              (std::vector<std::string>{"/no/such/folder/lesson.toml:6:8: step 1 state: mesh 'm.obj' "
+                                        "does not exist (OBJ paths are relative to the lesson's folder)"}));
     TempFolder folder;
     folder.write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     const LessonLoadResult found = parse_lesson(text, folder.path() / "lesson.toml");
@@ -199,8 +200,8 @@ fov = 60
 )",
                                                  "lesson.toml");
     ASSERT_TRUE(result.lesson) << result.errors.front();
-    const std::vector<Assignment> expected{{"tessellation", "12"}, {"material.kd", "0.25"},
-                                           {"show.split", "false"},  {"scale", "1,-2.5,3"},
+    const std::vector<Assignment> expected{{"tessellation", "12"},       {"material.kd", "0.25"},
+                                           {"show.split", "false"},      {"scale", "1,-2.5,3"},
                                            {"light.color", "1, 0.5, 0"}, {"camera.fov", "60"}};
     EXPECT_EQ(result.lesson->steps[0].state, expected);
 }

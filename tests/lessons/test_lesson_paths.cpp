@@ -36,8 +36,7 @@ TEST(LessonPaths, BuiltInShapesAndFilesInsideTheFolderAreAccepted) {
 
 TEST(LessonPaths, PathsLeavingTheFolderAreRefused) {
     Folders f;
-    const std::string leaves =
-        " leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)";
+    const std::string leaves = " leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)";
     EXPECT_EQ(check_lesson_mesh(f.lesson, "../outside/x.obj"), "mesh '../outside/x.obj'" + leaves);
     EXPECT_EQ(check_lesson_mesh(f.lesson, "models/../../outside/x.obj"), "mesh 'models/../../outside/x.obj'" + leaves);
     const std::string absolute = (f.root.path() / "outside" / "x.obj").string();
@@ -52,8 +51,9 @@ TEST(LessonPaths, SymlinksLeadingOutsideAreRefused) {
     Folders f;
     fs::create_directory_symlink(f.root.path() / "outside", f.root.path() / "lesson" / "linked");
     fs::create_symlink(f.root.path() / "outside" / "x.obj", f.root.path() / "lesson" / "file_link.obj");
-    EXPECT_EQ(check_lesson_mesh(f.lesson, "linked/x.obj"),
-              "mesh 'linked/x.obj' leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)");
+    EXPECT_EQ(
+        check_lesson_mesh(f.lesson, "linked/x.obj"),
+        "mesh 'linked/x.obj' leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)");
     EXPECT_EQ(check_lesson_mesh(f.lesson, "file_link.obj"),
               "mesh 'file_link.obj' leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson "
               "file)");
@@ -66,8 +66,9 @@ TEST(LessonPaths, OtherProblemsAreNamed) {
     Folders f;
     fs::create_directory(f.root.path() / "lesson" / "folder.obj");
     EXPECT_EQ(check_lesson_mesh(f.lesson, "folder.obj"), "mesh 'folder.obj' is not a file (expected an .obj file)");
-    EXPECT_EQ(check_lesson_mesh(f.lesson, "bunny.ply"),
-              "mesh 'bunny.ply' is not accepted (expected sphere, torus, cube, plane, teapot or a path to an .obj file)");
+    EXPECT_EQ(
+        check_lesson_mesh(f.lesson, "bunny.ply"),
+        "mesh 'bunny.ply' is not accepted (expected sphere, torus, cube, plane, teapot or a path to an .obj file)");
     EXPECT_EQ(check_lesson_mesh(f.lesson, "gone.obj"),
               "mesh 'gone.obj' does not exist (OBJ paths are relative to the lesson's folder)");
 }
@@ -75,12 +76,12 @@ TEST(LessonPaths, OtherProblemsAreNamed) {
 TEST(LessonPaths, TheParserRefusesEscapesWithFileAndLine) {
     Folders f;
     fs::create_directory_symlink(f.root.path() / "outside", f.root.path() / "lesson" / "linked");
-    const fs::path file =
-        f.root.write("lesson/lesson.toml", "title = \"T\"\n[[step]]\ntitle = \"S\"\ntext = \"x\"\n"
-                                           "[step.state]\nmesh = \"linked/x.obj\"\n");
+    const fs::path file = f.root.write("lesson/lesson.toml", "title = \"T\"\n[[step]]\ntitle = \"S\"\ntext = \"x\"\n"
+                                                             "[step.state]\nmesh = \"linked/x.obj\"\n");
     EXPECT_EQ(load_lesson(file).errors,
-              (std::vector<std::string>{file.string() + ":6:8: step 1 state: mesh 'linked/x.obj' leaves the lesson's "
-                                                        "folder (OBJ paths must stay inside the folder of the lesson file)"}));
+              (std::vector<std::string>{file.string() +
+                                        ":6:8: step 1 state: mesh 'linked/x.obj' leaves the lesson's "
+                                        "folder (OBJ paths must stay inside the folder of the lesson file)"}));
 }
 
 TEST(LessonPaths, ResolvedAgainstTheLessonsFolder) {

@@ -63,11 +63,11 @@ TEST(LessonPlayer, EachStepReplacesTheStateWithItsOwn) {
     LabState state;
     player.go_to(0, state);
     EXPECT_EQ(state.lighting, Lighting::BlinnPhong);
-    state.exponent = 3.0f;   // the student plays
+    state.exponent = 3.0f;  // the student plays
     player.next(state);
     EXPECT_EQ(player.step(), 1u);
     EXPECT_EQ(state.shading, Shading::Flat);
-    EXPECT_EQ(state.lighting, LabState{}.lighting);   // nothing of step 1 is left
+    EXPECT_EQ(state.lighting, LabState{}.lighting);  // nothing of step 1 is left
     EXPECT_EQ(state.exponent, LabState{}.exponent);
     state.shading = Shading::Phong;
     player.reset_step(state);
@@ -100,11 +100,11 @@ TEST(LessonPlayer, ATaskPassesWhenItsConditionHoldsAndStaysPassed) {
     state.blinn_exponent = 120.0f;
     EXPECT_TRUE(player.update_task(state, Readout{})->passed);
     EXPECT_TRUE(player.passed(0));
-    state.blinn_exponent = 10.0f;   // undoing it later does not take the pass away
+    state.blinn_exponent = 10.0f;  // undoing it later does not take the pass away
     EXPECT_FALSE(player.update_task(state, Readout{})->passed);
     EXPECT_TRUE(player.passed(0));
     player.next(state);
-    EXPECT_EQ(player.update_task(state, Readout{}), nullptr);   // no check on step 2
+    EXPECT_EQ(player.update_task(state, Readout{}), nullptr);  // no check on step 2
 }
 
 TEST(LessonPlayer, AnswersSayWhetherTheyAreRightAndWhy) {
@@ -112,7 +112,7 @@ TEST(LessonPlayer, AnswersSayWhetherTheyAreRightAndWhy) {
     LessonPlayer player(lesson_in(folder), std::nullopt);
     LabState state;
     player.go_to(0, state);
-    EXPECT_THROW(player.answer(0), std::logic_error);   // step 1 is a task
+    EXPECT_THROW(player.answer(0), std::logic_error);  // step 1 is a task
     player.go_to(2, state);
     const QuestionResult wrong = player.answer(0);
     EXPECT_FALSE(wrong.correct);
@@ -150,7 +150,7 @@ TEST(LessonPlayer, WithoutAProgressFileNothingIsWritten) {
     player.go_to(2, state);
     player.answer(1);
     EXPECT_TRUE(player.passed(2));
-    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()), {}), 1);   // only the lesson
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()), {}), 1);  // only the lesson
 }
 
 TEST(LessonPlayer, AnUnwritableProgressFileIsReportedNotFatal) {

@@ -27,12 +27,13 @@ TEST(LessonShelf, ListsTheFolderInNameOrderAndSkipsBrokenFiles) {
     EXPECT_EQ(shelf[0].title, "First");
     EXPECT_EQ(shelf[1].title, "Second");
     EXPECT_EQ(shelf_index(shelf, first), 0u);
-    EXPECT_EQ(shelf_index(shelf, folder.path() / "." / "02-b.toml"), 1u);   // however it is named
+    EXPECT_EQ(shelf_index(shelf, folder.path() / "." / "02-b.toml"), 1u);  // however it is named
     EXPECT_EQ(shelf_index(shelf, folder.path() / "03-broken.toml"), shelf.size());
 }
 
 TEST(LessonShelf, TheShippedLessonsAreInTeachingOrder) {
-    const std::vector<ShelfEntry> shelf = lessons_beside(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons" / "01-welcome.toml");
+    const std::vector<ShelfEntry> shelf = lessons_beside(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons" /
+                                                         "01-welcome.toml");
     ASSERT_GE(shelf.size(), 10u);
     EXPECT_EQ(shelf.front().file.filename(), "01-welcome.toml");
     EXPECT_EQ(shelf.back().file.filename(), "10-review-quiz.toml");

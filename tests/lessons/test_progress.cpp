@@ -62,10 +62,8 @@ TEST(ProgressFile, FollowsTheXdgDataHome) {
     const std::string saved = xdg ? xdg : "";
     ::setenv("XDG_DATA_HOME", "/tmp/xdg-test", 1);
     EXPECT_EQ(default_progress_file(), fs::path("/tmp/xdg-test/shadelab/progress.toml"));
-    if (xdg)
-        ::setenv("XDG_DATA_HOME", saved.c_str(), 1);
-    else
-        ::unsetenv("XDG_DATA_HOME");
+    if (xdg) ::setenv("XDG_DATA_HOME", saved.c_str(), 1);
+    else ::unsetenv("XDG_DATA_HOME");
 }
 
 TEST(ProgressFile, LessonsAreKeyedByTheirCanonicalPath) {
@@ -81,13 +79,13 @@ TEST(ProgressFile, LessonsAreKeyedByTheirCanonicalPath) {
 
 TEST(Progress, RoundTrips) {
     TempFolder folder;
-    const fs::path file = folder.path() / "data" / "shadelab" / "progress.toml";   // folders are created
+    const fs::path file = folder.path() / "data" / "shadelab" / "progress.toml";  // folders are created
     const Progress progress = sample_progress();
     ASSERT_EQ(save_progress(progress, file), std::nullopt);
     const ProgressLoadResult loaded = load_progress(file);
     EXPECT_EQ(loaded.problem, std::nullopt);
     EXPECT_EQ(loaded.progress, progress);
-    EXPECT_EQ(file_names_in(file.parent_path()), std::vector<std::string>{"progress.toml"});   // no temporary left
+    EXPECT_EQ(file_names_in(file.parent_path()), std::vector<std::string>{"progress.toml"});  // no temporary left
 
     ASSERT_EQ(save_progress(Progress{}, file), std::nullopt);
     EXPECT_EQ(load_progress(file).progress, Progress{});
@@ -136,7 +134,7 @@ TEST(Progress, ALiveWritersTemporaryAndOtherFilesAreLeftAlone) {
         "progress.toml.tmp-Ab12Cd",  // not named by a writer's process id
         "progress.toml.tmp-" + std::to_string(ended) + "-Ab12Cd7",
         "progress.toml.tmp--" + std::to_string(ended) + "-Ab12Cd",
-        "other.toml.tmp-" + std::to_string(ended) + "-Ab12Cd",   // another file's
+        "other.toml.tmp-" + std::to_string(ended) + "-Ab12Cd",  // another file's
     };
     for (const std::string& name : kept) folder.write(name, kHalfSaved);
     ASSERT_EQ(load_progress(file).problem, std::nullopt);
@@ -152,18 +150,18 @@ TEST(Progress, SavingReplacesTheFileInsteadOfRewritingIt) {
     const fs::path file = folder.path() / "progress.toml";
     ASSERT_EQ(save_progress(sample_progress(), file), std::nullopt);
     const std::string old_text = read(file);
-    std::ifstream old_reader(file, std::ios::binary);   // a reader that opened the old file
+    std::ifstream old_reader(file, std::ios::binary);  // a reader that opened the old file
     ASSERT_EQ(save_progress(Progress{}, file), std::nullopt);
     std::ostringstream seen;
     seen << old_reader.rdbuf();
-    EXPECT_EQ(seen.str(), old_text);   // still the complete old file: it was renamed over, not truncated
+    EXPECT_EQ(seen.str(), old_text);  // still the complete old file: it was renamed over, not truncated
     EXPECT_NE(read(file), old_text);
 }
 
 TEST(Progress, AFailedSaveReportsAndLeavesNoTemporary) {
     TempFolder folder;
     const fs::path file = folder.path() / "progress.toml";
-    fs::create_directories(file / "in_the_way");   // a non-empty folder where the file should go
+    fs::create_directories(file / "in_the_way");  // a non-empty folder where the file should go
     const auto problem = save_progress(sample_progress(), file);
     ASSERT_TRUE(problem);
     EXPECT_EQ(*problem, file.string() + ": cannot write (replace): Is a directory");
@@ -184,9 +182,11 @@ TEST(Progress, ACorruptFileIsReportedInOneLineAndIgnored) {
     const std::string name = (folder.path() / "progress.toml").string();
     EXPECT_EQ(problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = -1\n"),
               name + ":2:1: progress file is corrupt: step_reached is not an index (an integer >= 0)" + kIgnoring);
-    EXPECT_EQ(problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = 1\npassed_checks = [1, \"x\"]\n"),
-              name + ":5:21: progress file is corrupt: passed_checks holds something other than an index" + kIgnoring);
-    EXPECT_EQ(problem_with("version = 7\n"), name + ":1:11: progress file is corrupt: expected version = 1" + kIgnoring);
+    EXPECT_EQ(
+        problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = 1\npassed_checks = [1, \"x\"]\n"),
+        name + ":5:21: progress file is corrupt: passed_checks holds something other than an index" + kIgnoring);
+    EXPECT_EQ(problem_with("version = 7\n"),
+              name + ":1:11: progress file is corrupt: expected version = 1" + kIgnoring);
     EXPECT_EQ(problem_with("[[lesson]]\n"), name + ":1:1: progress file is corrupt: expected version = 1" + kIgnoring);
     EXPECT_EQ(problem_with("version = 1\nlesson = 3\n"),
               name + ":2:10: progress file is corrupt: lesson is not a list of [[lesson]] tables" + kIgnoring);

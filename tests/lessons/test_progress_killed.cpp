@@ -61,7 +61,7 @@ TEST(ProgressKilled, AKilledSaveLeavesCompleteProgressAndTheNextStartNoTemporary
     std::mt19937 random(20240601);
     std::uniform_int_distribution<std::int64_t> delay_us(0, save_us * 3 / 2 + 50);
     constexpr int kRounds = 60;
-    int inside_a_save = 0;   // kills that left a temporary file: told, not asserted (it depends on timing)
+    int inside_a_save = 0;  // kills that left a temporary file: told, not asserted (it depends on timing)
     for (int round = 0; round < kRounds; ++round) {
         SCOPED_TRACE("round " + std::to_string(round));
         int done[2];

@@ -22,7 +22,7 @@ inline HeadlessGl& headless_gl(glm::ivec2 size) {
         else made.renderer = std::make_unique<Renderer>(find_shader_directory());
         return made;
     }();
-    if (gl.context) gl.context->resize(size);   // also makes it current again after another test's context
+    if (gl.context) gl.context->resize(size);  // also makes it current again after another test's context
     return gl;
 }
 

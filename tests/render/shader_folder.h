@@ -30,7 +30,8 @@ inline int line_of(const std::filesystem::path& file, const std::string& needle)
 }
 
 // Replaces line `line` (1-based) of dir/file.
-inline void replace_line(const std::filesystem::path& dir, const std::string& file, int line, const std::string& replacement) {
+inline void replace_line(const std::filesystem::path& dir, const std::string& file, int line,
+                         const std::string& replacement) {
     std::ifstream in(dir / file);
     std::string text, current;
     for (int n = 1; std::getline(in, current); ++n) text += (n == line ? replacement : current) + "\n";
@@ -39,7 +40,8 @@ inline void replace_line(const std::filesystem::path& dir, const std::string& fi
 }
 
 // A copy of the shaders with the first line of file that contains needle replaced.
-inline std::filesystem::path shaders_with(const std::string& file, const std::string& needle, const std::string& replacement) {
+inline std::filesystem::path shaders_with(const std::string& file, const std::string& needle,
+                                          const std::string& replacement) {
     const std::filesystem::path dir = shader_folder();
     const int line = line_of(dir / file, needle);
     if (line > 0) replace_line(dir, file, line, replacement);

@@ -20,8 +20,8 @@ namespace {
 
 constexpr glm::ivec2 kSize{160, 120};
 constexpr float kTolerance = 2.0f / 255.0f;
-constexpr float kEdgeMargin = 0.02f;   // in barycentric units
-constexpr int kStride = 3;             // test every third pixel in each direction
+constexpr float kEdgeMargin = 0.02f;  // in barycentric units
+constexpr int kStride = 3;            // test every third pixel in each direction
 
 struct Combination {
     Shading shading;
@@ -29,7 +29,7 @@ struct Combination {
     Viewer viewer;
     Space space;
     NormalTransform normal_transform;
-    bool mistakes = false;   // both classic mistakes on: h = (l+v)/2, normal not renormalised
+    bool mistakes = false;  // both classic mistakes on: h = (l+v)/2, normal not renormalised
 };
 
 // The scene every combination is tested on: a coarse, rotated, nonuniformly scaled sphere.
@@ -43,7 +43,7 @@ LabState state_of(const Combination& c) {
     s.mistake.unnormalized_halfway = s.mistake.no_renormalize = c.mistakes;
     s.exponent = 24;
     s.blinn_exponent = 96;
-    s.tessellation = 16;   // coarse, so the three shading models really differ
+    s.tessellation = 16;  // coarse, so the three shading models really differ
     s.scale = {1.2f, 0.8f, 1.0f};
     s.rotate = {20, 35, 0};
     s.camera.eye = {0.4f, 0.3f, 3.2f};
@@ -67,8 +67,8 @@ std::vector<Combination> all_combinations() {
         for (Lighting li : {Lighting::Phong, Lighting::BlinnPhong})
             for (Viewer vi : {Viewer::Infinite, Viewer::Local})
                 for (Space sp : {Space::Object, Space::World, Space::Eye, Space::Clip})
-                    for (NormalTransform nt : {NormalTransform::InverseTranspose, NormalTransform::Model,
-                                               NormalTransform::Cofactor})
+                    for (NormalTransform nt :
+                         {NormalTransform::InverseTranspose, NormalTransform::Model, NormalTransform::Cofactor})
                         all.push_back({sh, li, vi, sp, nt});
     for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Space sp : {Space::World, Space::Clip})

@@ -59,7 +59,8 @@ TEST(Heatmap, TheModelMatrixShowsTheAngleBetweenMnAndTheCorrectNormal) {
             const glm::vec3 used = glm::normalize(m * n), correct = glm::normalize(glm::transpose(glm::inverse(m)) * n);
             const float degrees = glm::degrees(std::acos(std::clamp(glm::dot(used, correct), -1.0f, 1.0f)));
             const glm::vec3 expected = heat_color(degrees / kHeatmapMaxDegrees);
-            EXPECT_LT(glm::length(image.color(x, y) - expected), 6.0f / 255.0f) << x << "," << y << ": " << degrees << " deg";
+            EXPECT_LT(glm::length(image.color(x, y) - expected), 6.0f / 255.0f)
+                << x << "," << y << ": " << degrees << " deg";
             ++checked;
         }
     EXPECT_GT(checked, 50);

@@ -12,7 +12,7 @@ std::unique_ptr<HeadlessLab> make_lab() {
     std::string error;
     auto lab = HeadlessLab::create({400, 300}, find_shader_directory(), error);
     EXPECT_TRUE(lab) << error;
-    if (lab) lab->view().ui.show_panel = false;   // the 3D view is the whole 400x300
+    if (lab) lab->view().ui.show_panel = false;  // the 3D view is the whole 400x300
     return lab;
 }
 }  // namespace

@@ -133,10 +133,21 @@ TEST(MarkdownBlocks, UnicodeAndEntitiesComeThroughAsUtf8) {
 }
 
 TEST(MarkdownBlocks, MalformedMarkdownNeverCrashes) {
-    const std::vector<std::string> inputs{
-        "**unclosed", "*a **b* c**", "```\nno end", "[link](", "- \n-\n  -", "> > >", "#", "&#99999999;",
-        "`", std::string("nul\0byte", 8), "\xff\xfe broken utf-8 \xe2\x82", std::string(300, '>'),
-        std::string(200, '[') + std::string(200, ']'), std::string(500, '*'), "1.\n2.\n\n\n1)"};
+    const std::vector<std::string> inputs{"**unclosed",
+                                          "*a **b* c**",
+                                          "```\nno end",
+                                          "[link](",
+                                          "- \n-\n  -",
+                                          "> > >",
+                                          "#",
+                                          "&#99999999;",
+                                          "`",
+                                          std::string("nul\0byte", 8),
+                                          "\xff\xfe broken utf-8 \xe2\x82",
+                                          std::string(300, '>'),
+                                          std::string(200, '[') + std::string(200, ']'),
+                                          std::string(500, '*'),
+                                          "1.\n2.\n\n\n1)"};
     for (const std::string& input : inputs) {
         const auto blocks = parse_markdown_blocks(input);
         for (const auto& block : blocks) {

@@ -18,7 +18,7 @@ constexpr const char* kSample =
     "```\nvec3 h = normalize(l + v);\n```\n";
 
 struct Drawn {
-    float height = 0.0f;   // of the markdown, in points
+    float height = 0.0f;  // of the markdown, in points
     Image pixels;
 };
 

@@ -18,8 +18,14 @@ namespace {
 constexpr float kEpsilon = 1e-5f;
 
 std::vector<glm::vec3> test_directions() {
-    std::vector<glm::vec3> all = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
-                                  glm::normalize(glm::vec3(1e-4f, 0, -1)), glm::normalize(glm::vec3(0, -1e-4f, 1))};
+    std::vector<glm::vec3> all = {{1, 0, 0},
+                                  {-1, 0, 0},
+                                  {0, 1, 0},
+                                  {0, -1, 0},
+                                  {0, 0, 1},
+                                  {0, 0, -1},
+                                  glm::normalize(glm::vec3(1e-4f, 0, -1)),
+                                  glm::normalize(glm::vec3(0, -1e-4f, 1))};
     for (int i = 0; i < 12; ++i)
         for (int j = 0; j < 6; ++j) {
             const float phi = 0.5236f * float(i) + 0.1f, theta = 0.5236f * float(j) + 0.2f;
@@ -68,8 +74,10 @@ TEST(OverlayArrowGeometry, TrianglesWindCounterClockwiseFromOutside) {
 // without a gap and back-face culling never shows a hole.
 TEST(OverlayArrowGeometry, IsClosed) {
     const Mesh mesh = make_unit_arrow().mesh;
-    const auto key = [](glm::vec3 p) { return std::array{std::lround(p.x * 1e6f), std::lround(p.y * 1e6f), std::lround(p.z * 1e6f)}; };
-    std::map<std::array<std::array<long, 3>, 2>, int> edges;   // directed edge -> uses
+    const auto key = [](glm::vec3 p) {
+        return std::array{std::lround(p.x * 1e6f), std::lround(p.y * 1e6f), std::lround(p.z * 1e6f)};
+    };
+    std::map<std::array<std::array<long, 3>, 2>, int> edges;  // directed edge -> uses
     for (const glm::uvec3& t : mesh.triangles)
         for (int i = 0; i < 3; ++i) ++edges[{key(mesh.positions[t[i]]), key(mesh.positions[t[(i + 1) % 3]])}];
     for (const auto& [edge, uses] : edges) {
@@ -217,7 +225,7 @@ TEST(OverlayDrawing, HorizontalLineHasItsColourAtItsProjectedPixels) {
     const Image image = Renderer::read_pixels(kSize);
     for (float x = -0.7f; x <= 0.7f; x += 0.1f) {
         const glm::ivec2 at = pixel_of({x, 0.3f, 0});
-        glm::vec3 nearest(0.0f);   // the rasteriser may put a 1-pixel line on either adjacent row
+        glm::vec3 nearest(0.0f);  // the rasteriser may put a 1-pixel line on either adjacent row
         for (int dy = -1; dy <= 1; ++dy) nearest = glm::max(nearest, image.color(at.x, at.y + dy));
         EXPECT_EQ(nearest, green) << "at pixel " << at.x << "," << at.y;
         EXPECT_EQ(image.color(at.x, at.y + 5), glm::vec3(0.0f));
@@ -233,8 +241,7 @@ TEST(OverlayDrawing, HiddenPartOfAnArrowShowsDimmed) {
     const LabState state;
     gl.renderer->set_mesh(make_sphere(48));
     gl.renderer->draw_lit_frame(state, kSize);
-    const glm::mat4 vp =
-        projection_matrix(state.camera, float(kSize.x) / float(kSize.y)) * view_matrix(state.camera);
+    const glm::mat4 vp = projection_matrix(state.camera, float(kSize.x) / float(kSize.y)) * view_matrix(state.camera);
     r->draw_arrows({{{0, 0, 0}, {1, 0, 0}, 1.6f, {1, 0, 0}}}, vp, state.camera.eye);
     const Image image = Renderer::read_pixels(kSize);
     const glm::ivec2 hidden = pixel_of({0.5f, 0, 0}, vp), shown = pixel_of({1.3f, 0, 0}, vp);
@@ -290,7 +297,7 @@ TEST(OverlayDrawing, EveryCallRestoresTheGlState) {
     EXPECT_EQ(blend_dst, GL_ONE);
     EXPECT_EQ(depth_mask, GL_FALSE);
     EXPECT_EQ(program, 0);
-    glDepthMask(GL_TRUE);   // back to the defaults for the other tests
+    glDepthMask(GL_TRUE);  // back to the defaults for the other tests
     glDisable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ZERO);
     glDepthFunc(GL_LESS);

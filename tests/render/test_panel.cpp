@@ -11,9 +11,16 @@ using namespace shadelab;
 namespace {
 
 // The titles of the panel's collapsing headers (ui/panel.cpp).
-const std::vector<std::string> kGroups{"Readout at the pick", "Shading and lighting", "Viewer and space", "Model",
-                                       "Normal transform",    "Light and material",   "Mesh",             "Camera",
-                                       "Overlays",            "Classic mistakes"};
+const std::vector<std::string> kGroups{"Readout at the pick",
+                                       "Shading and lighting",
+                                       "Viewer and space",
+                                       "Model",
+                                       "Normal transform",
+                                       "Light and material",
+                                       "Mesh",
+                                       "Camera",
+                                       "Overlays",
+                                       "Classic mistakes"};
 
 // A state that gives every group something to draw, and one that the panel could be tempted to
 // tidy: α' is matched to α, while the state's own α' is something else.
@@ -45,13 +52,14 @@ TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
         lab->frame(state);
         EXPECT_EQ(format_state(state), format_state(before));
     };
-    draw();   // the groups as they first open
+    draw();  // the groups as they first open
     ImGuiWindow* panel = ImGui::FindWindowByName("ShadeLab");
     ASSERT_TRUE(panel) << "no panel window";
 
     // Draws two frames with exactly the groups for which open(title) holds; returns the content's height.
     const auto draw_with = [&](const auto& open) {
-        for (const std::string& title : kGroups) panel->StateStorage.SetInt(ImHashStr(title.c_str(), 0, panel->ID), open(title));
+        for (const std::string& title : kGroups)
+            panel->StateStorage.SetInt(ImHashStr(title.c_str(), 0, panel->ID), open(title));
         draw();
         draw();
         return panel->DC.CursorMaxPos.y - panel->DC.CursorStartPos.y;

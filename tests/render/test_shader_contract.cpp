@@ -30,11 +30,13 @@ std::size_t constants_named(const std::string& prefix) {
 int value_in_a_shader(const fs::path& dir, const std::string& expression) {
     std::ofstream(dir / "probe.vert") << "#version 330 core\n"
                                          "void main() {   // one triangle over the whole viewport\n"
-                                         "    gl_Position = vec4(float(gl_VertexID & 1) * 4.0 - 1.0, float(gl_VertexID >> 1) * 4.0 - 1.0, 0.0, 1.0);\n"
+                                         "    gl_Position = vec4(float(gl_VertexID & 1) * 4.0 - 1.0, float(gl_VertexID "
+                                         ">> 1) * 4.0 - 1.0, 0.0, 1.0);\n"
                                          "}\n";
     std::ofstream(dir / "probe.frag") << "#version 330 core\n"
                                          "out vec4 frag_color;\n"
-                                         "void main() { frag_color = vec4(float(" << expression << ") / 255.0, 0.0, 0.0, 1.0); }\n";
+                                         "void main() { frag_color = vec4(float("
+                                      << expression << ") / 255.0, 0.0, 0.0, 1.0); }\n";
     ShaderProgram probe(dir, "probe.vert", "probe.frag");
     GLuint vertex_array = 0;
     glGenVertexArrays(1, &vertex_array);
@@ -53,7 +55,7 @@ std::string compile_error(const fs::path& dir) {
     try {
         Renderer renderer(dir);
         renderer.set_mesh(make_sphere(4));
-        for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})   // every variant
+        for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})  // every variant
             for (const bool heatmap : {false, true}) {
                 LabState state;
                 state.shading = shading;
@@ -98,19 +100,21 @@ TEST(ShaderContract, AMisspeltNameDoesNotCompileAndIsNamed) {
     ASSERT_TRUE(test::headless_gl(kSize).renderer);
     struct Misspelling {
         const char* file;
-        const char* right;   // a line of the file that has this
-        std::string wrong;   // which is replaced by this
-        const char* name;    // the misspelt name in it
+        const char* right;  // a line of the file that has this
+        std::string wrong;  // which is replaced by this
+        const char* name;   // the misspelt name in it
     };
-    for (const Misspelling& m : {Misspelling{"surface.frag", "#if SHADING == SHADING_FLAT", "#if SHADING == SHADING_FLATT", "SHADING_FLATT"},
-                                 Misspelling{"lighting.glsl", "u_lighting_model == LIGHTING_PHONG",
-                                             "    float base = u_lighting_model == LIGHTING_PONG ? dot(r, v) : dot(n, h);",
-                                             "LIGHTING_PONG"}}) {
+    for (const Misspelling& m :
+         {Misspelling{"surface.frag", "#if SHADING == SHADING_FLAT", "#if SHADING == SHADING_FLATT", "SHADING_FLATT"},
+          Misspelling{"lighting.glsl", "u_lighting_model == LIGHTING_PHONG",
+                      "    float base = u_lighting_model == LIGHTING_PONG ? dot(r, v) : dot(n, h);",
+                      "LIGHTING_PONG"}}) {
         const int line = test::line_of(find_shader_directory() / m.file, m.right);
         ASSERT_GT(line, 0) << m.file << " no longer has " << m.right;
         const fs::path dir = test::shaders_with(m.file, m.right, m.wrong);
         const std::string error = compile_error(dir);
-        EXPECT_NE(error.find((dir / m.file).string() + ":" + std::to_string(line) + ": '" + m.name + "'"), std::string::npos)
+        EXPECT_NE(error.find((dir / m.file).string() + ":" + std::to_string(line) + ": '" + m.name + "'"),
+                  std::string::npos)
             << error;
         fs::remove_all(dir);
     }
@@ -119,7 +123,8 @@ TEST(ShaderContract, AMisspeltNameDoesNotCompileAndIsNamed) {
 TEST(ShaderContract, AShaderThatWritesAnEnumValueItselfDoesNotCompile) {
     ASSERT_TRUE(test::headless_gl(kSize).renderer);
     for (const std::string own : {"const int LIGHTING_PHONG = 0;", "#define SHADING_FLAT 5"}) {
-        const fs::path dir = test::shaders_with("lighting.glsl", "uniform int u_lighting_model;", own + "\nuniform int u_lighting_model;");
+        const fs::path dir = test::shaders_with("lighting.glsl", "uniform int u_lighting_model;",
+                                                own + "\nuniform int u_lighting_model;");
         const std::string error = compile_error(dir);
         EXPECT_NE(error.find((dir / "lighting.glsl").string() + ":"), std::string::npos) << own << ": " << error;
         fs::remove_all(dir);

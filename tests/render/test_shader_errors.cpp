@@ -11,7 +11,8 @@ TEST(ShaderErrors, AnErrorInTheIncludedFileNamesItAndItsLine) {
     ASSERT_TRUE(test::headless_gl({16, 16}).renderer);
     const int line = test::line_of(find_shader_directory() / "lighting.glsl", "float n_dot_l = dot(n, l);");
     ASSERT_GT(line, 0);
-    const fs::path dir = test::shaders_with("lighting.glsl", "float n_dot_l = dot(n, l);", "    float n_dot_l = dot(n, l) +;");
+    const fs::path dir = test::shaders_with("lighting.glsl", "float n_dot_l = dot(n, l);",
+                                            "    float n_dot_l = dot(n, l) +;");
     try {
         Renderer renderer(dir);
         FAIL() << "a broken shader compiled";
@@ -27,7 +28,8 @@ TEST(ShaderErrors, AnErrorInTheMainFileNamesItAndItsLine) {
     ASSERT_TRUE(test::headless_gl({16, 16}).renderer);
     const int line = test::line_of(find_shader_directory() / "surface.frag", "out vec4 frag_color;");
     ASSERT_GT(line, 0);
-    const fs::path dir = test::shaders_with("surface.frag", "out vec4 frag_color;", "out vec4 frag_color");   // missing ';'
+    const fs::path dir = test::shaders_with("surface.frag", "out vec4 frag_color;",
+                                            "out vec4 frag_color");  // missing ';'
     try {
         Renderer renderer(dir);
         FAIL() << "a broken shader compiled";
@@ -44,7 +46,8 @@ TEST(ShaderErrors, AMissingShaderFolderIsNamed) {
         Renderer renderer("/no/such/folder");
         FAIL() << "no error for a missing folder";
     } catch (const ShaderError& e) {
-        EXPECT_NE(std::string(e.what()).find("/no/such/folder/surface.vert: cannot open: No such file or directory"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("/no/such/folder/surface.vert: cannot open: No such file or directory"),
+                  std::string::npos)
             << e.what();
     }
 }

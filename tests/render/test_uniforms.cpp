@@ -54,7 +54,7 @@ TEST(Uniforms, EveryProgramAndEveryOverlaySetsOnlyDeclaredUniforms) {
     const glm::mat4 view_projection = glm::mat4(1.0f);
     overlays.draw_arrows({{glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0.5f, glm::vec3(1.0f)}}, view_projection, eye);
     overlays.draw_lines({{glm::vec3(0.0f), glm::vec3(0.5f), glm::vec3(1.0f)}}, view_projection);
-    overlays.draw_marker(glm::vec3(0.0f), 0.1f, glm::vec3(1.0f), view_projection, eye);   // the sphere, then its halo
+    overlays.draw_marker(glm::vec3(0.0f), 0.1f, glm::vec3(1.0f), view_projection, eye);  // the sphere, then its halo
     EXPECT_TRUE(overlays.undeclared_uniforms().empty()) << listed(overlays.undeclared_uniforms());
 }
 
@@ -65,7 +65,8 @@ TEST(Uniforms, AMisspeltNameIsReportedOnceAndAnUnusedDeclaredOneIsNot) {
                                          "uniform float u_unused;   // declared, never used: optimised out\n"
                                          "uniform vec3 u_offset;\n"
                                          "void main() { gl_Position = vec4(u_offset, 1.0); }\n";
-    std::ofstream(dir / "probe.frag") << "#version 330 core\nout vec4 frag_color;\nvoid main() { frag_color = vec4(1.0); }\n";
+    std::ofstream(dir / "probe.frag")
+        << "#version 330 core\nout vec4 frag_color;\nvoid main() { frag_color = vec4(1.0); }\n";
     ShaderProgram probe(dir, "probe.vert", "probe.frag");
     probe.use();
     testing::internal::CaptureStderr();

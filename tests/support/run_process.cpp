@@ -19,8 +19,8 @@ void make_pipe(int fds[2]) {
 }
 
 // Child side: never returns. Only async-signal-safe calls between fork and exec.
-[[noreturn]] void exec_child(const std::string& program, std::vector<char*>& argv, const char* directory,
-                             int out_fd, int err_fd) {
+[[noreturn]] void exec_child(const std::string& program, std::vector<char*>& argv, const char* directory, int out_fd,
+                             int err_fd) {
     if (dup2(out_fd, STDOUT_FILENO) < 0 || dup2(err_fd, STDERR_FILENO) < 0) _exit(127);
     const int null_fd = open("/dev/null", O_RDONLY);
     if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
@@ -58,7 +58,8 @@ ProcessResult run_process(const std::filesystem::path& program, const std::vecto
     std::string* sinks[2] = {&result.out, &result.err};
     int open_count = 2;
     while (open_count > 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline -
+                                                                                std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             result.timed_out = true;
             kill(pid, SIGKILL);
