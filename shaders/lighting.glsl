@@ -1,17 +1,18 @@
-// The lighting equation of DESIGN.md, term by term the same as app/core/lighting.cpp, and the
+// The lighting equation of app/README.md, term by term the same as app/core/lighting.cpp, and the
 // lighting space of app/core/spaces.h. Included by surface.vert and surface.frag.
 //
-//   colour = ka C Lc + kd max(0, n.l) C Lc + [n.l > 0] ks S Lc,  clamped to [0,1]
-//   S = max(0, r.v)^alpha (Phong, r = 2(n.l)n - l)   or   max(0, n.h)^alpha' (Blinn-Phong)
+//   colour = sum over the lights i of  ka C Li + kd max(0, n.li) C Li + [n.li > 0] ks Si Li,  clamped to [0,1]
+//   Si = max(0, ri.v)^alpha (Phong, ri = 2(n.li)n - li)   or   max(0, n.hi)^alpha' (Blinn-Phong)
 
-// SHADING_* and LIGHTING_* (the enums of app/core/lab_state.h) are defined by the shader loader
-// (app/render/shader_defines.h), before this file.
+// SHADING_* and LIGHTING_* (the enums of app/core/lab_state.h) and MAX_LIGHTS are defined by the
+// shader loader (app/render/shader_defines.h), before this file; LIGHTS, the number of lights that
+// shine, by the renderer for each program variant (a constant loop bound, so the compiler can
+// unroll the loop, and one light runs the same code as before there were several).
 
 uniform int u_lighting_model;
 uniform float u_exponent;            // alpha or alpha', whichever the model uses
 uniform bool u_normalize_halfway;    // false: the classic mistake h = (l + v) / 2
 uniform vec3 u_material_color;
-uniform vec3 u_light_color;
 uniform float u_ka;
 uniform float u_kd;
 uniform float u_ks;
@@ -22,7 +23,8 @@ uniform mat3 u_normal_to_space;      // inverse-transpose, model or cofactor
 uniform bool u_local_viewer;
 uniform vec3 u_eye;                  // in the lighting space
 uniform vec3 u_view_dir;             // v of the infinite viewer
-uniform vec3 u_light;                // light position in the lighting space
+uniform vec4 u_light_position[MAX_LIGHTS];  // in the lighting space: w = 1 a point, w = 0 a direction
+uniform vec3 u_light_color[MAX_LIGHTS];
 
 vec3 safe_normalize(vec3 v) {
     float len = length(v);
@@ -36,25 +38,32 @@ vec3 to_space(vec3 object_point) {
     return p.xyz / w;
 }
 
-vec3 light_vector(vec3 p) { return safe_normalize(u_light - p); }
+// L - w p: towards a point light (w = 1), the direction itself for a directional one (w = 0).
+vec3 light_vector(int i, vec3 p) { return safe_normalize(u_light_position[i].xyz - u_light_position[i].w * p); }
 
 vec3 view_vector(vec3 p) { return u_local_viewer ? safe_normalize(u_eye - p) : u_view_dir; }
 
-vec3 lighting(vec3 n, vec3 l, vec3 v) {
+// One light's ambient + diffuse + specular, not clamped: the lights add up first.
+vec3 light_share(vec3 n, vec3 l, vec3 v, vec3 light_color) {
     float n_dot_l = dot(n, l);
     vec3 r = 2.0 * n_dot_l * n - l;
     vec3 h = u_normalize_halfway ? safe_normalize(l + v) : 0.5 * (l + v);
     float base = u_lighting_model == LIGHTING_PHONG ? dot(r, v) : dot(n, h);
     float specular_factor = pow(max(0.0, base), u_exponent);
 
-    vec3 lit = u_material_color * u_light_color;
+    vec3 lit = u_material_color * light_color;
     vec3 ambient = u_ka * lit;
     vec3 diffuse = u_kd * max(0.0, n_dot_l) * lit;
-    vec3 specular = n_dot_l > 0.0 ? u_ks * specular_factor * u_light_color : vec3(0.0);
-    return clamp(ambient + diffuse + specular, 0.0, 1.0);
+    vec3 specular = n_dot_l > 0.0 ? u_ks * specular_factor * light_color : vec3(0.0);
+    return ambient + diffuse + specular;
+}
+
+// Every light at the point p of the space, with the unit normal n and the view vector v.
+vec3 lighting(vec3 n, vec3 p, vec3 v) {
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < LIGHTS; ++i) sum += light_share(n, light_vector(i, p), v, u_light_color[i]);
+    return clamp(sum, 0.0, 1.0);
 }
 
 // Lights a point of the space with a (not necessarily unit) normal.
-vec3 light_point(vec3 p, vec3 normal) {
-    return lighting(safe_normalize(normal), light_vector(p), view_vector(p));
-}
+vec3 light_point(vec3 p, vec3 normal) { return lighting(safe_normalize(normal), p, view_vector(p)); }

@@ -42,7 +42,7 @@ void main() {
 void main() {
 #if SHADING == SHADING_PHONG
     vec3 n = u_renormalize ? safe_normalize(v_normal) : v_normal;
-    vec3 color = lighting(n, light_vector(v_position), view_vector(v_position));
+    vec3 color = lighting(n, v_position, view_vector(v_position));
 #else
     vec3 color = v_color;
 #endif

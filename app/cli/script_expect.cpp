@@ -3,6 +3,7 @@
 #include "core/params.h"
 #include "lessons/check.h"
 #include "lessons/check_keys.h"
+#include "lessons/suggest.h"
 
 namespace shadelab {
 
@@ -44,7 +45,8 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
     r.key = std::string(trim(text.substr(0, at)));
     const auto key = CheckKey::find(r.key);
     if (!key) {
-        error = "expect: unknown key '" + r.key + "' (accepted: " + check_keys_accepted() + ")";
+        error = "expect: unknown key '" + r.key + "' (" + key_suggestion(r.key, check_key_names()) +
+                "accepted: " + check_keys_accepted() + ")";
         return std::nullopt;
     }
     if (op == "=" || op == "!=") {

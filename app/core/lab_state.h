@@ -2,6 +2,7 @@
 // The table of parameters (names, types, ranges, defaults, meanings) lives in params.h;
 // this struct only holds the values.
 #pragma once
+#include <array>
 #include <glm/glm.hpp>
 #include <string>
 
@@ -13,13 +14,28 @@ enum class Viewer { Infinite, Local };
 enum class Space { Object, World, Eye, Clip };
 enum class NormalTransform { InverseTranspose, Model, Cofactor };
 enum class LightAttach { World, Object, Camera };
+enum class LightType { Point, Directional };
 
+// A point light sits at position; a directional light is infinitely far away in the direction
+// position points to (the homogeneous point (position, 0)), so l is the same at every point.
 struct Light {
-    glm::vec3 position{2.0f, 2.5f, 3.0f};  // in the frame given by attach
+    LightType type = LightType::Point;
+    glm::vec3 position{2.0f, 2.5f, 3.0f};  // in the frame given by attach; directional: towards the light
     LightAttach attach = LightAttach::World;
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     bool operator==(const Light&) const = default;
 };
+
+constexpr int kMaxLights = 4;
+
+// The first light is the lab's one light of old; the others wait, placed around the model and
+// tinted so that their highlights can be told apart, until `lights` lets them shine.
+constexpr std::array<Light, kMaxLights> kDefaultLights{{
+    {LightType::Point, {2.0f, 2.5f, 3.0f}, LightAttach::World, {1.0f, 1.0f, 1.0f}},
+    {LightType::Point, {-3.0f, 1.0f, 2.0f}, LightAttach::World, {0.35f, 0.55f, 1.0f}},
+    {LightType::Point, {0.5f, -3.0f, 2.0f}, LightAttach::World, {1.0f, 0.6f, 0.25f}},
+    {LightType::Point, {0.0f, 2.0f, -3.0f}, LightAttach::World, {0.5f, 1.0f, 0.5f}},
+}};
 
 struct Material {
     glm::vec3 color{0.85f, 0.35f, 0.25f};
@@ -83,7 +99,9 @@ struct LabState {
     std::string mesh = "sphere";  // a built-in name or a path to an .obj file
     int tessellation = 64;
 
-    Light light;
+    int light_count = 1;     // lights[0 .. light_count - 1] shine
+    int selected_light = 1;  // 1-based: the light whose l, r, h the gizmos and the readout show
+    std::array<Light, kMaxLights> lights = kDefaultLights;
     Material material;
     Camera camera;
     glm::vec3 background{0.12f, 0.13f, 0.15f};

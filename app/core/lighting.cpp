@@ -17,14 +17,14 @@ LightingInputs lighting_inputs(const LabState& state) {
     in.exponent = state.lighting == Lighting::Phong ? state.exponent : blinn_exponent(state);
     in.normalize_halfway = !state.mistake.unnormalized_halfway;
     in.material_color = state.material.color;
-    in.light_color = state.light.color;
     in.ka = state.material.ka;
     in.kd = state.material.kd;
     in.ks = state.material.ks;
     return in;
 }
 
-LightingTerms evaluate_lighting(const LightingInputs& in, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
+LightingTerms evaluate_lighting(const LightingInputs& in, glm::vec3 light_color, glm::vec3 n, glm::vec3 l,
+                                glm::vec3 v) {
     LightingTerms t;
     t.n_dot_l = glm::dot(n, l);
     t.r = 2.0f * t.n_dot_l * n - l;
@@ -35,12 +35,13 @@ LightingTerms evaluate_lighting(const LightingInputs& in, glm::vec3 n, glm::vec3
     const float base = in.model == Lighting::Phong ? t.r_dot_v : t.n_dot_h;
     t.specular_factor = std::pow(std::max(0.0f, base), in.exponent);
 
-    const glm::vec3 lit = in.material_color * in.light_color;
+    const glm::vec3 lit = in.material_color * light_color;
     t.ambient = in.ka * lit;
     t.diffuse = in.kd * std::max(0.0f, t.n_dot_l) * lit;
-    t.specular = t.n_dot_l > 0.0f ? in.ks * t.specular_factor * in.light_color : glm::vec3(0.0f);
-    t.color = glm::clamp(t.ambient + t.diffuse + t.specular, 0.0f, 1.0f);
+    t.specular = t.n_dot_l > 0.0f ? in.ks * t.specular_factor * light_color : glm::vec3(0.0f);
     return t;
 }
+
+glm::vec3 clamp_color(glm::vec3 sum) { return glm::clamp(sum, 0.0f, 1.0f); }
 
 }  // namespace shadelab

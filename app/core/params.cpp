@@ -198,9 +198,46 @@ static Param color(std::string name, std::string meaning, Vec3Access field) {
     return vec3(std::move(name), std::move(meaning), 0.0f, 1.0f, std::move(field), ParamType::Color);
 }
 
+// lights, light.selected, then light1.* .. light4.*: one light's keys after the other's.
+static std::vector<Param> light_params() {
+    using S = LabState;
+    std::vector<Param> table{
+        Param{"lights",
+              ParamType::Int,
+              "how many lights shine: light1 .. lightN (their contributions add up)",
+              {},
+              1,
+              float(kMaxLights),
+              IntAccess([](S& s) -> int& { return s.light_count; })},
+        Param{"light.selected",
+              ParamType::Int,
+              "the light whose l, r, h the gizmos and the readout show (at most lights)",
+              {},
+              1,
+              float(kMaxLights),
+              IntAccess([](S& s) -> int& { return s.selected_light; })},
+    };
+    for (std::size_t i = 0; i < kMaxLights; ++i) {
+        const std::string key = "light" + std::to_string(i + 1);
+        table.push_back(one_of<LightType>(
+            key + ".type", "point (at the position) or directional (w = 0: infinitely far, towards the position)",
+            {"point", "directional"}, [i](S& s) -> LightType& { return s.lights[i].type; }));
+        table.push_back(vec3(key + ".position",
+                             "the light's position, or for a directional light the direction towards it, in the frame "
+                             "it is attached to",
+                             -100, 100, [i](S& s) -> glm::vec3& { return s.lights[i].position; }));
+        table.push_back(one_of<LightAttach>(
+            key + ".attach", "where the light lives: world (street light), object (headlight), camera (flashlight)",
+            {"world", "object", "camera"}, [i](S& s) -> LightAttach& { return s.lights[i].attach; }));
+        table.push_back(color(key + ".color", "the light's colour Li (linear RGB)",
+                              [i](S& s) -> glm::vec3& { return s.lights[i].color; }));
+    }
+    return table;
+}
+
 static std::vector<Param> make_params() {
     using S = LabState;
-    return {
+    std::vector<Param> table{
         one_of<Shading>("shading", "where lighting is evaluated: once per triangle, per vertex, or per pixel",
                         {"flat", "gouraud", "phong"}, [](S& s) -> Shading& { return s.shading; }),
         one_of<Lighting>("lighting", "specular model: Phong (r.v)^alpha or Blinn-Phong (n.h)^alpha'",
@@ -237,12 +274,9 @@ static std::vector<Param> make_params() {
               3,
               512,
               IntAccess([](S& s) -> int& { return s.tessellation; })},
-        vec3("light.position", "light position in the frame it is attached to", -100, 100,
-             [](S& s) -> glm::vec3& { return s.light.position; }),
-        one_of<LightAttach>("light.attach",
-                            "where the light lives: world (street light), object (headlight), camera (flashlight)",
-                            {"world", "object", "camera"}, [](S& s) -> LightAttach& { return s.light.attach; }),
-        color("light.color", "light colour Lc (linear RGB)", [](S& s) -> glm::vec3& { return s.light.color; }),
+    };
+    for (Param& p : light_params()) table.push_back(std::move(p));
+    std::vector<Param> rest{
         color("material.color", "material colour C (linear RGB)", [](S& s) -> glm::vec3& { return s.material.color; }),
         number("material.ka", "ambient coefficient ka", 0, 1, [](S& s) -> float& { return s.material.ka; }),
         number("material.kd", "diffuse coefficient kd", 0, 1, [](S& s) -> float& { return s.material.kd; }),
@@ -282,6 +316,8 @@ static std::vector<Param> make_params() {
         flag("mistake.no_renormalize", "classic mistake: the interpolated normal is not renormalised per pixel",
              [](S& s) -> bool& { return s.mistake.no_renormalize; }),
     };
+    for (Param& p : rest) table.push_back(std::move(p));
+    return table;
 }
 
 const std::vector<Param>& params() {
@@ -301,6 +337,14 @@ std::vector<std::string> param_names() {
     return names;
 }
 
+std::optional<std::string> renamed_key(std::string_view name) {
+    for (const char* field : {"position", "attach", "color"})
+        if (name == std::string("light.") + field)
+            return "the lights are numbered since there can be " + std::to_string(kMaxLights) + ": it is light1." +
+                   field + " now, and light2 .. light" + std::to_string(kMaxLights) + " are the others";
+    return std::nullopt;
+}
+
 // --- assignments and state files ----------------------------------------------------------------
 
 std::optional<std::string> apply_assignment(LabState& state, std::string_view assignment) {
@@ -309,7 +353,10 @@ std::optional<std::string> apply_assignment(LabState& state, std::string_view as
         return "'" + std::string(assignment) + "' is not KEY=VALUE (see `shadelab params` for the keys)";
     const std::string key(trim(assignment.substr(0, equals)));
     const Param* param = find_param(key);
-    if (!param) return "unknown key '" + key + "' (see `shadelab params` for the accepted keys)";
+    if (!param) {
+        if (const auto renamed = renamed_key(key)) return "unknown key '" + key + "' (" + *renamed + ")";
+        return "unknown key '" + key + "' (see `shadelab params` for the accepted keys)";
+    }
     if (auto error = param->parse(state, assignment.substr(equals + 1))) return key + ": " + *error;
     return std::nullopt;
 }
@@ -320,6 +367,9 @@ std::vector<std::string> validate(const LabState& state) {
     if (!(c.near < c.far))
         errors.push_back("camera.near (" + format_float(c.near) + ") must be less than camera.far (" +
                          format_float(c.far) + ")");
+    if (state.selected_light > state.light_count)
+        errors.push_back("light.selected (" + std::to_string(state.selected_light) + ") must be at most lights (" +
+                         std::to_string(state.light_count) + ")");
     const glm::vec3 look = c.target - c.eye;
     if (glm::length(look) < 1e-6f) errors.push_back("camera.eye and camera.target must differ");
     else if (glm::length(glm::cross(glm::normalize(look), c.up)) < 1e-4f)

@@ -51,7 +51,11 @@ std::vector<std::string> param_names();
 // "key=value" -> sets it, or returns one message naming the key and what is accepted.
 std::optional<std::string> apply_assignment(LabState& state, std::string_view assignment);
 
-// Checks the relations no single parameter can (near < far, eye != target, ...).
+// For a key that the lab once had and has renamed (light.position, ...): what to write instead,
+// worded to follow "unknown key 'light.position' (". Nothing for any other name.
+std::optional<std::string> renamed_key(std::string_view name);
+
+// Checks the relations no single parameter can (near < far, eye != target, light.selected <= lights, ...).
 std::vector<std::string> validate(const LabState& state);
 
 // A state file: "key=value" lines, '#' comments, blank lines. Errors are "FILE:LINE: message".

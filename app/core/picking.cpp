@@ -3,6 +3,7 @@
 #include "core/camera_control.h"
 #include "core/transforms.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace shadelab {
@@ -108,7 +109,8 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
     r.at.world_position = model_matrix(state) * glm::vec4(hit.object_position, 1.0f);
     r.space = frame.space;
     r.sample = shade_surface(state, frame, mesh, hit.triangle, hit.barycentric);
-    r.faces_away_from_light = r.sample.terms.n_dot_l <= 0.0f;
+    r.light = std::min(selected_light_index(state), int(r.sample.lights.size()) - 1);
+    r.faces_away_from_light = r.selected_light().terms.n_dot_l <= 0.0f;
     r.faces_away_from_viewer = glm::dot(r.sample.n, r.sample.v) <= 0.0f;
     return r;
 }

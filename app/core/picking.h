@@ -38,8 +38,10 @@ struct Readout {
     PickHit at;
     Space space = Space::Eye;  // the space actually used for lighting
     SurfaceSample sample;
-    bool faces_away_from_light = false;   // n.l <= 0: only ambient light
+    int light = 0;                        // the selected light, from 0: the one light() shows
+    bool faces_away_from_light = false;   // n.l <= 0 for the selected light: none of its diffuse or specular
     bool faces_away_from_viewer = false;  // n.v <= 0
+    const LightSample& selected_light() const { return sample.lights.at(std::size_t(light)); }
 };
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel);

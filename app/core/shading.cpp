@@ -7,8 +7,9 @@ glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 b) {
     return b.x * mesh.positions[t.x] + b.y * mesh.positions[t.y] + b.z * mesh.positions[t.z];
 }
 
-glm::vec3 light_vector(const LightingFrame& frame, glm::vec3 position) {
-    return safe_normalize(frame.light - position);
+// L - w p: L - p towards a point light (w = 1), L itself for a directional one (w = 0).
+glm::vec3 light_vector(const FrameLight& light, glm::vec3 position) {
+    return safe_normalize(glm::vec3(light.position) - light.position.w * position);
 }
 
 glm::vec3 view_vector(const LightingFrame& frame, glm::vec3 position) {
@@ -20,10 +21,14 @@ static SurfaceSample light_at(const LightingInputs& in, const LightingFrame& fra
     SurfaceSample s;
     s.position = position;
     s.n = renormalize ? safe_normalize(normal) : normal;
-    s.l = light_vector(frame, position);
     s.v = view_vector(frame, position);
-    s.terms = evaluate_lighting(in, s.n, s.l, s.v);
-    s.color = s.terms.color;
+    glm::vec3 sum(0.0f);
+    for (const FrameLight& light : frame.lights) {
+        const glm::vec3 l = light_vector(light, position);
+        s.lights.push_back({l, evaluate_lighting(in, light.color, s.n, l, s.v)});
+        sum += s.lights.back().terms.sum();
+    }
+    s.lit_color = s.color = clamp_color(sum);
     return s;
 }
 

@@ -10,13 +10,22 @@
 #include "core/mesh.h"
 #include "core/spaces.h"
 
+#include <vector>
+
 namespace shadelab {
+
+// One light at a point: its l, and its part of the equation there with n and v.
+struct LightSample {
+    glm::vec3 l{0.0f};
+    LightingTerms terms;
+};
 
 struct SurfaceSample {
     glm::vec3 position{0.0f};  // in the lighting space, where the vectors below were evaluated
-    glm::vec3 n{0.0f}, l{0.0f}, v{0.0f};
-    LightingTerms terms;    // the lighting equation at that point with n, l, v
-    glm::vec3 color{0.0f};  // what the shading model draws there (for Gouraud: interpolated)
+    glm::vec3 n{0.0f}, v{0.0f};
+    std::vector<LightSample> lights;  // one per light of the frame, in order
+    glm::vec3 lit_color{0.0f};        // the equation at that point: the lights' sums, clamped
+    glm::vec3 color{0.0f};            // what the shading model draws there (for Gouraud: interpolated)
 };
 
 SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, const Mesh& mesh, std::size_t triangle,
@@ -26,7 +35,7 @@ SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, c
 glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 barycentric);
 
 // The light and view vectors at a point of the space (v from the frame's viewer model).
-glm::vec3 light_vector(const LightingFrame& frame, glm::vec3 position);
+glm::vec3 light_vector(const FrameLight& light, glm::vec3 position);
 glm::vec3 view_vector(const LightingFrame& frame, glm::vec3 position);
 
 }  // namespace shadelab

@@ -1,5 +1,6 @@
 #include "core/space_costs.h"
 
+#include <algorithm>
 #include <numeric>
 
 namespace shadelab {
@@ -12,17 +13,17 @@ static int total(const std::vector<CostItem>& items) {
 int SpaceCost::vertex_total() const { return total(per_vertex); }
 int SpaceCost::frame_total() const { return total(per_frame); }
 
-// The light into the space: free when it already lives there.
-static CostItem light_cost(Space space, LightAttach light) {
+// A light into the space: free when it already lives there. name: "L", or "L2" among several.
+static CostItem light_cost(Space space, LightAttach light, const std::string& name) {
     const bool native = (space == Space::Object && light == LightAttach::Object) ||
                         (space == Space::World && light == LightAttach::World) ||
                         (space == Space::Eye && light == LightAttach::Camera);
-    if (native) return {"L given in this space", 0};
+    if (native) return {name + " given in this space", 0};
     switch (space) {
-        case Space::Object: return {"L_m = M^-1 L", 1};
-        case Space::World: return {"L_w = M L or V^-1 L", 1};
-        case Space::Eye: return {"L_e = V L_w or VM L_m", 1};
-        case Space::Clip: return {"L_c = P V L_w", 1};
+        case Space::Object: return {name + "_m = M^-1 " + name, 1};
+        case Space::World: return {name + "_w = M " + name + " or V^-1 " + name, 1};
+        case Space::Eye: return {name + "_e = V " + name + "_w or VM " + name + "_m", 1};
+        case Space::Clip: return {name + "_c = P V " + name + "_w", 1};
     }
     return {"", 0};
 }
@@ -38,7 +39,8 @@ static CostItem viewer_cost(Space space, Viewer viewer) {
     return {"", 0};
 }
 
-SpaceCost space_cost(Space space, LightAttach light, Viewer viewer) {
+SpaceCost space_cost(const LabState& state) {
+    const Space space = state.space;
     SpaceCost c;
     switch (space) {
         case Space::Object: c.per_vertex = {{"gl_Position = PVM p_m", 1}, {"p_m, n_m used as given", 0}}; break;
@@ -54,7 +56,12 @@ SpaceCost space_cost(Space space, LightAttach light, Viewer viewer) {
             c.per_vertex = {{"p_c = PVM p_m (also gl_Position)", 1}, {"n_c = N n_m (N: the normal matrix of PVM)", 1}};
             break;
     }
-    c.per_frame = {light_cost(space, light), viewer_cost(space, viewer)};
+    const int lights = std::clamp(state.light_count, 1, kMaxLights);
+    for (int i = 0; i < lights; ++i) {
+        const std::string name = lights == 1 ? "L" : "L" + std::to_string(i + 1);
+        c.per_frame.push_back(light_cost(space, state.lights[std::size_t(i)].attach, name));
+    }
+    c.per_frame.push_back(viewer_cost(space, state.viewer));
     return c;
 }
 

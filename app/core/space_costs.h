@@ -1,7 +1,8 @@
 // What lighting in each space costs, counted in matrix-vector multiplications: per vertex (the
 // point and normal into the space, and gl_Position, sharing products where the space allows)
-// and per frame (the light and the eye, or the infinite viewer's v, into the space). Where the
-// light lives (world, object, camera) decides which space gets it for free.
+// and per frame (each light, and the eye or the infinite viewer's v, into the space). Where a
+// light lives (world, object, camera) decides which space gets it for free; a directional light
+// costs the same product as a point light (its w = 0 only drops the translation).
 #pragma once
 #include "core/lab_state.h"
 
@@ -22,6 +23,7 @@ struct SpaceCost {
     int frame_total() const;
 };
 
-SpaceCost space_cost(Space space, LightAttach light, Viewer viewer);
+// For the state's space, viewer and lights (one per-frame item per light that shines).
+SpaceCost space_cost(const LabState& state);
 
 }  // namespace shadelab

@@ -7,6 +7,11 @@
 //   eye:    p_e = VM p_m,        n_e = (VM)^-T n_m, e_e = 0,                  L_e = V L_w
 //   clip:   p_c = PVM p_m / w,   n_c = (PVM)^-T n_m (upper 3x3), e_c at infinity, L_c = P V L_w / w
 //
+// Each light L is a homogeneous point: (position, 1) for a point light, (direction, 0) for a
+// directional one, so the same 4x4 matrices take both into the space (a direction ignores the
+// translation). In clip space the division by w makes a directional light a point: the vanishing
+// point of its direction, since a projective map takes points at infinity to finite ones.
+//
 // Clip space is "don't do it": it applies the same formulas after the projection, which is not
 // affine, so angles (and the picture) come out distorted. Its eye lies at infinity along -z
 // (normalised device coordinates look down +z), so both viewer models give v = (0,0,-1) there.
@@ -18,6 +23,11 @@
 
 namespace shadelab {
 
+struct FrameLight {
+    glm::vec4 position{0.0f, 0.0f, 0.0f, 1.0f};  // in the space: w = 1 a point, w = 0 a direction towards it
+    glm::vec3 color{1.0f};
+};
+
 struct LightingFrame {
     Space space = Space::Eye;              // the space actually used (see warnings)
     glm::mat4 point_to_space{1.0f};        // object coordinates -> space (homogeneous)
@@ -26,11 +36,16 @@ struct LightingFrame {
     bool local_viewer = true;              // false: v = view_dir everywhere
     glm::vec3 eye{0.0f};                   // eye position in the space (local viewer)
     glm::vec3 view_dir{0.0f, 0.0f, 1.0f};  // v of the infinite viewer: -look, in the space (unit)
-    glm::vec3 light{0.0f};                 // light position in the space
+    std::vector<FrameLight> lights;        // the lights that shine (state.light_count), in order
     std::vector<std::string> warnings;     // e.g. a singular M, and what was done instead
 };
 
-glm::vec3 light_world_position(const LabState& state);  // light.position taken from its frame
+// Light i (from 0) in world coordinates, taken from the frame it is attached to: (position, 1)
+// for a point light, (direction, 0) for a directional one.
+glm::vec4 light_in_world(const LabState& state, int index);
+
+// The selected light, from 0 (state.selected_light counts from 1).
+int selected_light_index(const LabState& state);
 
 LightingFrame make_lighting_frame(const LabState& state, float aspect);
 

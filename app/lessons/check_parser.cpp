@@ -88,7 +88,7 @@ std::optional<Requirement> parse_requirement(const toml::table& table, const std
         if (const auto key = CheckKey::find(r.key)) fit_to_key(*key, table, name, r, errors);
         else
             errors.add(table.get("key")->source(), name + ": unknown key '" + r.key + "' (" +
-                                                       did_you_mean(r.key, check_key_names()) +
+                                                       key_suggestion(r.key, check_key_names()) +
                                                        "accepted: " + check_keys_accepted() + ")");
     }
     if (errors.count() != errors_before) return std::nullopt;

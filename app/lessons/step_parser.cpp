@@ -23,7 +23,7 @@ std::vector<std::string> parse_highlight(const toml::node& node, const std::stri
                        step + " highlight: expected a parameter name (got " + type_phrase(element) + ")");
         else if (!find_param(name->get()))
             errors.add(element.source(), step + " highlight: unknown parameter '" + name->get() + "' (" +
-                                             did_you_mean(name->get(), param_names()) +
+                                             key_suggestion(name->get(), param_names()) +
                                              "see `shadelab params` for the accepted names)");
         else names.push_back(name->get());
     }

@@ -77,7 +77,7 @@ std::vector<Assignment> parse_step_state(const toml::table& table, const std::st
             continue;
         }
         if (!find_param(leaf.key)) {
-            errors.add(leaf.name, where + "unknown key '" + leaf.key + "' (" + did_you_mean(leaf.key, param_names()) +
+            errors.add(leaf.name, where + "unknown key '" + leaf.key + "' (" + key_suggestion(leaf.key, param_names()) +
                                       "see `shadelab params` for the accepted keys)");
             continue;
         }

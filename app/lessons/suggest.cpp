@@ -1,5 +1,7 @@
 #include "lessons/suggest.h"
 
+#include "core/params.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -33,6 +35,11 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
         }
     }
     return best ? "did you mean '" + *best + "'? " : "";
+}
+
+std::string key_suggestion(std::string_view name, const std::vector<std::string>& candidates) {
+    if (const auto renamed = renamed_key(name)) return *renamed + "; ";
+    return did_you_mean(name, candidates);
 }
 
 }  // namespace shadelab

@@ -10,4 +10,8 @@ namespace shadelab {
 // first of equals), else "". Meant to open the parenthesis of a message: "(did you mean ...? accepted: ...)".
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 
+// The same for a key of the lab (a state, highlight or check key): for a key the lab has renamed
+// (core's renamed_key), what it is now, "light.position" -> "renamed: ...; "; else did_you_mean.
+std::string key_suggestion(std::string_view name, const std::vector<std::string>& candidates);
+
 }  // namespace shadelab

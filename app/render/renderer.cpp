@@ -15,14 +15,15 @@ float split_divider_x(const LabState& state, Viewport viewport) {
 }
 
 Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
-    surface_program(Shading::Phong, Coloring::Lit);  // report shader errors now, not at the first frame
+    surface_program({Shading::Phong, Coloring::Lit, 1});  // report shader errors now, not at the first frame
 }
 
-ShaderProgram& Renderer::surface_program(Shading shading, Coloring coloring) {
-    auto& program = programs_[{shading, coloring}];
+ShaderProgram& Renderer::surface_program(const Variant& variant) {
+    auto& program = programs_[variant];
     if (!program) {
-        const std::string defines = "#define SHADING " + std::to_string(int(shading)) + "\n" +
-                                    (coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "");
+        const std::string defines = "#define SHADING " + std::to_string(int(variant.shading)) + "\n" +
+                                    "#define LIGHTS " + std::to_string(variant.lights) + "\n" +
+                                    (variant.coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "");
         program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
     }
     return *program;
@@ -36,7 +37,6 @@ static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state,
     surface.set("u_exponent", in.exponent);
     surface.set("u_normalize_halfway", in.normalize_halfway);
     surface.set("u_material_color", in.material_color);
-    surface.set("u_light_color", in.light_color);
     surface.set("u_ka", in.ka);
     surface.set("u_kd", in.kd);
     surface.set("u_ks", in.ks);
@@ -47,7 +47,11 @@ static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state,
     surface.set("u_local_viewer", frame.local_viewer);
     surface.set("u_eye", frame.eye);
     surface.set("u_view_dir", frame.view_dir);
-    surface.set("u_light", frame.light);
+    for (std::size_t i = 0; i < frame.lights.size(); ++i) {
+        const std::string index = "[" + std::to_string(i) + "]";
+        surface.set(("u_light_position" + index).c_str(), frame.lights[i].position);
+        surface.set(("u_light_color" + index).c_str(), frame.lights[i].color);
+    }
 }
 
 void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
@@ -67,7 +71,9 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring colo
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    ShaderProgram& surface = surface_program(state.shading, coloring);
+    const LightingFrame frame = make_lighting_frame(state, viewport.aspect());
+    const int lights = coloring == Coloring::Lit ? int(frame.lights.size()) : 1;  // the heatmap lights nothing
+    ShaderProgram& surface = surface_program({state.shading, coloring, lights});
     surface.use();
     surface.set("u_model_view_projection", model_view_projection);
     surface.set("u_renormalize", !state.mistake.no_renormalize);
@@ -76,7 +82,7 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring colo
         surface.set("u_heat_used", normal_matrix(glm::mat3(model), state.normal_transform).matrix);
         surface.set("u_heat_correct", normal_matrix(glm::mat3(model), NormalTransform::InverseTranspose).matrix);
     }
-    set_lighting_uniforms(surface, state, make_lighting_frame(state, viewport.aspect()));
+    set_lighting_uniforms(surface, state, frame);
     mesh_->draw(state.shading);
 }
 

@@ -50,13 +50,19 @@ public:
 
 private:
     enum class Coloring { Lit, Heatmap };
-    // One program per shading model and colouring, compiled when first needed.
-    ShaderProgram& surface_program(Shading shading, Coloring coloring);
+    struct Variant {
+        Shading shading;
+        Coloring coloring;
+        int lights;  // how many shine: the shaders' LIGHTS
+        auto operator<=>(const Variant&) const = default;
+    };
+    // One program per variant, compiled when first needed.
+    ShaderProgram& surface_program(const Variant& variant);
     // The mesh once, into viewport, with the state's normal transform.
     void draw_mesh(const LabState& state, Viewport viewport, Coloring coloring);
 
     std::filesystem::path shader_directory_;
-    std::map<std::pair<Shading, Coloring>, std::unique_ptr<ShaderProgram>> programs_;
+    std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
 };
 

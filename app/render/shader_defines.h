@@ -1,6 +1,7 @@
 // The numbers C++ and GLSL share: every enum value a shader tests (Shading and Lighting of
-// core/lab_state.h, OverlayMode of render/overlay_mode.h) becomes a `#define NAME VALUE` that the
-// shader loader puts at the top of every stage. The GLSL files only use the names, so they cannot
+// core/lab_state.h, OverlayMode of render/overlay_mode.h), and the size of the light arrays
+// (MAX_LIGHTS, core's kMaxLights), becomes a `#define NAME VALUE` that the shader loader puts at
+// the top of every stage. The GLSL files only use the names, so they cannot
 // disagree with the C++ enums, and a misspelt name does not compile.
 #pragma once
 #include <optional>
@@ -14,7 +15,7 @@ struct ShaderConstant {
     int value;         // e.g. int(Shading::Flat)
 };
 
-// Each enum's values in order.
+// Each enum's values in order, then MAX_LIGHTS.
 const std::vector<ShaderConstant>& shader_constants();
 
 // What is wrong with a name in a shader that starts like a constant ("SHADING_") but is none of

@@ -108,7 +108,8 @@ GLint ShaderProgram::location(const char* name) {
     if (found != locations_.end()) return found->second;
     const GLint where = glGetUniformLocation(program_, name);
     locations_.emplace(name, where);
-    if (where == -1 && !declared_uniforms_.count(name)) {
+    const std::string declared = std::string(name).substr(0, std::string(name).find('['));  // "u_x[2]": u_x
+    if (where == -1 && !declared_uniforms_.count(declared)) {
         undeclared_uniforms_.insert(name);
         std::cerr << "shadelab: warning: " << description_ << ": uniform '" << name
                   << "' is set but neither shader declares it\n";

@@ -7,12 +7,15 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 namespace shadelab {
 
 namespace {
 constexpr float kArrowLength = 0.55f;  // world units; the built-in meshes fit the unit sphere
 constexpr float kHedgehogLength = 0.12f;
 constexpr std::size_t kMaxHedgehogs = 1500;
+constexpr float kSunArrowLength = 0.45f;
 
 glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
     const Camera viewer = viewing_camera(state, info.view.aspect());
@@ -77,15 +80,36 @@ static void add_hedgehogs(const LabState& state, const FrameInfo& info, const Me
     }
 }
 
+static void add_light_markers(const LabState& state, Gizmos& g) {
+    const glm::vec3 model_origin = model_matrix(state) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const int count = std::clamp(state.light_count, 1, kMaxLights);
+    for (int i = 0; i < count; ++i) {
+        const glm::vec4 light = light_in_world(state, i);
+        const glm::vec3 color = state.lights[std::size_t(i)].color;
+        const std::string label = count == 1 ? "light" : "light " + std::to_string(i + 1);
+        if (state.lights[std::size_t(i)].type == LightType::Point) {
+            g.lights.push_back({glm::vec3(light), color, label});
+            continue;
+        }
+        const glm::vec3 towards = safe_normalize(glm::vec3(light));
+        if (towards == glm::vec3(0.0f)) continue;  // a direction of zero length lights nothing
+        const glm::vec3 sun = model_origin + kSunDistance * towards;
+        g.lights.push_back({sun, color, label + ", directional"});
+        g.arrows.push_back({sun, -towards, kSunArrowLength, color});
+    }
+}
+
 Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh) {
     Gizmos g;
     if (state.show.normals || state.show.view_vectors) add_hedgehogs(state, info, mesh, g);
     const Readout& r = info.world_readout;
     if (!state.show.gizmos || !r.hit) return g;
+    add_light_markers(state, g);
 
     const glm::vec3 origin = r.at.world_position;
     const SurfaceSample& s = r.sample;
-    const glm::vec3 directions[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
+    const LightSample& light = r.selected_light();
+    const glm::vec3 directions[5] = {s.n, light.l, s.v, light.terms.r, light.terms.h};
     for (std::size_t i = 0; i < 5; ++i) {
         const VectorStyle& style = vector_styles()[i];
         // h is drawn as computed, so the unnormalised mistake shows as a shorter arrow.
@@ -114,8 +138,7 @@ void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const G
     overlays.draw_lines(g.hedgehogs, vp);
     const glm::vec3 viewer = viewing_camera(state, v.aspect()).eye;
     overlays.draw_arrows(g.arrows, vp, viewer);
-    if (state.show.gizmos && info.readout.hit)
-        overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
+    for (const LightMarker& light : g.lights) overlays.draw_marker(light.world, 0.05f, light.color, vp, viewer);
     if (state.show.observer) overlays.draw_marker(state.camera.eye, 0.07f, vector_styles()[2].color, vp, viewer);
 }
 
@@ -141,12 +164,10 @@ void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, 
         const ImVec2 at(pixel->x * points - extent.x / 2, pixel->y * points - extent.y / 2);
         text_with_outline(list, fonts.text, size, at, to_imu32(label.color), label.text.c_str());
     }
-    if (state.show.gizmos && info.readout.hit) {
-        if (const auto light = project_to_pixel(state, info, light_world_position(state)))
-            text_with_outline(list, fonts.text, fonts.text->FontSize,
-                              ImVec2(light->x * points + 10, light->y * points - 8), to_imu32(state.light.color),
-                              "light");
-    }
+    for (const LightMarker& light : g.lights)
+        if (const auto at = project_to_pixel(state, info, light.world))
+            text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(at->x * points + 10, at->y * points - 8),
+                              to_imu32(light.color), light.label.c_str());
     if (state.show.observer)
         if (const auto eye = project_to_pixel(state, info, state.camera.eye))
             text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(eye->x * points + 12, eye->y * points - 8),
@@ -161,6 +182,8 @@ void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fo
     const float line = fonts.text->FontSize * 1.3f;
     const bool wrong = state.normal_transform != NormalTransform::InverseTranspose;
     std::vector<VectorStyle> styles(vector_styles().begin(), vector_styles().begin() + 5);
+    const std::string to_selected_light = "to light " + std::to_string(info.readout.light + 1);
+    if (state.light_count > 1) styles[1].meaning = to_selected_light.c_str();  // l, r and h are that light's
     if (wrong) styles.push_back(correct_normal_style());
     const auto swatch = [&](ImVec2 at, const VectorStyle& s) {
         list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imu32(s.color), 2.0f);

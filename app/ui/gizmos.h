@@ -1,5 +1,6 @@
-// The lighting vectors at the pick as 3D arrows with labels, the light marker, the hedgehogs,
-// and the legend. Built from the frame's readout; arrows are drawn in world space.
+// The lighting vectors at the pick as 3D arrows with labels (l, r, h for the selected light), the
+// lights' markers, the hedgehogs, and the legend. Built from the frame's readout; arrows are drawn
+// in world space.
 #pragma once
 #include "core/mesh.h"
 #include "render/overlay_renderer.h"
@@ -26,10 +27,22 @@ struct Label {
     glm::vec3 color;
 };
 
+// Where a light is drawn: a point light at its position; a directional one as a sun kSunDistance
+// out along its direction from the model's origin, with an arrow (in Gizmos::arrows) showing the
+// way its light travels.
+constexpr float kSunDistance = 2.4f;  // world units: outside the unit sphere and the arrows at a pick
+
+struct LightMarker {
+    glm::vec3 world;
+    glm::vec3 color;
+    std::string label;  // "light", or "light 2" among several
+};
+
 struct Gizmos {
     std::vector<Arrow> arrows;
     std::vector<Label> labels;
     std::vector<LineSegment> hedgehogs;
+    std::vector<LightMarker> lights;  // every light that shines, while the arrows are shown at a pick
 };
 
 Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh);

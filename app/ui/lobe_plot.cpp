@@ -141,8 +141,8 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     }
     float theta_phong = 0.0f, theta_blinn = 0.0f;
     if (readout.hit) {
-        theta_phong = degrees_of(readout.sample.terms.r_dot_v);
-        theta_blinn = 2.0f * degrees_of(readout.sample.terms.n_dot_h);
+        theta_phong = degrees_of(readout.selected_light().terms.r_dot_v);
+        theta_blinn = 2.0f * degrees_of(readout.selected_light().terms.n_dot_h);
         if (theta_blinn <= kMaxDegrees)
             draw_marker(list, area, theta_blinn, blinn_lobe(theta_blinn, alpha_blinn), blinn_color);
         if (theta_phong <= kMaxDegrees)

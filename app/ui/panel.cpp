@@ -51,6 +51,14 @@ std::string sentence(const std::string& message) {
     return text;
 }
 
+const Light& selected_light(const LabState& s) { return s.lights[std::size_t(selected_light_index(s))]; }
+
+bool only_directional_lights(const LabState& s) {
+    for (int i = 0; i < s.light_count; ++i)
+        if (s.lights[std::size_t(i)].type != LightType::Directional) return false;
+    return true;
+}
+
 // --- Shading and lighting -----------------------------------------------------------------------
 
 void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
@@ -65,6 +73,12 @@ void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
     ImGui::BeginDisabled(s.blinn_match);
     param_widget(s.blinn_match ? matched : s, panel, "blinn_exponent", "α' (Blinn-Phong)");
     ImGui::EndDisabled();
+    // Not in clip space: the division by w makes a directional light a point there.
+    if (s.lighting == Lighting::BlinnPhong && s.viewer == Viewer::Infinite && s.space != Space::Clip &&
+        only_directional_lights(s))
+        note_text("Directional lights and the infinite viewer: l and v are the same at every point, so each "
+                  "h = (l + v)/‖l + v‖ is one vector for the whole frame, which a renderer can compute once "
+                  "instead of per pixel.");
     param_widget(s, panel, "show.lobe_plot", "specular lobe plot");
     if (s.show.lobe_plot) draw_lobe_plot(s, info.readout);
 }
@@ -74,7 +88,7 @@ void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
 // How points, normals, the light and v get into the chosen space (DESIGN.md, "Per space").
 std::vector<std::string> space_formulas(const LabState& s) {
     const bool local = s.viewer == Viewer::Local;
-    const LightAttach on = s.light.attach;
+    const LightAttach on = s.lights[std::size_t(selected_light_index(s))].attach;
     const bool singular = is_singular(glm::mat3(model_matrix(s)));
     const auto normal = [&s, singular](const std::string& product, const char* result) {
         const std::string lhs = std::string(result) + " = ";
@@ -149,7 +163,7 @@ void cost_rows(const char* heading, const std::vector<CostItem>& items, int tota
 }
 
 void cost_table(const LabState& s) {
-    const SpaceCost cost = space_cost(s.space, s.light.attach, s.viewer);
+    const SpaceCost cost = space_cost(s);
     if (!ImGui::BeginTable("costs", 2, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_RowBg)) return;
     ImGui::TableSetupColumn("matrix-vector products", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("count", ImGuiTableColumnFlags_WidthFixed);
@@ -170,6 +184,12 @@ void space_group(LabState& s, PanelState& panel) {
     }
     if (s.space == Space::Eye) note_text("The slides print n_e = (VM)ᵀ n_m: a typo, the normal matrix is (VM)⁻ᵀ.");
     if (s.space == Space::Object) note_text("The slides print e_m = (MV)⁻¹[0,0,0,1]ᵀ: a typo, it is (VM)⁻¹.");
+    if (selected_light(s).type == LightType::Directional)
+        note_text(s.space == Space::Clip
+                      ? "The light is directional, L = (d, 0), until P: after the division by w it is a point, the "
+                        "vanishing point of its direction."
+                      : "The light is directional: L = (d, 0) with w = 0, so the translations do not move it, and "
+                        "l = d/‖d‖ at every point.");
     ImGui::Spacing();
     cost_table(s);
     note_text(space_why(s.space));
@@ -226,14 +246,46 @@ void model_group(LabState& s, PanelState& panel) {
 
 // --- Light, mesh, camera, overlays, mistakes ----------------------------------------------------
 
+// Which light the gizmos, the readout and the controls below show: one button per light.
+void selected_light_buttons(LabState& s, PanelState& panel) {
+    ImGui::BeginGroup();
+    ImGui::TextUnformatted("Selected");
+    for (int i = 1; i <= s.light_count; ++i) {
+        ImGui::SameLine();
+        ImGui::RadioButton(std::to_string(i).c_str(), &s.selected_light, i);
+    }
+    ImGui::EndGroup();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", find_param("light.selected")->meaning.c_str());
+    frame_if_highlighted(panel, "light.selected");
+}
+
+// The lights (how many, which one is shown, its type, frame, position and colour), then the material.
 void light_group(LabState& s, PanelState& panel) {
-    param_widget(s, panel, "light.attach", "Light on");
-    param_widget(s, panel, "light.position", "Position");
-    param_widget(s, panel, "light.color", "Light colour");
+    if (param_widget(s, panel, "lights", "Lights")) s.selected_light = std::min(s.selected_light, s.light_count);
+    if (s.light_count > 1) selected_light_buttons(s, panel);
+    const std::string light = "light" + std::to_string(selected_light_index(s) + 1);
+    const bool directional = selected_light(s).type == LightType::Directional;
+    param_widget(s, panel, (light + ".type").c_str(), "Type");
+    param_widget(s, panel, (light + ".attach").c_str(), "Light on");
+    param_widget(s, panel, (light + ".position").c_str(), directional ? "Direction" : "Position");
+    param_widget(s, panel, (light + ".color").c_str(), "Light colour");
+    ImGui::Spacing();
     param_widget(s, panel, "material.color", "Colour C");
     param_widget(s, panel, "material.ka", "ka");
     param_widget(s, panel, "material.kd", "kd");
     param_widget(s, panel, "material.ks", "ks");
+}
+
+// The keys of the "Light and material" group: the lights' and the material's.
+const std::vector<std::string>& light_and_material_keys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> found;
+        for (const std::string& name : param_names())
+            if (name != "lighting" && (name.rfind("light", 0) == 0 || name.rfind("material.", 0) == 0))
+                found.push_back(name);
+        return found;
+    }();
+    return keys;
 }
 
 void mesh_error_text(const FrameInfo& info) {
@@ -368,9 +420,9 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
         panel.highlight = ui.highlight;
         panel.scroll_to_highlight = true;
     }
-    const auto group = [&](const char* title, std::initializer_list<const char*> keys, bool open_at_first) {
+    const auto group = [&](const char* title, const std::vector<std::string>& keys, bool open_at_first) {
         const bool wanted = std::any_of(keys.begin(), keys.end(),
-                                        [&](const char* k) { return is_highlighted(panel, k); });
+                                        [&](const std::string& k) { return is_highlighted(panel, k); });
         if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);  // once: the student may close it again
         if (wanted) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
         const bool open = ImGui::CollapsingHeader(title, open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
@@ -384,11 +436,7 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s, panel);
     if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s, panel);
     if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, fonts);
-    if (group("Light and material",
-              {"light.attach", "light.position", "light.color", "material.color", "material.ka", "material.kd",
-               "material.ks"},
-              false))
-        light_group(s, panel);
+    if (group("Light and material", light_and_material_keys(), false)) light_group(s, panel);
     if (group("Mesh", {"mesh", "tessellation"}, false)) mesh_group(s, ui, info);
     if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false))
         camera_group(s, panel);

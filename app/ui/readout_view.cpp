@@ -1,5 +1,6 @@
-// Sections, in the order shown: where (the space), status in words, vectors, dot products and
-// angles, S and the terms, colours (CPU against GPU), what the shading model did.
+// Sections, in the order shown: where (the space, and among several lights the selected one),
+// status in words, vectors, dot products and angles, S and the terms (the selected light's), the
+// colour of all the lights, colours (CPU against GPU), what the shading model did.
 #include "ui/readout_view.h"
 
 #include "core/lighting.h"
@@ -46,21 +47,27 @@ void right_aligned_header(const UiFonts& fonts, const char* const* names, int co
     ImGui::PopFont();
 }
 
+const char* light_type_name(LightType type) { return type == LightType::Point ? "point" : "directional"; }
+
 void where(const LabState& state, const Readout& r) {
     ImGui::Text("Lit in %s space", space_name(r.space));
+    if (r.sample.lights.size() > 1)
+        ImGui::Text("l, r, h and the terms below: light %d of %d (%s)", r.light + 1, int(r.sample.lights.size()),
+                    light_type_name(state.lights[std::size_t(r.light)].type));
     if (r.space != state.space) note_text("(object space was asked for, but M is singular: world space is used)");
     if (r.space == Space::Object || r.space == Space::Clip)
         note_text("The arrows in the view are drawn in world space; the numbers below are in this space.");
 }
 
 void status(const Readout& r) {
-    if (r.faces_away_from_light) status_text("Faces away from the light (n·l ≤ 0): only ambient.");
+    if (r.faces_away_from_light) status_text("Faces away from the light (n·l ≤ 0): only its ambient term.");
     if (r.faces_away_from_viewer) status_text("Faces away from the viewer (n·v ≤ 0).");
 }
 
 void vectors(const Readout& r, const UiFonts& fonts) {
     const SurfaceSample& s = r.sample;
-    const glm::vec3 values[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
+    const LightSample& light = r.selected_light();
+    const glm::vec3 values[5] = {s.n, light.l, s.v, light.terms.r, light.terms.h};
     if (!begin_table("vectors", 4)) return;
     const char* const axes[] = {"x", "y", "z"};
     right_aligned_header(fonts, axes, 3);
@@ -84,7 +91,7 @@ void vectors(const Readout& r, const UiFonts& fonts) {
 void lengths(const LabState& state, const Readout& r) {
     const SurfaceSample& s = r.sample;
     if (state.mistake.unnormalized_halfway) {
-        const std::string text = "|h| = " + fixed(glm::length(s.terms.h)) +
+        const std::string text = "|h| = " + fixed(glm::length(r.selected_light().terms.h)) +
                                  ": h = ½(l+v) is not normalised, so n·h and S come out too small.";
         status_text(text.c_str());
     }
@@ -97,6 +104,7 @@ void lengths(const LabState& state, const Readout& r) {
 
 void dot_products(const LabState& state, const Readout& r, const UiFonts& fonts) {
     const SurfaceSample& s = r.sample;
+    const LightSample& light = r.selected_light();
     struct Row {
         const char* dot;
         float value;
@@ -106,9 +114,9 @@ void dot_products(const LabState& state, const Readout& r, const UiFonts& fonts)
     };
     const bool phong = state.lighting == Lighting::Phong;
     const Row rows[3] = {
-        {"n·l", s.terms.n_dot_l, "∠(n,l)", angle_degrees(s.n, s.l), false},
-        {"r·v", s.terms.r_dot_v, "∠(r,v)", angle_degrees(s.terms.r, s.v), phong},
-        {"n·h", s.terms.n_dot_h, "∠(n,h)", angle_degrees(s.n, s.terms.h), !phong},
+        {"n·l", light.terms.n_dot_l, "∠(n,l)", angle_degrees(s.n, light.l), false},
+        {"r·v", light.terms.r_dot_v, "∠(r,v)", angle_degrees(light.terms.r, s.v), phong},
+        {"n·h", light.terms.n_dot_h, "∠(n,h)", angle_degrees(s.n, light.terms.h), !phong},
     };
     if (!begin_table("dots", 5)) return;
     ImGui::PushFont(fonts.mono);
@@ -130,7 +138,8 @@ void dot_products(const LabState& state, const Readout& r, const UiFonts& fonts)
 }
 
 void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
-    const LightingTerms& t = r.sample.terms;
+    const LightingTerms& t = r.selected_light().terms;
+    const bool several = r.sample.lights.size() > 1;
     const bool phong = state.lighting == Lighting::Phong;
     ImGui::PushFont(fonts.mono);
     ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'",
@@ -138,10 +147,18 @@ void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
                 fixed(t.specular_factor).c_str());
     ImGui::PopFont();
 
-    note_text("colour = ka·C·Lc + kd·max(0, n·l)·C·Lc");
-    note_text("          + [n·l > 0]·ks·S·Lc, clamped to [0, 1]");
-    const std::pair<const char*, glm::vec3> rows[4] = {
-        {"ambient", t.ambient}, {"diffuse", t.diffuse}, {"specular", t.specular}, {"colour", t.color}};
+    if (several) {
+        note_text("colour = Σ over the lights i of");
+        note_text("          ka·C·Lᵢ + kd·max(0, n·lᵢ)·C·Lᵢ + [n·lᵢ > 0]·ks·Sᵢ·Lᵢ,");
+        note_text("          the sum clamped to [0, 1]");
+    } else {
+        note_text("colour = ka·C·Lc + kd·max(0, n·l)·C·Lc");
+        note_text("          + [n·l > 0]·ks·S·Lc, clamped to [0, 1]");
+    }
+    const std::pair<const char*, glm::vec3> rows[4] = {{"ambient", t.ambient},
+                                                       {"diffuse", t.diffuse},
+                                                       {"specular", t.specular},
+                                                       {several ? "all lights" : "colour", r.sample.lit_color}};
     if (!begin_table("terms", 4)) return;
     const char* const channels[] = {"R", "G", "B"};
     right_aligned_header(fonts, channels, 3);
@@ -213,7 +230,7 @@ void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts
                       "the terms above are lit at this point, as per-pixel shading would light it.");
             if (!begin_table("gouraud", 5)) break;
             const std::pair<const char*, glm::vec3> rows[2] = {{"drawn", r.sample.color},
-                                                               {"per-pixel would be", r.sample.terms.color}};
+                                                               {"per-pixel would be", r.sample.lit_color}};
             for (const auto& [name, color] : rows) {
                 ImGui::TableNextRow();
                 ImGui::TableSetColumnIndex(0);

@@ -5,6 +5,9 @@
 //                                       Renderer::draw_lit_frame, then glFinish.
 //   frame/SHADING/WxH/tess:N/draw+read  the same, then Renderer::read_pixels instead of glFinish:
 //                                       the whole frame-to-image cost.
+//   frame/SHADING/WxH/tess:N/lights:L/draw  the draw with L lights shining (lights 2.. at their
+//                                       defaults): how the frame time grows with the lights, per
+//                                       pixel (Phong shading) and per vertex (Gouraud).
 //       One OSMesa context serves every size (HeadlessContext::resize keeps it, with its shaders
 //       and mesh); each mesh is uploaded once, outside the timed loop, and one untimed frame
 //       first warms llvmpipe's shader JIT. Median of 5 repetitions, wall-clock time (the CPU
@@ -70,7 +73,7 @@ Lab* shared_lab(std::string& error) {
 
 enum class Frame { Draw, DrawAndRead };
 
-void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shading, Frame what) {
+void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shading, int lights, Frame what) {
     std::string error;
     Lab* lab = shared_lab(error);
     if (!lab) return st.SkipWithError(error.c_str());
@@ -83,6 +86,7 @@ void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shad
     LabState state;
     state.shading = shading;
     state.tessellation = tessellation;
+    state.light_count = lights;
 
     // Untimed warm-up frame, which also checks that the sphere is there (centre != corner).
     lab->renderer->draw_lit_frame(state, size);
@@ -132,17 +136,29 @@ const char* name(Shading s) {
     return "?";
 }
 
+void add(const std::string& label, Shading shading, glm::ivec2 size, int tessellation, int lights, Frame what) {
+    benchmark::RegisterBenchmark(label.c_str(), frame, size, tessellation, shading, lights, what)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
+
+std::string frame_label(Shading shading, glm::ivec2 size, int tessellation) {
+    return std::string("frame/") + name(shading) + "/" + std::to_string(size.x) + "x" + std::to_string(size.y) +
+           "/tess:" + std::to_string(tessellation);
+}
+
 void add_frame(Shading shading, glm::ivec2 size, int tessellation) {
-    for (Frame what : {Frame::Draw, Frame::DrawAndRead}) {
-        const std::string label = std::string("frame/") + name(shading) + "/" + std::to_string(size.x) + "x" +
-                                  std::to_string(size.y) + "/tess:" + std::to_string(tessellation) +
-                                  (what == Frame::Draw ? "/draw" : "/draw+read");
-        benchmark::RegisterBenchmark(label.c_str(), frame, size, tessellation, shading, what)
-            ->Repetitions(5)
-            ->ReportAggregatesOnly(true)
-            ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
-    }
+    for (Frame what : {Frame::Draw, Frame::DrawAndRead})
+        add(frame_label(shading, size, tessellation) + (what == Frame::Draw ? "/draw" : "/draw+read"), shading, size,
+            tessellation, 1, what);
+}
+
+void add_light_series(Shading shading, glm::ivec2 size, int tessellation) {
+    for (int lights = 1; lights <= kMaxLights; ++lights)
+        add(frame_label(shading, size, tessellation) + "/lights:" + std::to_string(lights) + "/draw", shading, size,
+            tessellation, lights, Frame::Draw);
 }
 
 }  // namespace
@@ -152,9 +168,11 @@ int main(int argc, char** argv) {
     for (int tessellation : {32, 256}) {
         add_frame(Shading::Phong, {800, 600}, tessellation);
         add_frame(Shading::Phong, {1920, 1080}, tessellation);
+        if (tessellation == 32) add_light_series(Shading::Phong, {1920, 1080}, 32);  // bound by its pixels
     }
     add_frame(Shading::Flat, {1920, 1080}, 256);
     add_frame(Shading::Gouraud, {1920, 1080}, 256);
+    add_light_series(Shading::Gouraud, {1920, 1080}, 256);  // bound by its vertices
     const std::pair<const char*, std::vector<std::string>> cold_variants[] = {{"cold_render", {}},
                                                                               {"cold_render/plain", {"--plain"}}};
     for (const auto& [label, options] : cold_variants) {

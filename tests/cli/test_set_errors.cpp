@@ -50,5 +50,16 @@ TEST_F(SetErrors, RelationBetweenParametersIsChecked) {
     EXPECT_BAD_INPUT(r, "shadelab render: camera.near (50) must be less than camera.far (10)");
 }
 
+TEST_F(SetErrors, TheOneLightsOldKeysNameTheirNewOnes) {
+    const auto r = shadelab({"render", "--set", "light.position=1,1,1", "--out", "a.png"});
+    EXPECT_BAD_INPUT(r, "shadelab render: --set unknown key 'light.position' (the lights are numbered since there can "
+                        "be 4: it is light1.position now, and light2 .. light4 are the others)");
+}
+
+TEST_F(SetErrors, TheSelectedLightMustShine) {
+    const auto r = shadelab({"render", "--set", "light.selected=3", "--set", "lights=2", "--out", "a.png"});
+    EXPECT_BAD_INPUT(r, "shadelab render: light.selected (3) must be at most lights (2)");
+}
+
 }  // namespace
 }  // namespace shadelab::test

@@ -26,7 +26,7 @@ LightingTerms light(Lighting model, float exponent, glm::vec3 l, glm::vec3 v) {
     LightingInputs in;
     in.model = model;
     in.exponent = exponent;
-    return evaluate_lighting(in, kN, l, v);
+    return evaluate_lighting(in, glm::vec3(1.0f), kN, l, v);
 }
 
 }  // namespace

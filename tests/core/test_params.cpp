@@ -16,11 +16,12 @@ TEST(Params, EveryNameIsUniqueAndFindable) {
 
 TEST(Params, TheLightingModelSceneAndCameraKeysExist) {
     for (const char* key :
-         {"shading",          "lighting",     "exponent",      "blinn_exponent", "viewer",      "space",
-          "normal_transform", "scale",        "rotate",        "translate",      "mesh",        "tessellation",
-          "light.position",   "light.attach", "light.color",   "material.color", "material.ka", "material.kd",
-          "material.ks",      "camera.eye",   "camera.target", "camera.up",      "camera.fov",  "camera.near",
-          "camera.far",       "background"})
+         {"shading",          "lighting",        "exponent",      "blinn_exponent",  "viewer",         "space",
+          "normal_transform", "scale",           "rotate",        "translate",       "mesh",           "tessellation",
+          "lights",           "light.selected",  "light1.type",   "light1.position", "light1.attach",  "light1.color",
+          "light4.type",      "light4.position", "light4.attach", "light4.color",    "material.color", "material.ka",
+          "material.kd",      "material.ks",     "camera.eye",    "camera.target",   "camera.up",      "camera.fov",
+          "camera.near",      "camera.far",      "background"})
         EXPECT_NE(find_param(key), nullptr) << key;
 }
 
@@ -64,8 +65,12 @@ TEST(Params, SetsEachType) {
     EXPECT_EQ(s.tessellation, 7);
     EXPECT_FALSE(apply_assignment(s, "scale=1,0,-2"));
     EXPECT_EQ(s.scale, glm::vec3(1, 0, -2));
-    EXPECT_FALSE(apply_assignment(s, "light.attach=camera"));
-    EXPECT_EQ(s.light.attach, LightAttach::Camera);
+    EXPECT_FALSE(apply_assignment(s, "light1.attach=camera"));
+    EXPECT_EQ(s.lights[0].attach, LightAttach::Camera);
+    EXPECT_FALSE(apply_assignment(s, "light3.type=directional"));
+    EXPECT_EQ(s.lights[2].type, LightType::Directional);
+    EXPECT_FALSE(apply_assignment(s, "lights=3"));
+    EXPECT_EQ(s.light_count, 3);
     EXPECT_FALSE(apply_assignment(s, "mesh=teapot"));
     EXPECT_EQ(s.mesh, "teapot");
 }
@@ -89,8 +94,25 @@ TEST(Params, RejectsWithAMessageNamingKeyAndAcceptedValues) {
               "'shading' is not KEY=VALUE (see `shadelab params` for the keys)");
     EXPECT_TRUE(apply_assignment(s, "scale=1,2,3,4"));
     EXPECT_TRUE(apply_assignment(s, "scale=1,,3"));
-    EXPECT_TRUE(apply_assignment(s, "light.color=1,1,2"));
+    EXPECT_TRUE(apply_assignment(s, "light1.color=1,1,2"));
+    EXPECT_EQ(apply_assignment(s, "lights=5").value(), "lights: '5' is not accepted: expected an integer in [1, 4]");
+    EXPECT_EQ(apply_assignment(s, "light2.type=spot").value(),
+              "light2.type: 'spot' is not accepted: expected one of point, directional");
+    EXPECT_EQ(apply_assignment(s, "light5.color=1,1,1").value(),
+              "unknown key 'light5.color' (see `shadelab params` for the accepted keys)");
     EXPECT_EQ(s, before) << "a rejected value must leave the state untouched";
+}
+
+TEST(Params, TheOneLightsOldKeysSayWhatTheyAreNow) {
+    LabState s;
+    for (const char* field : {"position", "attach", "color"}) {
+        const std::string old_key = std::string("light.") + field;
+        EXPECT_EQ(apply_assignment(s, old_key + "=1,1,1").value(),
+                  "unknown key '" + old_key + "' (the lights are numbered since there can be 4: it is light1." + field +
+                      " now, and light2 .. light4 are the others)");
+    }
+    EXPECT_EQ(renamed_key("light.selected"), std::nullopt);
+    EXPECT_EQ(renamed_key("lights"), std::nullopt);
 }
 
 TEST(Params, FormatRoundTripsExactly) {
@@ -100,7 +122,10 @@ TEST(Params, FormatRoundTripsExactly) {
     s.camera.fov = 33.3f;
     s.shading = Shading::Gouraud;
     s.mesh = "models/bunny.obj";
-    s.light.attach = LightAttach::Object;
+    s.lights[0].attach = LightAttach::Object;
+    s.lights[3] = Light{LightType::Directional, {-0.25f, 1.0f / 3.0f, 2.0f}, LightAttach::Camera, {0.1f, 0.2f, 0.3f}};
+    s.light_count = 4;
+    s.selected_light = 3;
     LabState read_back;
     EXPECT_TRUE(apply_state_text(read_back, format_state(s), "state").empty());
     EXPECT_EQ(read_back, s);
@@ -129,6 +154,12 @@ TEST(Params, ValidateCatchesRelationsBetweenParameters) {
     LabState t;
     t.camera.up = {0, 0, 1};  // parallel to the default view direction
     EXPECT_EQ(validate(t).size(), 1u);
+    LabState lights;
+    lights.light_count = 2;
+    lights.selected_light = 2;
+    EXPECT_TRUE(validate(lights).empty());
+    lights.selected_light = 3;
+    EXPECT_EQ(validate(lights), std::vector<std::string>{"light.selected (3) must be at most lights (2)"});
 }
 
 TEST(Params, FloatTextIsShortestExact) {

@@ -50,11 +50,30 @@ TEST(Picking, HitPointLiesOnTheTransformedSurface) {
 
 TEST(Picking, ReadoutSaysWhenThePointFacesAwayFromTheLight) {
     LabState s;
-    s.light.position = {0, 0, -5};  // behind the sphere
+    s.lights[0].position = {0, 0, -5};  // behind the sphere
     const Readout r = make_readout(s, make_sphere(32), {800, 600}, glm::ivec2{400, 300});
     ASSERT_TRUE(r.hit);
     EXPECT_TRUE(r.faces_away_from_light);
-    EXPECT_EQ(r.sample.terms.specular, glm::vec3(0.0f));
+    EXPECT_EQ(r.selected_light().terms.specular, glm::vec3(0.0f));
+}
+
+TEST(Picking, TheReadoutShowsTheSelectedLightAndTheColourOfAll) {
+    LabState s;
+    s.lights[0].position = {0, 0, -5};  // behind the sphere
+    s.light_count = 2;                  // light 2 at (-3, 1, 2) lights the front
+    const Mesh sphere = make_sphere(32);
+    Readout r = make_readout(s, sphere, {800, 600}, glm::ivec2{400, 300});
+    ASSERT_TRUE(r.hit);
+    ASSERT_EQ(r.sample.lights.size(), 2u);
+    EXPECT_EQ(r.light, 0);
+    EXPECT_TRUE(r.faces_away_from_light);
+    s.selected_light = 2;
+    r = make_readout(s, sphere, {800, 600}, glm::ivec2{400, 300});
+    EXPECT_EQ(r.light, 1);
+    EXPECT_FALSE(r.faces_away_from_light);
+    EXPECT_GT(r.selected_light().terms.n_dot_l, 0.0f);
+    const glm::vec3 both = r.sample.lights[0].terms.sum() + r.sample.lights[1].terms.sum();
+    EXPECT_EQ(r.sample.lit_color, glm::clamp(both, 0.0f, 1.0f));
 }
 
 TEST(Picking, ClosestSurfacePointFindsThePickAgainAfterRetessellation) {

@@ -4,24 +4,56 @@
 
 using namespace shadelab;
 
+namespace {
+SpaceCost cost(Space space, LightAttach light, Viewer viewer) {
+    LabState s;
+    s.space = space;
+    s.lights[0].attach = light;
+    s.viewer = viewer;
+    return space_cost(s);
+}
+}  // namespace
+
 TEST(SpaceCosts, ObjectSpaceIsCheapestPerVertex) {
     for (Viewer v : {Viewer::Infinite, Viewer::Local}) {
-        const int object = space_cost(Space::Object, LightAttach::World, v).vertex_total();
+        const int object = cost(Space::Object, LightAttach::World, v).vertex_total();
         EXPECT_EQ(object, 1);
-        EXPECT_EQ(space_cost(Space::World, LightAttach::World, v).vertex_total(), 3);
-        EXPECT_EQ(space_cost(Space::Eye, LightAttach::World, v).vertex_total(), 3);
+        EXPECT_EQ(cost(Space::World, LightAttach::World, v).vertex_total(), 3);
+        EXPECT_EQ(cost(Space::Eye, LightAttach::World, v).vertex_total(), 3);
     }
 }
 
 TEST(SpaceCosts, TheLightIsFreeInItsOwnSpace) {
-    EXPECT_EQ(space_cost(Space::Object, LightAttach::Object, Viewer::Infinite).per_frame[0].multiplications, 0);
-    EXPECT_EQ(space_cost(Space::World, LightAttach::World, Viewer::Infinite).per_frame[0].multiplications, 0);
-    EXPECT_EQ(space_cost(Space::Eye, LightAttach::Camera, Viewer::Infinite).per_frame[0].multiplications, 0);
-    EXPECT_EQ(space_cost(Space::Eye, LightAttach::World, Viewer::Infinite).per_frame[0].multiplications, 1);
+    EXPECT_EQ(cost(Space::Object, LightAttach::Object, Viewer::Infinite).per_frame[0].multiplications, 0);
+    EXPECT_EQ(cost(Space::World, LightAttach::World, Viewer::Infinite).per_frame[0].multiplications, 0);
+    EXPECT_EQ(cost(Space::Eye, LightAttach::Camera, Viewer::Infinite).per_frame[0].multiplications, 0);
+    EXPECT_EQ(cost(Space::Eye, LightAttach::World, Viewer::Infinite).per_frame[0].multiplications, 1);
+    EXPECT_EQ(cost(Space::Eye, LightAttach::World, Viewer::Infinite).per_frame[0].what, "L_e = V L_w or VM L_m");
 }
 
 TEST(SpaceCosts, EyeSpaceGetsTheViewerForFree) {
-    EXPECT_EQ(space_cost(Space::Eye, LightAttach::Camera, Viewer::Local).frame_total(), 0);
-    EXPECT_EQ(space_cost(Space::World, LightAttach::World, Viewer::Local).frame_total(), 1);
-    EXPECT_EQ(space_cost(Space::Object, LightAttach::World, Viewer::Local).frame_total(), 2);
+    EXPECT_EQ(cost(Space::Eye, LightAttach::Camera, Viewer::Local).frame_total(), 0);
+    EXPECT_EQ(cost(Space::World, LightAttach::World, Viewer::Local).frame_total(), 1);
+    EXPECT_EQ(cost(Space::Object, LightAttach::World, Viewer::Local).frame_total(), 2);
+}
+
+TEST(SpaceCosts, EachLightIsCountedOnItsOwnAndOnlyTheLightsThatShine) {
+    LabState s;
+    s.space = Space::Eye;
+    s.viewer = Viewer::Local;
+    s.lights[0].attach = LightAttach::Camera;   // free in eye space
+    s.lights[1].attach = LightAttach::World;    // L2_e = V L2_w
+    s.lights[2].attach = LightAttach::Object;   // L3_e = VM L3_m
+    s.lights[2].type = LightType::Directional;  // the same one product: w = 0 only drops the translation
+    s.lights[3].attach = LightAttach::World;    // does not shine
+    s.light_count = 3;
+    const SpaceCost c = space_cost(s);
+    ASSERT_EQ(c.per_frame.size(), 4u);  // three lights, then the eye
+    EXPECT_EQ(c.per_frame[0].what, "L1 given in this space");
+    EXPECT_EQ(c.per_frame[1].what, "L2_e = V L2_w or VM L2_m");
+    EXPECT_EQ(c.per_frame[2].multiplications, 1);
+    EXPECT_EQ(c.frame_total(), 2);
+    EXPECT_EQ(c.vertex_total(), 3) << "a light costs nothing per vertex: l is computed, not transformed";
+    s.light_count = 4;
+    EXPECT_EQ(space_cost(s).frame_total(), 3);
 }

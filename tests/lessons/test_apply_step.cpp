@@ -31,7 +31,7 @@ TEST(ApplyStep, GivesTheDefaultsPlusTheStepsAssignments) {
     expected.camera.target = {0.0f, 0.5f, 0.0f};
     expected.show.lobe_plot = true;
     expected.material.ks = 0.75f;
-    expected.light.attach = LightAttach::Camera;
+    expected.lights[0].attach = LightAttach::Camera;
     expected.mesh = (kGood.parent_path() / "models/tetrahedron.obj").string();
     expected.pick = Pick{true, {0.35f, 0.45f, 0.82f}};
     EXPECT_EQ(apply_step(LabState{}, lesson, 0), expected);

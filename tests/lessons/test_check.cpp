@@ -27,8 +27,10 @@ std::vector<std::string> messages(const CheckResult& result) {
 Readout hit_readout(float n_dot_l) {
     Readout readout;
     readout.hit = true;
-    readout.sample.terms.n_dot_l = n_dot_l;
-    readout.sample.terms.specular_factor = 0.25f;
+    LightSample light;
+    light.terms.n_dot_l = n_dot_l;
+    light.terms.specular_factor = 0.25f;
+    readout.sample.lights = {light};
     readout.faces_away_from_light = n_dot_l <= 0.0f;
     return readout;
 }
@@ -122,8 +124,8 @@ TEST(EvaluateTask, WorksOnARealReadout) {
     // Shown as the panel prints numbers: three decimals at most, trailing zeros dropped.
     const std::string n_dot_l = result.requirements[0].value;
     EXPECT_LE(n_dot_l.size() - n_dot_l.find('.'), 4u) << n_dot_l;
-    EXPECT_NEAR(std::stof(n_dot_l), readout.sample.terms.n_dot_l, 0.0005f);
-    EXPECT_LT(readout.sample.terms.specular_factor, 0.0005f);  // far from the highlight: 1e-9 reads "0"
+    EXPECT_NEAR(std::stof(n_dot_l), readout.selected_light().terms.n_dot_l, 0.0005f);
+    EXPECT_LT(readout.selected_light().terms.specular_factor, 0.0005f);  // far from the highlight: 1e-9 reads "0"
     EXPECT_EQ(result.requirements[1].value, "0");
 }
 

@@ -33,6 +33,15 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"unknown_state_key.toml",
      {"7:1: step 1 state: unknown key 'camra.eye' (did you mean 'camera.eye'? see `shadelab params` for the "
       "accepted keys)"}},
+    {"renamed_light_keys.toml",
+     {"6:14: step 1 highlight: unknown parameter 'light.attach' (the lights are numbered since there can be 4: it is "
+      "light1.attach now, and light2 .. light4 are the others; see `shadelab params` for the accepted names)",
+      "8:1: step 1 state: unknown key 'light.position' (the lights are numbered since there can be 4: it is "
+      "light1.position now, and light2 .. light4 are the others; see `shadelab params` for the accepted keys)",
+      "14:7: requirement 1 of step 1: unknown key 'light.attach' (the lights are numbered since there can be 4: it is "
+      "light1.attach now, and light2 .. light4 are the others; accepted: a parameter name (see `shadelab params`) "
+      "or one of readout.hit, readout.n_dot_l, readout.r_dot_v, readout.n_dot_h, readout.specular_factor, "
+      "readout.faces_away_from_light, readout.faces_away_from_viewer)"}},
     {"bad_state_value.toml", {"7:12: step 1 state: exponent: '0' is not accepted: expected a number in [1, 2048]"}},
     {"state_set_twice.toml", {"8:1: step 1 state: 'camera.eye' is set twice (first on line 7)"}},
     {"bad_state_combination.toml", {"6:1: step 1 state: camera.near (5) must be less than camera.far (2)"}},
@@ -117,9 +126,9 @@ TEST(LessonParser, GoodLessonParsesWithEveryField) {
     EXPECT_EQ(first.highlight, (std::vector<std::string>{"lighting", "blinn_exponent"}));
     EXPECT_EQ(first.pick, glm::vec3(0.35f, 0.45f, 0.82f));
     const std::vector<Assignment> state{
-        {"lighting", "blinn-phong"},        {"exponent", "32"},         {"camera.eye", "0,0,3"},
-        {"camera.target", "0,0.5,0"},       {"show.lobe_plot", "true"}, {"material.ks", "0.75"},
-        {"mesh", "models/tetrahedron.obj"}, {"light.attach", "camera"},
+        {"lighting", "blinn-phong"},        {"exponent", "32"},          {"camera.eye", "0,0,3"},
+        {"camera.target", "0,0.5,0"},       {"show.lobe_plot", "true"},  {"material.ks", "0.75"},
+        {"mesh", "models/tetrahedron.obj"}, {"light1.attach", "camera"},
     };
     EXPECT_EQ(first.state, state);  // in the order of the file, whatever the TOML spelling
     ASSERT_TRUE(first.check && std::holds_alternative<Task>(*first.check));
@@ -194,15 +203,15 @@ tessellation = 12
 material.kd = 0.25
 show.split = false
 scale = [1, -2.5, 3]
-"light.color" = "1, 0.5, 0"
+"light1.color" = "1, 0.5, 0"
 [step.state.camera]
 fov = 60
 )",
                                                  "lesson.toml");
     ASSERT_TRUE(result.lesson) << result.errors.front();
-    const std::vector<Assignment> expected{{"tessellation", "12"},       {"material.kd", "0.25"},
-                                           {"show.split", "false"},      {"scale", "1,-2.5,3"},
-                                           {"light.color", "1, 0.5, 0"}, {"camera.fov", "60"}};
+    const std::vector<Assignment> expected{{"tessellation", "12"},        {"material.kd", "0.25"},
+                                           {"show.split", "false"},       {"scale", "1,-2.5,3"},
+                                           {"light1.color", "1, 0.5, 0"}, {"camera.fov", "60"}};
     EXPECT_EQ(result.lesson->steps[0].state, expected);
 }
 

@@ -1,5 +1,6 @@
 // The GPU and the CPU reference agree pixel by pixel: for every shading x lighting x viewer x
-// space (and normal transform), the colour the shaders wrote at a pixel equals the colour
+// space (and normal transform), with one point light, one directional light or four lights of
+// every kind and attachment, the colour the shaders wrote at a pixel equals the colour
 // core/shading computes at the surface point the ray through that pixel hits.
 //
 // Tolerance: 2/255 per channel for all three shading models. Both sides evaluate the same
@@ -23,6 +24,12 @@ constexpr float kTolerance = 2.0f / 255.0f;
 constexpr float kEdgeMargin = 0.02f;  // in barycentric units
 constexpr int kStride = 3;            // test every third pixel in each direction
 
+enum class Lights {
+    OnePoint,        // the default light
+    OneDirectional,  // the default light made directional
+    Four,            // point and directional, on the world, the camera and the object, coloured
+};
+
 struct Combination {
     Shading shading;
     Lighting lighting;
@@ -30,7 +37,21 @@ struct Combination {
     Space space;
     NormalTransform normal_transform;
     bool mistakes = false;  // both classic mistakes on: h = (l+v)/2, normal not renormalised
+    Lights lights = Lights::OnePoint;
 };
+
+void use_lights(LabState& s, Lights lights) {
+    switch (lights) {
+        case Lights::OnePoint: return;
+        case Lights::OneDirectional: s.lights[0].type = LightType::Directional; return;
+        case Lights::Four:
+            s.light_count = 4;
+            s.lights[1] = Light{LightType::Directional, {-1.0f, 0.5f, 1.0f}, LightAttach::Camera, {0.35f, 0.55f, 1.0f}};
+            s.lights[2] = Light{LightType::Point, {0.5f, -1.5f, 1.5f}, LightAttach::Object, {1.0f, 0.6f, 0.25f}};
+            s.lights[3] = Light{LightType::Directional, {0.3f, -1.0f, 0.4f}, LightAttach::World, {0.3f, 0.6f, 0.3f}};
+            return;
+    }
+}
 
 // The scene every combination is tested on: a coarse, rotated, nonuniformly scaled sphere.
 LabState state_of(const Combination& c) {
@@ -47,6 +68,7 @@ LabState state_of(const Combination& c) {
     s.scale = {1.2f, 0.8f, 1.0f};
     s.rotate = {20, 35, 0};
     s.camera.eye = {0.4f, 0.3f, 3.2f};
+    use_lights(s, c.lights);
     return s;
 }
 
@@ -56,6 +78,8 @@ std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
     for (const char* key : {"shading", "lighting", "viewer", "space", "normal_transform"})
         name += (name.empty() ? "" : "_") + find_param(key)->format(s);
     if (info.param.mistakes) name += "_with_mistakes";
+    if (info.param.lights == Lights::OneDirectional) name += "_directional_light";
+    if (info.param.lights == Lights::Four) name += "_four_lights";
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -73,6 +97,12 @@ std::vector<Combination> all_combinations() {
     for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (Space sp : {Space::World, Space::Clip})
             all.push_back({sh, Lighting::BlinnPhong, Viewer::Local, sp, NormalTransform::InverseTranspose, true});
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Lighting li : {Lighting::Phong, Lighting::BlinnPhong})
+            for (Viewer vi : {Viewer::Infinite, Viewer::Local})
+                for (Space sp : {Space::Object, Space::World, Space::Eye, Space::Clip})
+                    for (Lights lights : {Lights::OneDirectional, Lights::Four})
+                        all.push_back({sh, li, vi, sp, NormalTransform::InverseTranspose, false, lights});
     return all;
 }
 

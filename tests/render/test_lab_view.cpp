@@ -64,7 +64,7 @@ TEST(LabView, AZeroScaleWarnsAndTheReadoutStaysFinite) {
     ASSERT_FALSE(info.warnings.empty());
     EXPECT_NE(info.warnings.front().find("singular"), std::string::npos);
     if (info.readout.hit) {
-        for (float value : {info.readout.sample.terms.n_dot_l, info.readout.sample.terms.r_dot_v,
+        for (float value : {info.readout.selected_light().terms.n_dot_l, info.readout.selected_light().terms.r_dot_v,
                             info.readout.sample.color.x, info.readout.sample.n.x})
             EXPECT_TRUE(std::isfinite(value));
     }

@@ -36,6 +36,9 @@ LabState busy_state() {
     s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
     s.show.lobe_plot = s.show.heatmap = s.show.split = s.show.normals = true;
     s.mistake.unnormalized_halfway = true;
+    s.light_count = 3;  // the light group shows light 2, directional, and the buttons to choose another
+    s.selected_light = 2;
+    s.lights[1].type = LightType::Directional;
     return s;
 }
 

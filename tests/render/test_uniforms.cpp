@@ -43,6 +43,7 @@ TEST(Uniforms, EveryProgramAndEveryOverlaySetsOnlyDeclaredUniforms) {
                 state.show.heatmap = heatmap;
                 state.show.split = split;
                 state.normal_transform = NormalTransform::Model;
+                state.light_count = kMaxLights;  // every element of the light arrays is set
                 Renderer::clear(state, kSize);
                 renderer.draw_surface(state, view);
                 renderer.draw_lit_frame(state, kSize);

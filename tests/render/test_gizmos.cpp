@@ -1,0 +1,94 @@
+// What the gizmos draw at a pick: n, v and the selected light's l, r, h, and a marker for every
+// light that shines (a point light where it is, a directional one as a sun out along its
+// direction, with an arrow the way its light travels).
+#include "core/transforms.h"
+#include "platform/headless_lab.h"
+#include "ui/gizmos.h"
+
+#include <gtest/gtest.h>
+
+using namespace shadelab;
+
+namespace {
+
+void expect_near(glm::vec3 a, glm::vec3 b, float tolerance = 1e-4f) {
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tolerance) << "component " << i;
+}
+
+struct Built {
+    Gizmos gizmos;
+    Readout world_readout;
+};
+
+Built gizmos_for(const LabState& state) {
+    std::string error;
+    auto lab = HeadlessLab::create({400, 300}, find_shader_directory(), error);
+    EXPECT_TRUE(lab) << error;
+    if (!lab) return {};
+    LabState s = state;
+    lab->frame(s);
+    const Mesh mesh = make_builtin_mesh(s.mesh, s.tessellation);
+    return {build_gizmos(s, lab->view().info(), mesh), lab->view().info().world_readout};
+}
+
+LabState three_lights() {
+    LabState s;
+    s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
+    s.translate = {0.2f, 0.0f, 0.0f};
+    s.light_count = 3;
+    s.lights[1] = Light{LightType::Directional, {-1.0f, 0.5f, 1.0f}, LightAttach::World, {0.2f, 0.4f, 1.0f}};
+    s.lights[2] = Light{LightType::Point, {0.0f, -2.0f, 1.0f}, LightAttach::World, {1.0f, 0.5f, 0.0f}};
+    return s;
+}
+
+}  // namespace
+
+TEST(Gizmos, OneLightIsMarkedWhereItIsAndLabelledLight) {
+    LabState s;
+    s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
+    const Built b = gizmos_for(s);
+    ASSERT_EQ(b.gizmos.lights.size(), 1u);
+    EXPECT_EQ(b.gizmos.lights[0].label, "light");
+    expect_near(b.gizmos.lights[0].world, s.lights[0].position);
+    EXPECT_EQ(b.gizmos.arrows.size(), 5u);  // n, l, v, r, h
+}
+
+TEST(Gizmos, EveryLightIsMarkedAndADirectionalOneIsASunWithAnArrow) {
+    const LabState s = three_lights();
+    const Built b = gizmos_for(s);
+    ASSERT_EQ(b.gizmos.lights.size(), 3u);
+    EXPECT_EQ(b.gizmos.lights[0].label, "light 1");
+    EXPECT_EQ(b.gizmos.lights[1].label, "light 2, directional");
+    EXPECT_EQ(b.gizmos.lights[2].label, "light 3");
+    expect_near(b.gizmos.lights[2].world, s.lights[2].position);
+    EXPECT_EQ(b.gizmos.lights[1].color, s.lights[1].color);
+    const glm::vec3 towards = glm::normalize(s.lights[1].position);
+    const glm::vec3 sun = s.translate + kSunDistance * towards;  // out from the model's origin
+    expect_near(b.gizmos.lights[1].world, sun);
+    ASSERT_EQ(b.gizmos.arrows.size(), 6u);  // the sun's arrow, then n, l, v, r, h
+    expect_near(b.gizmos.arrows[0].origin, sun);
+    expect_near(glm::normalize(b.gizmos.arrows[0].direction), -towards);
+}
+
+TEST(Gizmos, LRAndHAreTheSelectedLights) {
+    LabState s = three_lights();
+    for (int selected : {1, 2, 3}) {
+        s.selected_light = selected;
+        const Built b = gizmos_for(s);
+        ASSERT_TRUE(b.world_readout.hit);
+        const LightSample& light = b.world_readout.sample.lights.at(std::size_t(selected - 1));
+        const std::size_t l = b.gizmos.arrows.size() - 4;  // n, l, v, r, h come last
+        expect_near(glm::normalize(b.gizmos.arrows[l].direction), light.l);
+        expect_near(glm::normalize(b.gizmos.arrows[l + 2].direction), glm::normalize(light.terms.r));
+        expect_near(glm::normalize(b.gizmos.arrows[l + 3].direction), glm::normalize(light.terms.h));
+    }
+}
+
+TEST(Gizmos, NoMarkersWithoutTheArrowsOrAPick) {
+    LabState s = three_lights();
+    s.show.gizmos = false;
+    EXPECT_TRUE(gizmos_for(s).gizmos.lights.empty());
+    s.show.gizmos = true;
+    s.pick.active = false;
+    EXPECT_TRUE(gizmos_for(s).gizmos.lights.empty());
+}
