@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The real window under Xvfb: (1) window/headless parity: a state rendered in the window equals
-# `render --ui` of the same state; (2) mouse input through the X server and GLFW: a drag on empty
-# space orbits the camera, a click on the sphere picks it, a key switches the shading, Ctrl+Q quits
-# and the state is saved; (3) a lesson: arrow and page keys change steps, progress is saved, and
-# the next session resumes where the student left off. Every step waits on a condition (the
-# window's pixels on the X server's screen, the progress file), for a bounded time; none sleeps.
+# The real window under Xvfb: (1) window/headless parity: a state rendered in the window, with one
+# light and with three, equals `render --ui` of the same state; (2) mouse input through the X
+# server and GLFW: a drag on empty space orbits the camera, a click on the sphere picks it, a key
+# switches the shading, Ctrl+Q quits and the state is saved; (3) a lesson: arrow and page keys
+# change steps, progress is saved, and the next session resumes where the student left off. Every
+# step waits on a condition (the window's pixels on the X server's screen, the progress file), for
+# a bounded time; none sleeps.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 compare=$2 work=$3
@@ -60,11 +61,22 @@ pixel_is_not() { [[ $(pixel "$1" "$2") != "$3" ]]; }
 state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gouraud --set tessellation=24
        --set show.lobe_plot=on)
 
+# Several lights: a directional one selected (its l, r, h at the pick, its controls in the panel).
+lights=("${state[@]}" --set lights=3 --set light.selected=2 --set light2.type=directional
+        --set light2.position=-1,0.5,1 --set light3.attach=camera)
+
 # --- 1. parity -------------------------------------------------------------------------------
-timeout 120 "$shadelab" --size 1000x700 "${state[@]}" --screenshot "$work/window.png"
-timeout 120 "$shadelab" render --ui --size 1000x700 "${state[@]}" --out "$work/headless.png"
-"$compare" "$work/headless.png" "$work/window.png" "$work/parity-diff.png" || fail "window and headless renders differ (see $work)"
-echo "parity: window and headless frames match"
+parity() {   # NAME STATE...: the window's frame equals `render --ui` of the same state
+    local name=$1
+    shift
+    timeout 120 "$shadelab" --size 1000x700 "$@" --screenshot "$work/$name-window.png"
+    timeout 120 "$shadelab" render --ui --size 1000x700 "$@" --out "$work/$name-headless.png"
+    "$compare" "$work/$name-headless.png" "$work/$name-window.png" "$work/$name-diff.png" ||
+        fail "window and headless renders of $name differ (see $work)"
+}
+parity one-light "${state[@]}"
+parity three-lights "${lights[@]}"
+echo "parity: window and headless frames match, with one light and with three"
 
 # --- 2. mouse input through the window ---------------------------------------------------------
 # ImGui samples the mouse once a frame, so each step waits until the window shows its effect: a
