@@ -1,7 +1,8 @@
 // The GPU and the CPU reference agree pixel by pixel: for every shading x lighting x viewer x
 // space (and normal transform), with one point light, one directional light or four lights of
-// every kind and attachment, the colour the shaders wrote at a pixel equals the colour
-// core/shading computes at the surface point the ray through that pixel hits.
+// every kind and attachment (on the sphere, and on each other built-in mesh with four lights), the
+// colour the shaders wrote at a pixel equals the colour core/shading computes at the surface point
+// the ray through that pixel hits.
 //
 // Tolerance: 2/255 per channel for all three shading models. Both sides evaluate the same
 // formulas in single precision; the 8-bit quantisation alone accounts for 0.5/255. Pixels whose
@@ -38,6 +39,7 @@ struct Combination {
     NormalTransform normal_transform;
     bool mistakes = false;  // both classic mistakes on: h = (l+v)/2, normal not renormalised
     Lights lights = Lights::OnePoint;
+    const char* mesh = "sphere";
 };
 
 void use_lights(LabState& s, Lights lights) {
@@ -53,9 +55,11 @@ void use_lights(LabState& s, Lights lights) {
     }
 }
 
-// The scene every combination is tested on: a coarse, rotated, nonuniformly scaled sphere.
+// The scene every combination is tested on: a coarse, rotated, nonuniformly scaled mesh (the sphere
+// unless the combination names another).
 LabState state_of(const Combination& c) {
     LabState s;
+    s.mesh = c.mesh;
     s.shading = c.shading;
     s.lighting = c.lighting;
     s.viewer = c.viewer;
@@ -68,6 +72,7 @@ LabState state_of(const Combination& c) {
     s.scale = {1.2f, 0.8f, 1.0f};
     s.rotate = {20, 35, 0};
     s.camera.eye = {0.4f, 0.3f, 3.2f};
+    if (s.mesh == "teapot") s.camera.eye *= 0.7f;  // closer: it covers less of the view than the sphere
     use_lights(s, c.lights);
     return s;
 }
@@ -80,6 +85,7 @@ std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
     if (info.param.mistakes) name += "_with_mistakes";
     if (info.param.lights == Lights::OneDirectional) name += "_directional_light";
     if (info.param.lights == Lights::Four) name += "_four_lights";
+    if (s.mesh != "sphere") name += "_" + s.mesh;
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -103,6 +109,10 @@ std::vector<Combination> all_combinations() {
                 for (Space sp : {Space::Object, Space::World, Space::Eye, Space::Clip})
                     for (Lights lights : {Lights::OneDirectional, Lights::Four})
                         all.push_back({sh, li, vi, sp, NormalTransform::InverseTranspose, false, lights});
+    for (const char* mesh : {"torus", "cube", "plane", "teapot"})
+        for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+            all.push_back({sh, Lighting::BlinnPhong, Viewer::Local, Space::Eye, NormalTransform::InverseTranspose,
+                           false, Lights::Four, mesh});
     return all;
 }
 
@@ -112,7 +122,7 @@ class Agreement : public ::testing::TestWithParam<Combination> {};
 
 TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
     const LabState s = state_of(GetParam());
-    const Mesh mesh = make_sphere(s.tessellation);
+    const Mesh mesh = make_builtin_mesh(s.mesh, s.tessellation);
     auto& gl = test::headless_gl(kSize);
     ASSERT_TRUE(gl.renderer);
     gl.renderer->set_mesh(mesh);
