@@ -9,7 +9,6 @@ layout(location = 1) in vec3 a_normal;     // the vertex normal; for flat shadin
 layout(location = 2) in vec3 a_centroid;   // flat shading: the centre of this vertex's triangle
 
 uniform mat4 u_model_view_projection;
-uniform bool u_renormalize;   // false: the classic mistake of not renormalising per pixel
 
 #if SHADING == SHADING_FLAT
 flat out vec3 v_color;
@@ -35,12 +34,10 @@ void main() {
     v_color = light_point(to_space(a_position), u_normal_to_space * a_normal);
 #else
     v_position = to_space(a_position);
-    // Renormalised per pixel (surface.frag), the normal goes on as transformed: the same vectors the
-    // CPU reference interpolates (app/core/shading.cpp). The classic mistake hands on unit vertex
-    // normals and lights with their interpolation as it comes: shorter than 1 between the vertices.
-    vec3 normal = u_normal_to_space * a_normal;
-    bool unit_vertex_normals = !u_renormalize;
-    v_normal = unit_vertex_normals ? safe_normalize(normal) : normal;
+    // The normal goes on as transformed, the same vectors the CPU reference interpolates
+    // (app/core/shading.cpp). surface.frag renormalises it per pixel, or, with the classic mistake,
+    // lights with it as it comes: scaled by the normal matrix, shorter than that between the vertices.
+    v_normal = u_normal_to_space * a_normal;
 #endif
 #ifdef HEATMAP
     v_heat_used = u_heat_used * a_normal;

@@ -15,7 +15,9 @@ enum class NormalTransform { InverseTranspose, Model, Cofactor };
 enum class LightAttach { World, Object, Camera };
 
 struct Light {
-    glm::vec3 position{2.0f, 2.5f, 3.0f};  // in the frame given by attach
+    // In the frame given by attach. Up, to the right and 1 in front of the default eye plane
+    // (z = 3): its clip-space w is 1, not the degenerate 0 of a light on the eye plane.
+    glm::vec3 position{2.0f, 2.5f, 2.0f};
     LightAttach attach = LightAttach::World;
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     bool operator==(const Light&) const = default;
@@ -55,7 +57,7 @@ struct Overlays {
 // The classic mistakes, each a switch that shows what goes wrong.
 struct Mistakes {
     bool unnormalized_halfway = false;  // h = (l + v) / 2 instead of normalised
-    bool no_renormalize = false;        // interpolated normal used without renormalising
+    bool no_renormalize = false;        // normal used as the normal matrix and the interpolation leave it
     bool operator==(const Mistakes&) const = default;
 };
 

@@ -55,12 +55,9 @@ SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, c
         }
         case Shading::Phong: break;
     }
-    if (state.mistake.no_renormalize) {
-        // The classic mistake: unit normals per vertex, their interpolation used as it comes (too short).
-        for (auto& n : normal_at) n = safe_normalize(n);
-        return light_at(in, frame, interpolate(position_at), interpolate(normal_at), false);
-    }
-    return light_at(in, frame, interpolate(position_at), interpolate(normal_at));
+    // The classic mistake uses the normal as it comes: scaled by the normal matrix (by s, or 1/s,
+    // under a uniform scale s) and shortened by the interpolation between the vertices.
+    return light_at(in, frame, interpolate(position_at), interpolate(normal_at), !state.mistake.no_renormalize);
 }
 
 }  // namespace shadelab

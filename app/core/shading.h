@@ -4,7 +4,8 @@
 //   flat:    one colour per triangle: lit at its centroid with its face normal
 //   gouraud: lit at each corner with the vertex normal, colours clamped, then interpolated
 //   phong:   position and normal interpolated, normal renormalised, lit at the point
-//            (with mistake.no_renormalize: unit vertex normals interpolated and used as they are)
+//            (with mistake.no_renormalize: the transformed normals interpolated and used as they
+//            are, so a scale in the normal matrix and the interpolation both change their length)
 #pragma once
 #include "core/lighting.h"
 #include "core/mesh.h"

@@ -2,8 +2,11 @@
 // exactly where app/README.md says they must.
 #include "core/shading.h"
 #include "core/spaces.h"
+#include "core/transforms.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace shadelab;
 
@@ -144,4 +147,44 @@ TEST(Shading, GouraudInterpolatesClampedVertexColoursFlatUsesTheFaceNormal) {
     EXPECT_EQ(a.color, c.color);  // one colour for the whole triangle
     const glm::vec3 face = glm::normalize(f.normal_to_space * mesh.face_normal(0));
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.n[i], face[i], 1e-6f);
+}
+
+// The classic mistake uses the normal as the normal matrix leaves it: under a uniform scale s,
+// normals by M come out s times as long (n·l s times too large: with s = 2 the diffuse term
+// doubles and the colour clamps), normals by M⁻ᵀ 1/s times; at a vertex the interpolation adds
+// nothing, so the vertex's unit normal times s is exactly what is used.
+TEST(Shading, WithoutRenormalisingAUniformScaleScalesTheNormal) {
+    LabState s = state_in(Space::World, {2, 2, 2}, Viewer::Local);
+    s.normal_transform = NormalTransform::Model;
+    const glm::vec3 vertex{1, 0, 0};
+    const SurfaceSample right = sample(s, vertex);
+    s.mistake.no_renormalize = true;
+    const SurfaceSample mistaken = sample(s, vertex);
+    EXPECT_NEAR(glm::length(right.n), 1.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(mistaken.n), 2.0f, 1e-5f);
+    EXPECT_NEAR(mistaken.terms.n_dot_l, 2.0f * right.terms.n_dot_l, 1e-5f);
+    EXPECT_NEAR(mistaken.terms.diffuse.x, 2.0f * right.terms.diffuse.x, 1e-5f);
+
+    s.normal_transform = NormalTransform::InverseTranspose;
+    EXPECT_NEAR(glm::length(sample(s, vertex).n), 0.5f, 1e-5f);
+    s.scale = glm::vec3(1.0f);  // unit normals of a rigid M stay unit at the vertices
+    EXPECT_NEAR(glm::length(sample(s, vertex).n), 1.0f, 1e-5f);
+}
+
+// w = −z in eye space: the default light lies 1 in front of the default eye plane (w = 1); a light
+// behind the eye (w < 0) is mirrored through the eye by the division, one on the plane (w = 0) is
+// kept finite at ±1e-6.
+TEST(Spaces, TheLightsClipSpaceWSaysWhereItIsForTheProjection) {
+    LabState s;
+    s.space = Space::Clip;
+    const float aspect = 4.0f / 3.0f;
+    const glm::vec4 light = projection_matrix(s.camera, aspect) * view_matrix(s.camera) *
+                            glm::vec4(s.light.position, 1.0f);
+    EXPECT_NEAR(light.w, 1.0f, 1e-6f);
+    EXPECT_NEAR(make_lighting_frame(s, aspect).light.x, light.x, 1e-5f);
+    s.light.position = {2.0f, 2.5f, 4.0f};  // 1 behind the eye: x/w flips sign
+    EXPECT_LT(make_lighting_frame(s, aspect).light.x, 0.0f);
+    s.light.position = {2.0f, 2.5f, 3.0f};  // on the eye plane
+    const glm::vec3 far = make_lighting_frame(s, aspect).light;
+    EXPECT_TRUE(std::isfinite(far.x) && std::abs(far.x) > 1e5f);
 }
