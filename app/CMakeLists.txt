@@ -9,6 +9,7 @@ set(CORE_SOURCES
   core/camera_control.cpp
   core/colormap.cpp
   core/lighting.cpp
+  core/lobe.cpp
   core/mesh.cpp
   core/mesh_loading.cpp
   core/obj_loader.cpp
@@ -50,6 +51,7 @@ set(LESSONS_SOURCES
   lessons/check.cpp
   lessons/check_keys.cpp
   lessons/check_parser.cpp
+  lessons/claims.cpp
   lessons/lesson.cpp
   lessons/lesson_parser.cpp
   lessons/lesson_paths.cpp

@@ -99,6 +99,7 @@ shadelab_test_binary(lessons_tests lessons
     test_lesson_parser.cpp
     test_lesson_paths.cpp
     test_lesson_player.cpp
+    test_lesson_numbers.cpp
     test_lesson_shelf.cpp
     test_progress.cpp
     test_progress_killed.cpp

@@ -165,7 +165,7 @@ Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error
         r.readout = lab->view().info().readout;
         r.readout.hit = hit && r.readout.hit;
         r.readout.pixel = *o.pick;
-        if (r.readout.hit) r.pixel_color = lab->view().info().gpu_color;
+        if (r.readout.hit) r.pixel_color = lab->view().info().readout.gpu_pixel;
     }
     return r;
 }

@@ -1,5 +1,6 @@
 #include "core/lighting.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shadelab {
@@ -7,6 +8,12 @@ namespace shadelab {
 glm::vec3 safe_normalize(glm::vec3 v) {
     const float length = glm::length(v);
     return length > 1e-12f ? v / length : glm::vec3(0.0f);
+}
+
+std::optional<float> angle_degrees(glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 ua = safe_normalize(a), ub = safe_normalize(b);
+    if (ua == glm::vec3(0.0f) || ub == glm::vec3(0.0f)) return std::nullopt;
+    return glm::degrees(std::acos(std::clamp(glm::dot(ua, ub), -1.0f, 1.0f)));
 }
 
 float blinn_exponent(const LabState& state) { return state.blinn_match ? 4.0f * state.exponent : state.blinn_exponent; }

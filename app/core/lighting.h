@@ -6,6 +6,8 @@
 #pragma once
 #include "core/lab_state.h"
 
+#include <optional>
+
 namespace shadelab {
 
 struct LightingInputs {
@@ -37,5 +39,8 @@ LightingTerms evaluate_lighting(const LightingInputs& in, glm::vec3 n, glm::vec3
 
 // Unit vector, or (0,0,0) for a vector too short to have a direction.
 glm::vec3 safe_normalize(glm::vec3 v);
+
+// The angle between two directions in degrees (0 to 180), or nothing when either has no direction.
+std::optional<float> angle_degrees(glm::vec3 a, glm::vec3 b);
 
 }  // namespace shadelab

@@ -100,6 +100,19 @@ std::optional<PickHit> closest_surface_point(const Mesh& mesh, glm::vec3 object_
     return best;
 }
 
+// What the heatmap shows at the hit: the object normal there (the face normal under flat shading)
+// by the chosen normal transform of M and by M^-T, and the angle between them.
+static std::optional<float> normal_error_degrees(const LabState& state, const Mesh& mesh, const PickHit& hit) {
+    const glm::uvec3 t = mesh.triangles[hit.triangle];
+    const glm::vec3& b = hit.barycentric;
+    const glm::vec3 normal = state.shading == Shading::Flat
+                                 ? mesh.face_normal(hit.triangle)
+                                 : b.x * mesh.normals[t.x] + b.y * mesh.normals[t.y] + b.z * mesh.normals[t.z];
+    const glm::mat3 model(model_matrix(state));
+    return angle_degrees(normal_matrix(model, state.normal_transform).matrix * normal,
+                         normal_matrix(model, NormalTransform::InverseTranspose).matrix * normal);
+}
+
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, const PickHit& hit) {
     const LightingFrame frame = make_lighting_frame(state, aspect_of(image_size));
     Readout r;
@@ -110,7 +123,18 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
     r.sample = shade_surface(state, frame, mesh, hit.triangle, hit.barycentric);
     r.faces_away_from_light = r.sample.terms.n_dot_l <= 0.0f;
     r.faces_away_from_viewer = glm::dot(r.sample.n, r.sample.v) <= 0.0f;
+    r.light = frame.light;
+    const glm::vec4 light_eye = view_matrix(state.camera) * glm::vec4(light_world_position(state), 1.0f);
+    r.light_clip_w = (projection_matrix(state.camera, aspect_of(image_size)) * light_eye).w;
+    if (frame.space != Space::Clip) r.eye = frame.eye;
+    r.normal_error = normal_error_degrees(state, mesh, hit);
     return r;
+}
+
+Readout readout_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view_size) {
+    if (!state.pick.active) return Readout{};
+    const auto hit = closest_surface_point(mesh, state.pick.position);
+    return hit ? make_readout(state, mesh, view_size, *hit) : Readout{};
 }
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel) {

@@ -40,9 +40,17 @@ struct Readout {
     SurfaceSample sample;
     bool faces_away_from_light = false;   // n.l <= 0: only ambient light
     bool faces_away_from_viewer = false;  // n.v <= 0
+    glm::vec3 light{0.0f};                // the light's position in the space
+    float light_clip_w = 0.0f;            // the light's clip-space w (-z in eye space): <= 0 on or behind the eye plane
+    std::optional<glm::vec3> eye;         // the eye's position in the space; none in clip space (it is at infinity)
+    std::optional<float> normal_error;    // degrees between the normal in use and M^-T's, in the world (as the heatmap)
+    std::optional<glm::vec3> gpu_pixel;   // what the GPU drew there, before overlays: set by the frame that drew it
 };
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel);
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, const PickHit& hit);
+// The readout at the state's pick (state.pick.position, glued to the nearest point of the mesh), in a
+// view of view_size; hit is false when nothing is picked.
+Readout readout_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view_size);
 
 }  // namespace shadelab

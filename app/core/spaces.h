@@ -5,11 +5,14 @@
 //   object: p_m,                 n_m,               e_m = (VM)^-1 [0,0,0,1],  L_m = M^-1 L_w
 //   world:  p_w = M p_m,         n_w = M^-T n_m,    e_w = V^-1 [0,0,0,1],     L_w
 //   eye:    p_e = VM p_m,        n_e = (VM)^-T n_m, e_e = 0,                  L_e = V L_w
-//   clip:   p_c = PVM p_m / w,   n_c = (PVM)^-T n_m (upper 3x3), e_c at infinity, L_c = P V L_w / w
+//   clip:   p_c = PVM p_m / w,   n_c = A^-T n_m,        e_c at infinity,          L_c = P V L_w / w
+//           with A = mat3(PVM), the linear part: a projective map has no single 3x3 normal matrix
 //
-// Clip space is "don't do it": it applies the same formulas after the projection, which is not
-// affine, so angles (and the picture) come out distorted. Its eye lies at infinity along -z
-// (normalised device coordinates look down +z), so both viewer models give v = (0,0,-1) there.
+// Clip space is "don't do it": it applies the same formulas after the projection, which is not a
+// similarity (not even affine), so angles (and the picture) come out distorted. Its eye lies at
+// infinity along -z (normalised device coordinates look down +z), so both viewer models give
+// v = (0,0,-1) there. A point with w <= 0 (on or behind the eye plane) has no proper image: the
+// division mirrors one behind the eye, and w is kept at +-1e-6 so one on the plane stays finite.
 #pragma once
 #include "core/lab_state.h"
 

@@ -30,7 +30,8 @@ static std::string readable(float value) {
 static RequirementResult evaluate(const Requirement& r, const LabState& state, const Readout& readout) {
     const auto key = CheckKey::find(r.key);
     if (!key) throw std::invalid_argument("requirement on unknown key '" + r.key + "'");
-    RequirementResult result{r.key, false, "undefined (nothing picked)", r.equals ? *r.equals : range_text(r)};
+    RequirementResult result{r.key, false, "undefined (" + key->undefined_reason(readout) + ")",
+                             r.equals ? *r.equals : range_text(r)};
     const auto text = key->current_text(state, readout);
     if (!text) return result;
     result.value = *text;

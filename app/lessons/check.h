@@ -13,7 +13,7 @@ namespace shadelab {
 struct RequirementResult {
     std::string key;
     bool holds = false;
-    std::string value;            // the current value as text, or "undefined (nothing picked)"
+    std::string value;            // the current value as text, or "undefined (nothing picked)" (or another reason)
     std::string needs;            // "100..160", "at least 100", "at most 160", or the value equals asks for
     std::string message() const;  // "blinn_exponent is 40, needs 100..160"
 };

@@ -1,31 +1,145 @@
 #include "lessons/check_keys.h"
 
+#include "core/lighting.h"
+
+#include <limits>
+
 namespace shadelab {
 
-const std::vector<ReadoutKey>& readout_keys() {
-    using R = const Readout&;
-    static const std::vector<ReadoutKey> keys{
-        {"readout.hit", "whether the picked point is on the surface", ReadoutFlag([](R r) { return r.hit; })},
-        {"readout.n_dot_l", "n.l at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_l; }), -1.0f,
-         1.0f},
-        {"readout.r_dot_v", "r.v at the picked point", ReadoutNumber([](R r) { return r.sample.terms.r_dot_v; }), -1.0f,
-         1.0f},
-        {"readout.n_dot_h", "n.h at the picked point", ReadoutNumber([](R r) { return r.sample.terms.n_dot_h; }), -1.0f,
-         1.0f},
-        {"readout.specular_factor", "the specular factor S at the picked point",
-         ReadoutNumber([](R r) { return r.sample.terms.specular_factor; }), 0.0f, 1.0f},
-        {"readout.faces_away_from_light", "n.l <= 0 at the picked point (only ambient light)",
-         ReadoutFlag([](R r) { return r.faces_away_from_light; })},
-        {"readout.faces_away_from_viewer", "n.v <= 0 at the picked point",
-         ReadoutFlag([](R r) { return r.faces_away_from_viewer; })},
+namespace {
+
+using R = const Readout&;
+
+// No bound: with the no-renormalise mistake n is as long as the normal matrix makes it, and so
+// are n·l, r·v, n·h, r, S and the unclamped terms; positions have no bound either.
+constexpr float kUnbounded = std::numeric_limits<float>::max();
+
+ReadoutKey number(std::string name, std::string meaning, ReadoutNumber get, float min, float max,
+                  std::string undefined_when = {}, bool needs_gpu = false) {
+    return ReadoutKey{std::move(name),           std::move(meaning), std::move(get), min, max,
+                      std::move(undefined_when), needs_gpu};
+}
+
+ReadoutKey flag(std::string name, std::string meaning, ReadoutFlag get) {
+    return ReadoutKey{std::move(name), std::move(meaning), std::move(get), 0.0f, 0.0f, {}, false};
+}
+
+// One key per component: "readout.n_x", "readout.n_y", "readout.n_z" (or _r, _g, _b for colours).
+void add_components(std::vector<ReadoutKey>& keys, const std::string& name, const std::string& meaning,
+                    const std::function<std::optional<glm::vec3>(R)>& get, bool colour, float bound,
+                    const std::string& undefined_when = {}, bool needs_gpu = false) {
+    const char* const suffixes = colour ? "rgb" : "xyz";
+    for (int i = 0; i < 3; ++i) {
+        const std::string suffix(1, suffixes[i]);
+        keys.push_back(number(
+            "readout." + name + "_" + suffix, meaning + ", " + suffix,
+            [get, i](R r) -> std::optional<float> {
+                const auto v = get(r);
+                return v ? std::optional<float>((*v)[i]) : std::nullopt;
+            },
+            colour ? 0.0f : -bound, bound, undefined_when, needs_gpu));
+    }
+}
+
+std::vector<ReadoutKey> make_readout_keys() {
+    std::vector<ReadoutKey> keys{
+        flag("readout.hit", "whether the picked point is on the surface", [](R r) { return r.hit; }),
+        number(
+            "readout.n_dot_l", "n·l at the picked point", [](R r) { return r.sample.terms.n_dot_l; }, -kUnbounded,
+            kUnbounded),
+        number(
+            "readout.r_dot_v", "r·v at the picked point", [](R r) { return r.sample.terms.r_dot_v; }, -kUnbounded,
+            kUnbounded),
+        number(
+            "readout.n_dot_h", "n·h at the picked point", [](R r) { return r.sample.terms.n_dot_h; }, -kUnbounded,
+            kUnbounded),
+        number(
+            "readout.specular_factor", "the specular factor S at the picked point",
+            [](R r) { return r.sample.terms.specular_factor; }, 0.0f, kUnbounded),
+        flag("readout.faces_away_from_light", "n·l <= 0 at the picked point (only ambient light)",
+             [](R r) { return r.faces_away_from_light; }),
+        flag("readout.faces_away_from_viewer", "n·v <= 0 at the picked point",
+             [](R r) { return r.faces_away_from_viewer; }),
     };
+    const struct {
+        const char* name;
+        const char* meaning;
+        glm::vec3 (*a)(R);
+        glm::vec3 (*b)(R);
+    } angles[] = {
+        {"angle_n_l", "∠(n, l) in degrees", [](R r) { return r.sample.n; }, [](R r) { return r.sample.l; }},
+        {"angle_r_v", "∠(r, v) in degrees", [](R r) { return r.sample.terms.r; }, [](R r) { return r.sample.v; }},
+        {"angle_n_h", "∠(n, h) in degrees", [](R r) { return r.sample.n; }, [](R r) { return r.sample.terms.h; }},
+        {"angle_l_v", "∠(l, v) in degrees", [](R r) { return r.sample.l; }, [](R r) { return r.sample.v; }},
+    };
+    for (const auto& a : angles)
+        keys.push_back(number(
+            std::string("readout.") + a.name, a.meaning, [a](R r) { return angle_degrees(a.a(r), a.b(r)); }, 0.0f,
+            180.0f, "one of the two vectors is zero"));
+
+    const struct {
+        const char* name;
+        glm::vec3 (*get)(R);
+        float bound;
+    } vectors[] = {{"n", [](R r) { return r.sample.n; }, kUnbounded},
+                   {"l", [](R r) { return r.sample.l; }, 1.0f},
+                   {"v", [](R r) { return r.sample.v; }, 1.0f},
+                   {"r", [](R r) { return r.sample.terms.r; }, kUnbounded},
+                   {"h", [](R r) { return r.sample.terms.h; }, 1.0f}};
+    for (const auto& v : vectors)
+        add_components(
+            keys, v.name, std::string(v.name) + " in the lighting space",
+            [get = v.get](R r) { return std::optional<glm::vec3>(get(r)); }, false, v.bound);
+
+    keys.push_back(number(
+        "readout.n_length", "|n| as used (below 1 or above it only with the no-renormalise mistake)",
+        [](R r) { return glm::length(r.sample.n); }, 0.0f, kUnbounded));
+    keys.push_back(number(
+        "readout.h_length", "|h| as used (below 1 only with the unnormalised-h mistake)",
+        [](R r) { return glm::length(r.sample.terms.h); }, 0.0f, 1.0f));
+    keys.push_back(number(
+        "readout.l_plus_v_length", "‖l + v‖ before normalising, 2 cos(½∠(l, v))",
+        [](R r) { return glm::length(r.sample.l + r.sample.v); }, 0.0f, 2.0f));
+
+    add_components(
+        keys, "light", "the light's position in the lighting space",
+        [](R r) { return std::optional<glm::vec3>(r.light); }, false, kUnbounded);
+    keys.push_back(number(
+        "readout.light_clip_w", "the light's w in clip space (−z in eye space; ≤ 0 on or behind the eye plane)",
+        [](R r) { return r.light_clip_w; }, -kUnbounded, kUnbounded));
+    add_components(
+        keys, "eye", "the eye's position in the lighting space", [](R r) { return r.eye; }, false, kUnbounded,
+        "the eye is at infinity in clip space");
+
+    add_components(
+        keys, "diffuse", "the diffuse term kd·max(0, n·l)·C·Lc (before clamping)",
+        [](R r) { return std::optional<glm::vec3>(r.sample.terms.diffuse); }, true, kUnbounded);
+    add_components(
+        keys, "specular", "the specular term [n·l > 0]·ks·S·Lc (before clamping)",
+        [](R r) { return std::optional<glm::vec3>(r.sample.terms.specular); }, true, kUnbounded);
+    add_components(
+        keys, "color", "the colour the CPU reference draws there (Gouraud: interpolated from the vertices)",
+        [](R r) { return std::optional<glm::vec3>(r.sample.color); }, true, 1.0f);
+    add_components(
+        keys, "pixel", "the pixel the GPU drew there, before the overlays", [](R r) { return r.gpu_pixel; }, true, 1.0f,
+        "no GPU pixel: nothing was drawn with GL, or the pick is outside the view", true);
+
+    keys.push_back(number(
+        "readout.normal_error", "degrees between the normal in use and the correct one by M⁻ᵀ (the heatmap's angle)",
+        [](R r) { return r.normal_error; }, 0.0f, 180.0f, "the normal there is zero"));
+    return keys;
+}
+
+}  // namespace
+
+const std::vector<ReadoutKey>& readout_keys() {
+    static const std::vector<ReadoutKey> keys = make_readout_keys();
     return keys;
 }
 
 std::string check_keys_accepted() {
-    std::vector<std::string> names;
-    for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
-    return "a parameter name (see `shadelab params`) or one of " + comma_list(names);
+    return "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, "
+           "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...";
 }
 
 std::vector<std::string> check_key_names() {
@@ -53,6 +167,8 @@ bool CheckKey::allows_equals() const {
     return !is_number();
 }
 
+bool CheckKey::needs_gpu() const { return readout_ && readout_->needs_gpu; }
+
 float CheckKey::min() const { return param_ ? param_->min : readout_->min; }
 float CheckKey::max() const { return param_ ? param_->max : readout_->max; }
 
@@ -72,20 +188,24 @@ std::string CheckKey::accepted() const {
     return is_number() ? "a number" : flag_accepted();
 }
 
-bool CheckKey::undefined(const Readout& readout) const {
-    return readout_ && readout_->name != "readout.hit" && !readout.hit;
+std::string CheckKey::undefined_reason(const Readout& readout) const {
+    if (readout_ && readout_->name != "readout.hit" && !readout.hit) return "nothing picked";
+    return readout_ ? readout_->undefined_when : "";
 }
 
 std::optional<std::string> CheckKey::current_text(const LabState& state, const Readout& readout) const {
     if (param_) return param_->format(state);
-    if (undefined(readout)) return std::nullopt;
-    if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) return format_float((*number)(readout));
+    if (readout_->name != "readout.hit" && !readout.hit) return std::nullopt;
+    if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) {
+        const auto value = (*number)(readout);
+        return value ? std::optional(format_float(*value)) : std::nullopt;
+    }
     return format_flag(std::get<ReadoutFlag>(readout_->get)(readout));
 }
 
 std::optional<float> CheckKey::current_number(const LabState& state, const Readout& readout) const {
     if (param_) return parse_float(param_->format(state));
-    if (undefined(readout)) return std::nullopt;
+    if (readout_->name != "readout.hit" && !readout.hit) return std::nullopt;
     return std::get<ReadoutNumber>(readout_->get)(readout);
 }
 

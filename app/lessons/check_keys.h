@@ -1,10 +1,12 @@
-// What a task's requirement can test: a parameter of the lab state (core/params.h) or a value of
-// the readout at the picked point. The readout keys are listed here, and only here; the parser
-// validates requirement keys against this list and check.cpp reads values through it.
+// What a task's requirement or a step's claim can test: a parameter of the lab state
+// (core/params.h) or a value of the readout at the picked point. The readout keys are listed
+// here, and only here; the parser validates keys against this list and check.cpp reads values
+// through it. lessons/FORMAT.md documents each one.
 #pragma once
 #include "core/params.h"
 #include "core/picking.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,8 +15,9 @@
 
 namespace shadelab {
 
-using ReadoutNumber = float (*)(const Readout&);
-using ReadoutFlag = bool (*)(const Readout&);
+// nullopt where the value does not exist at this pick (the eye in clip space, no GPU pixel).
+using ReadoutNumber = std::function<std::optional<float>(const Readout&)>;
+using ReadoutFlag = std::function<bool(const Readout&)>;
 
 struct ReadoutKey {
     std::string name;     // "readout.n_dot_l"
@@ -22,13 +25,15 @@ struct ReadoutKey {
     std::variant<ReadoutNumber, ReadoutFlag> get;
     float min = 0.0f;  // numbers: the range the value lies in
     float max = 0.0f;
+    std::string undefined_when;  // numbers that can be missing at a pick: when (else empty)
+    bool needs_gpu = false;      // the GPU's pixel: only a frame drawn with GL has it
 };
 
-// readout.hit, readout.n_dot_l, readout.r_dot_v, readout.n_dot_h, readout.specular_factor,
-// readout.faces_away_from_light, readout.faces_away_from_viewer.
+// readout.hit, the dot products and S, the two "faces away" flags, then the angles, each vector's
+// components, the lengths, the light and the eye, the terms, the colours and the normal's error.
 const std::vector<ReadoutKey>& readout_keys();
 
-// "a parameter name (see `shadelab params`) or one of readout.hit, readout.n_dot_l, ..."
+// "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, ..."
 std::string check_keys_accepted();
 // Every key a requirement accepts: the parameter names, then the readout keys.
 std::vector<std::string> check_key_names();
@@ -41,6 +46,7 @@ public:
     const std::string& name() const;
     bool is_number() const;      // min/max apply: number and integer parameters, number readouts
     bool allows_equals() const;  // all but non-integer numbers, which are compared with min/max
+    bool needs_gpu() const;      // a readout value that only a frame drawn with GL has
     float min() const;           // the range of a number
     float max() const;
 
@@ -49,15 +55,16 @@ public:
     std::optional<std::string> text_form(std::string_view text) const;
     std::string accepted() const;
 
-    // The current value; nullopt for a readout value (other than readout.hit) with nothing picked.
+    // The current value; nullopt for a readout value that is undefined (undefined_reason says why).
     std::optional<std::string> current_text(const LabState& state, const Readout& readout) const;
     // Precondition: is_number().
     std::optional<float> current_number(const LabState& state, const Readout& readout) const;
+    // "nothing picked", "the eye is at infinity in clip space", ...
+    std::string undefined_reason(const Readout& readout) const;
 
 private:
     explicit CheckKey(const Param* param) : param_(param) {}
     explicit CheckKey(const ReadoutKey* readout) : readout_(readout) {}
-    bool undefined(const Readout& readout) const;
 
     const Param* param_ = nullptr;
     const ReadoutKey* readout_ = nullptr;

@@ -151,6 +151,22 @@ std::optional<Check> parse_question(const toml::table& table, const std::string&
 
 }  // namespace
 
+std::vector<Claim> parse_claims(const toml::node& node, std::size_t step_number, ErrorList& errors) {
+    const std::string step = "step " + std::to_string(step_number);
+    std::vector<Claim> claims;
+    const auto* list = node.as_array();
+    if (!list || !list->is_array_of_tables()) {
+        report_type(node, "claim", "a list of [[step.claim]] tables", "in " + step, errors);
+        return claims;
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+        const toml::table& table = *list->get(i)->as_table();
+        if (auto r = parse_requirement(table, "claim " + std::to_string(i + 1) + " of " + step, errors))
+            claims.push_back(Claim{std::move(*r), table.source().begin.line, table.source().begin.column});
+    }
+    return claims;
+}
+
 std::optional<Check> parse_check(const toml::table& table, std::size_t step_number, ErrorList& errors) {
     const std::string step = "step " + std::to_string(step_number);
     const std::string where = "in the check of " + step;

@@ -54,6 +54,14 @@ struct Question {
 
 using Check = std::variant<Task, Question>;
 
+// Something the step's text says the lab shows ("n·l ≈ 0.30"), as a requirement that must hold in
+// the step's own state and pick; `shadelab check-lesson` judges it (claims.h).
+struct Claim {
+    Requirement requirement;
+    std::size_t line = 1, column = 1;  // where its [[step.claim]] table starts in the lesson file
+    bool operator==(const Claim&) const = default;
+};
+
 // Self-contained: its state is the defaults plus its own assignments, never an earlier step's.
 struct Step {
     std::string title;
@@ -63,6 +71,7 @@ struct Step {
     std::optional<glm::vec3> pick;       // object coordinates
     std::vector<Assignment> state;       // in the order of the file
     std::optional<Check> check;
+    std::vector<Claim> claims;  // in the order of the file
     bool operator==(const Step&) const = default;
 };
 

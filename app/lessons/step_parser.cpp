@@ -65,7 +65,8 @@ Step parse_step(const toml::table& table, std::size_t step_number, const std::fi
                 ErrorList& errors) {
     const std::string step = "step " + std::to_string(step_number);
     const std::string where = "in " + step;
-    check_fields(table, {"title", "text", "teacher_notes", "highlight", "pick", "state", "check"}, where, errors);
+    check_fields(table, {"title", "text", "teacher_notes", "highlight", "pick", "state", "check", "claim"}, where,
+                 errors);
     Step s;
     s.title = string_field(table, "title", true, where, errors).value_or("");
     s.text = string_field(table, "text", true, where, errors).value_or("");
@@ -86,6 +87,7 @@ Step parse_step(const toml::table& table, std::size_t step_number, const std::fi
         if (const auto* check_table = check->as_table()) s.check = parse_check(*check_table, step_number, errors);
         else report_type(*check, "check", "a table ([step.check])", where, errors);
     }
+    if (const toml::node* claims = table.get("claim")) s.claims = parse_claims(*claims, step_number, errors);
     return s;
 }
 

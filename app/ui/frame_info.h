@@ -1,5 +1,5 @@
-// What one frame of the lab computed, for the panels to show: the readout at the pick, the
-// colour the GPU drew there, warnings, and the mesh error (if an OBJ failed to load).
+// What one frame of the lab computed, for the panels to show: the readout at the pick (with the
+// colour the GPU drew there), warnings, and the mesh error (if an OBJ failed to load).
 #pragma once
 #include "core/picking.h"
 #include "render/renderer.h"
@@ -11,12 +11,11 @@
 namespace shadelab {
 
 struct FrameInfo {
-    Readout readout;                     // hit == false when nothing is picked
-    Readout world_readout;               // the same point lit in world space (how the arrows are drawn)
-    std::optional<glm::vec3> gpu_color;  // the lit surface's pixel under the pick, before overlays
-    std::vector<std::string> warnings;   // e.g. a singular model matrix
-    std::string mesh_error;              // the last mesh that failed to load, and why
-    Viewport view;                       // the 3D view in framebuffer pixels (GL coordinates)
+    Readout readout;                    // hit == false when nothing is picked; with the GPU's pixel there
+    Readout world_readout;              // the same point lit in world space (how the arrows are drawn)
+    std::vector<std::string> warnings;  // e.g. a singular model matrix
+    std::string mesh_error;             // the last mesh that failed to load, and why
+    Viewport view;                      // the 3D view in framebuffer pixels (GL coordinates)
     glm::ivec2 framebuffer_size{1};
     float pixels_per_point = 1.0f;  // framebuffer pixels per ImGui point (HiDPI)
 

@@ -48,15 +48,10 @@ void LabView::sync_mesh(LabState& state) {
 }
 
 void LabView::update_readout(const LabState& state) {
-    info_.readout = Readout{};
-    info_.world_readout = Readout{};
-    if (!state.pick.active) return;
-    const auto hit = closest_surface_point(mesh_, state.pick.position);
-    if (!hit) return;
-    info_.readout = make_readout(state, mesh_, info_.view.size, *hit);
+    info_.readout = readout_at_pick(state, mesh_, info_.view.size);
     LabState world = state;
     world.space = Space::World;
-    info_.world_readout = make_readout(world, mesh_, info_.view.size, *hit);
+    info_.world_readout = readout_at_pick(world, mesh_, info_.view.size);
 }
 
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
@@ -96,11 +91,11 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     sync_mesh(state);  // a shortcut or the side pane may have changed it
     info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
     update_readout(state);
-    if (side_pane) side_pane->observe(state, info_);
 
     Renderer::clear(state, framebuffer_size);
     renderer_.draw_surface(state, info_.view);
-    info_.gpu_color = surface_pixel_at_pick(state);
+    info_.readout.gpu_pixel = surface_pixel_at_pick(state);
+    if (side_pane) side_pane->observe(state, info_);  // a task may ask for the GPU pixel too
     const Gizmos gizmos = build_gizmos(state, info_, mesh_);
     draw_overlay_geometry(state, info_, gizmos, overlays_);
 

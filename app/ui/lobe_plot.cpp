@@ -1,6 +1,7 @@
 #include "ui/lobe_plot.h"
 
 #include "core/lighting.h"
+#include "core/lobe.h"
 #include "ui/gizmos.h"
 #include "ui/imgui_color.h"
 #include "ui/imgui_session.h"
@@ -11,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <string>
 
 namespace shadelab {
@@ -19,12 +22,6 @@ namespace {
 
 constexpr float kMaxDegrees = 90.0f;  // the x axis: θ = ∠(r,v) from 0 to 90°
 constexpr int kTickDegrees = 15;
-
-// S against θ: Phong (r·v)^α = cos^α(θ); Blinn-Phong (n·h)^α' with ∠(n,h) = θ/2 in the plane of incidence.
-float phong_lobe(float theta, float alpha) { return std::pow(std::max(0.0f, std::cos(glm::radians(theta))), alpha); }
-float blinn_lobe(float theta, float alpha) {
-    return std::pow(std::max(0.0f, std::cos(glm::radians(theta) * 0.5f)), alpha);
-}
 
 float degrees_of(float cosine) { return glm::degrees(std::acos(std::clamp(cosine, -1.0f, 1.0f))); }
 
@@ -68,14 +65,16 @@ void draw_axes(ImDrawList* list, const PlotArea& a) {
     list->AddText(ImVec2(a.min.x - 7.0f - ImGui::CalcTextSize("S").x, a.at(0.0f, 0.75f).y - font * 0.5f), ink, "S");
 }
 
-void draw_curve(ImDrawList* list, const PlotArea& a, float (*lobe)(float, float), float exponent, ImU32 color,
-                float thickness) {
+// S(θ) as far as it is defined from θ = 0 (the across-plane lobe ends where no n reflects at θ).
+void draw_curve(ImDrawList* list, const PlotArea& a, const std::function<std::optional<float>(float)>& lobe,
+                ImU32 color, float thickness) {
     const int samples = std::max(2, int(a.max.x - a.min.x));  // one per point of width
     ImVector<ImVec2> points;
-    points.resize(samples + 1);
     for (int i = 0; i <= samples; ++i) {
         const float theta = kMaxDegrees * float(i) / float(samples);
-        points[i] = a.at(theta, lobe(theta, exponent));
+        const auto s = lobe(theta);
+        if (!s) break;
+        points.push_back(a.at(theta, *s));
     }
     list->AddPolyline(points.Data, points.Size, color, ImDrawFlags_None, thickness);
 }
@@ -96,19 +95,19 @@ void legend_row(const char* text, ImU32 color, float thickness) {
     ImGui::TextUnformatted(text);
 }
 
-std::string pick_caption(const LabState& state, float theta_phong, float theta_blinn) {
+std::string pick_caption(const LabState& state, const Readout& readout, float theta) {
+    const LightingTerms& t = readout.sample.terms;
     char text[256];
     std::snprintf(text, sizeof text,
-                  "At the pick: ∠(r,v) = %.1f°, Phong S = %.3f;  2∠(n,h) = %.1f°, Blinn-Phong S = %.3f.",
-                  double(theta_phong), double(phong_lobe(theta_phong, state.exponent)), double(theta_blinn),
-                  double(blinn_lobe(theta_blinn, blinn_exponent(state))));
+                  "At the pick: θ = ∠(r,v) = %.1f°, ∠(l,v) = %.1f°; Phong S = %.3f, Blinn-Phong S = %.3f "
+                  "(∠(n,h) = %.1f°).",
+                  double(theta), double(angle_degrees(readout.sample.l, readout.sample.v).value_or(0.0f)),
+                  double(phong_lobe(theta, state.exponent)),
+                  double(std::pow(std::max(0.0f, t.n_dot_h), blinn_exponent(state))), double(degrees_of(t.n_dot_h)));
     std::string caption = text;
-    if (theta_phong > kMaxDegrees || theta_blinn > kMaxDegrees)
-        caption += " Angles past 90° are off the plot (S = 0 for Phong).";
+    if (theta > kMaxDegrees) caption += " θ past 90° is off the plot (S = 0 for Phong).";
     if (state.mistake.unnormalized_halfway)
-        caption +=
-            " With h = ½(l+v) unnormalised, 2·acos(n·h) overstates the angle: the Blinn-Phong marker shows the S "
-            "actually used.";
+        caption += " With h = ½(l+v) unnormalised, n·h and the Blinn-Phong S are too small.";
     return caption;
 }
 
@@ -120,6 +119,11 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     const bool phong_in_use = state.lighting == Lighting::Phong;
     const ImU32 phong_color = to_imu32(vector_styles()[3].color);  // r: Phong measures r·v
     const ImU32 blinn_color = to_imu32(vector_styles()[4].color);  // h: Blinn-Phong measures n·h
+    const ImU32 across_color = (blinn_color & ~IM_COL32_A_MASK) | (150u << IM_COL32_A_SHIFT);
+    const auto phong = [alpha](float theta) { return std::optional(phong_lobe(theta, alpha)); };
+    const auto blinn = [alpha_blinn](float theta) { return std::optional(blinn_lobe_in_plane(theta, alpha_blinn)); };
+    const float angle_l_v = readout.hit ? angle_degrees(readout.sample.l, readout.sample.v).value_or(0.0f) : 0.0f;
+    const auto across = [=](float theta) { return blinn_lobe_across(theta, alpha_blinn, angle_l_v); };
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = ImGui::GetContentRegionAvail().x, height = 170.0f * design_scale(font);
@@ -131,42 +135,44 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     draw_axes(list, area);
 
     list->PushClipRect(ImVec2(area.min.x, area.min.y - 6.0f), ImVec2(area.max.x + 6.0f, area.max.y), true);
+    if (readout.hit) draw_curve(list, area, across, across_color, 1.5f);
     // The model in use thick and underneath, the other thin on top: visible even where they coincide.
     if (phong_in_use) {
-        draw_curve(list, area, phong_lobe, alpha, phong_color, 3.5f);
-        draw_curve(list, area, blinn_lobe, alpha_blinn, blinn_color, 1.5f);
+        draw_curve(list, area, phong, phong_color, 3.5f);
+        draw_curve(list, area, blinn, blinn_color, 1.5f);
     } else {
-        draw_curve(list, area, blinn_lobe, alpha_blinn, blinn_color, 3.5f);
-        draw_curve(list, area, phong_lobe, alpha, phong_color, 1.5f);
+        draw_curve(list, area, blinn, blinn_color, 3.5f);
+        draw_curve(list, area, phong, phong_color, 1.5f);
     }
-    float theta_phong = 0.0f, theta_blinn = 0.0f;
-    if (readout.hit) {
-        theta_phong = degrees_of(readout.sample.terms.r_dot_v);
-        theta_blinn = 2.0f * degrees_of(readout.sample.terms.n_dot_h);
-        if (theta_blinn <= kMaxDegrees)
-            draw_marker(list, area, theta_blinn, blinn_lobe(theta_blinn, alpha_blinn), blinn_color);
-        if (theta_phong <= kMaxDegrees)
-            draw_marker(list, area, theta_phong, phong_lobe(theta_phong, alpha), phong_color);
+    const float theta = readout.hit ? degrees_of(readout.sample.terms.r_dot_v) : 0.0f;
+    if (readout.hit && theta <= kMaxDegrees) {
+        const float blinn_s = std::pow(std::max(0.0f, readout.sample.terms.n_dot_h), alpha_blinn);
+        draw_marker(list, area, theta, std::min(1.0f, blinn_s), blinn_color);
+        draw_marker(list, area, theta, phong_lobe(theta, alpha), phong_color);
     }
     list->PopClipRect();
 
     if (hovered) {
-        const float theta = std::clamp((ImGui::GetIO().MousePos.x - area.min.x) / (area.max.x - area.min.x), 0.0f,
-                                       1.0f) *
-                            kMaxDegrees;
-        list->AddLine(area.at(theta, 0.0f), area.at(theta, 1.0f), IM_COL32(255, 255, 255, 90));
-        ImGui::SetTooltip("θ = %.1f°\nPhong  cos^α(θ) = %.3f\nBlinn-Phong  cos^α'(θ/2) = %.3f", double(theta),
-                          double(phong_lobe(theta, alpha)), double(blinn_lobe(theta, alpha_blinn)));
+        const float at = std::clamp((ImGui::GetIO().MousePos.x - area.min.x) / (area.max.x - area.min.x), 0.0f, 1.0f) *
+                         kMaxDegrees;
+        list->AddLine(area.at(at, 0.0f), area.at(at, 1.0f), IM_COL32(255, 255, 255, 90));
+        ImGui::SetTooltip("θ = %.1f°\nPhong  cos^α(θ) = %.3f\nBlinn-Phong in the plane of l and v  cos^α′(θ/2) = %.3f",
+                          double(at), double(phong_lobe(at, alpha)), double(blinn_lobe_in_plane(at, alpha_blinn)));
     }
 
-    char text[96];
+    char text[128];
     std::snprintf(text, sizeof text, "Phong  cosᵅ(θ),  α = %g%s", double(alpha), phong_in_use ? "  (in use)" : "");
     legend_row(text, phong_color, phong_in_use ? 3.5f : 1.5f);
-    std::snprintf(text, sizeof text, "Blinn-Phong  cosᵅ'(θ/2),  α' = %g%s", double(alpha_blinn),
+    std::snprintf(text, sizeof text, "Blinn-Phong, n in the plane of l and v,  α′ = %g%s", double(alpha_blinn),
                   phong_in_use ? "" : "  (in use)");
     legend_row(text, blinn_color, phong_in_use ? 1.5f : 3.5f);
-    if (readout.hit) note_text(pick_caption(state, theta_phong, theta_blinn).c_str());
-    else note_text("Pick a point to mark it on both curves.");
+    if (!readout.hit) {
+        note_text("Pick a point to mark it on the curves and to see Blinn-Phong across the plane of l and v.");
+        return;
+    }
+    std::snprintf(text, sizeof text, "Blinn-Phong, n across that plane (∠(l,v) = %.1f°)", double(angle_l_v));
+    legend_row(text, across_color, 1.5f);
+    note_text(pick_caption(state, readout, theta).c_str());
 }
 
 }  // namespace shadelab

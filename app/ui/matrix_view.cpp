@@ -1,5 +1,6 @@
 #include "ui/matrix_view.h"
 
+#include "core/spaces.h"
 #include "core/transforms.h"
 #include "ui/param_widgets.h"
 #include "ui/text_style.h"
@@ -55,16 +56,34 @@ void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, con
     }
 }
 
-void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts) {
+namespace {
+
+// The normal matrix of the space, named after the matrix it is made from: "(VM)⁻ᵀ", "cof(VM)", ...
+std::string in_use_name(const LabState& s, Space space, bool singular) {
+    const std::string a = space == Space::Eye ? "VM" : "A";  // clip: A = mat3(PVM)
+    switch (s.normal_transform) {
+        case NormalTransform::Model: return a;
+        case NormalTransform::Cofactor: return "cof(" + a + ")";
+        case NormalTransform::InverseTranspose: break;
+    }
+    if (singular) return "cof(" + a + ")";
+    return a.size() > 1 ? "(" + a + ")⁻ᵀ" : a + "⁻ᵀ";
+}
+
+}  // namespace
+
+void draw_normal_transform(LabState& s, PanelState& panel, const FrameInfo& info, const UiFonts& fonts) {
     param_widget(s, panel, "normal_transform", "Normals by");
     const glm::mat3 m(model_matrix(s));
     const float det = glm::determinant(m);
     const bool singular = is_singular(m);
     const NormalTransform chosen = s.normal_transform;
     const bool inverse_transpose = chosen == NormalTransform::InverseTranspose;
-    const char* in_use = s.space == Space::Object ? nullptr : "in use";  // object space uses n_m as given
-    note_text("Points are mapped by M, normals by M⁻ᵀ and then renormalised, so only the direction of "
-              "the normal matrix matters.");
+    // World space uses the matrices of M; eye and clip space one of VM or PVM (shown below the three).
+    const LightingFrame frame = make_lighting_frame(s, info.view.aspect());
+    const char* in_use = frame.space == Space::World ? "in use" : nullptr;
+    note_text("Points are mapped by M, normals by M⁻ᵀ and then renormalised, so the normal matrix counts only "
+              "up to a positive factor (a negative one turns the normals inwards).");
 
     matrix_grid("M", m, fonts, chosen == NormalTransform::Model ? in_use : nullptr);
     ImGui::PushFont(fonts.mono);
@@ -74,8 +93,8 @@ void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts)
     else matrix_grid("M⁻ᵀ", glm::transpose(glm::inverse(m)), fonts, inverse_transpose ? in_use : nullptr);
     const bool cofactor_in_use = chosen == NormalTransform::Cofactor || (inverse_transpose && singular);
     matrix_grid("cof(M)", cofactor(m), fonts, cofactor_in_use ? in_use : nullptr);
-    note_text("cof(M) = det(M)·M⁻ᵀ: the same direction as M⁻ᵀ, cheaper (three cross products), and "
-              "defined for every M.");
+    note_text("cof(M) = det(M)·M⁻ᵀ: M⁻ᵀ times det M, cheaper (three cross products), and defined for every M. "
+              "Its transpose is the adjugate, adj(M) = det(M)·M⁻¹.");
     if (!singular && det < 0.0f)
         status_text("det M < 0: M mirrors, so cof(M) points the normals the other way (inwards), as "
                     "the cross product of transformed edges does.");
@@ -87,8 +106,16 @@ void draw_normal_transform(LabState& s, PanelState& panel, const UiFonts& fonts)
                     fixed(1.0f / s.scale.z).c_str());
         ImGui::PopFont();
     }
-    if (s.space == Space::Object)
+    if (frame.space == Space::Object) {
         note_text("In object space the normals are used as given: the normal transform plays no part.");
+        return;
+    }
+    if (frame.space == Space::World) return;
+    const std::string name = in_use_name(s, frame.space, singular);
+    matrix_grid(name.c_str(), frame.normal_to_space, fonts, "in use");
+    note_text(frame.space == Space::Eye ? "Eye space takes normals by the matrix made from VM, not from M."
+                                        : "Clip space: A = the upper 3×3 of PVM. A projective map has no single 3×3 "
+                                          "normal matrix; this is what a shader that uses PVM's would do.");
 }
 
 }  // namespace shadelab

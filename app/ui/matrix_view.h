@@ -1,8 +1,10 @@
 // The panel's normal transform section: the choice of transform, M (upper 3×3), M⁻ᵀ and cof(M)
-// as small aligned grids with det M, and what changes when M is singular (M⁻ᵀ does not exist)
-// or mirrors (cof(M) points the other way).
+// as small aligned grids with det M, the matrix the chosen space actually uses (in eye and clip
+// space one made from VM or PVM, not from M), and what changes when M is singular (M⁻ᵀ does not
+// exist) or mirrors (cof(M) points the other way).
 #pragma once
 #include "core/lab_state.h"
+#include "ui/frame_info.h"
 #include "ui/imgui_session.h"
 #include "ui/ui_state.h"
 
@@ -12,6 +14,6 @@ namespace shadelab {
 // left and an optional remark (e.g. "in use") on the right.
 void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, const char* remark = nullptr);
 
-void draw_normal_transform(LabState& state, PanelState& panel, const UiFonts& fonts);
+void draw_normal_transform(LabState& state, PanelState& panel, const FrameInfo& info, const UiFonts& fonts);
 
 }  // namespace shadelab

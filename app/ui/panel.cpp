@@ -57,13 +57,13 @@ void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
     param_widget(s, panel, "shading", "Shading");
     param_widget(s, panel, "lighting", "Lighting");
     param_widget(s, panel, "exponent", "α (Phong)");
-    param_widget(s, panel, "blinn_match", "match Phong: α' = 4α");
-    // Matched, the lighting uses α' = 4α (core's blinn_exponent(state)): the greyed-out slider shows
-    // that value, and the state keeps its own α' for when the match is turned off.
+    param_widget(s, panel, "blinn_match", "match Phong: α′ = 4α");
+    // Matched, the lighting uses α′ = 4α (core's blinn_exponent(state)): the greyed-out slider shows
+    // that value, and the state keeps its own α′ for when the match is turned off.
     LabState matched = s;
     matched.blinn_exponent = blinn_exponent(s);
     ImGui::BeginDisabled(s.blinn_match);
-    param_widget(s.blinn_match ? matched : s, panel, "blinn_exponent", "α' (Blinn-Phong)");
+    param_widget(s.blinn_match ? matched : s, panel, "blinn_exponent", "α′ (Blinn-Phong)");
     ImGui::EndDisabled();
     param_widget(s, panel, "show.lobe_plot", "specular lobe plot");
     if (s.show.lobe_plot) draw_lobe_plot(s, info.readout);
@@ -71,7 +71,7 @@ void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
 
 // --- Viewer and space ---------------------------------------------------------------------------
 
-// How points, normals, the light and v get into the chosen space (DESIGN.md, "Per space").
+// How points, normals, the light and v get into the chosen space (app/README.md, "The spaces").
 std::vector<std::string> space_formulas(const LabState& s) {
     const bool local = s.viewer == Viewer::Local;
     const LightAttach on = s.light.attach;
@@ -104,7 +104,8 @@ std::vector<std::string> space_formulas(const LabState& s) {
                     on == LightAttach::Camera ? "L_e = L, given on the camera (flashlight)" : "L_e = V L_w",
                     local ? "v_e = −p_e/‖p_e‖  (the eye is the origin)" : "v_e = (0,0,1)"};
         case Space::Clip:
-            return {"p_c = PVM p_m / w", normal("PVM", "n_c") + "  (upper 3×3)", "L_c = PV L_w / w",
+            return {"p_c = PVM p_m / w", normal("A", "n_c"),
+                    "A = the upper 3×3 of PVM: a projective map has no single 3×3 normal matrix", "L_c = PV L_w / w",
                     "v_c = (0,0,−1): the eye is at infinity (both viewers)"};
     }
     return {};
@@ -168,14 +169,13 @@ void space_group(LabState& s, PanelState& panel) {
         ImGui::Bullet();
         ImGui::TextWrapped("%s", line.c_str());
     }
-    if (s.space == Space::Eye) note_text("The slides print n_e = (VM)ᵀ n_m: a typo, the normal matrix is (VM)⁻ᵀ.");
-    if (s.space == Space::Object) note_text("The slides print e_m = (MV)⁻¹[0,0,0,1]ᵀ: a typo, it is (VM)⁻¹.");
     ImGui::Spacing();
     cost_table(s);
     note_text(space_why(s.space));
     if (s.space == Space::Clip)
-        warning_box("Don't light in clip space: the projection is not affine, so it distorts angles. n·l, r·v and "
-                    "n·h come out wrong, and the picture differs from object, world and eye space.");
+        warning_box("Don't light in clip space: only a similarity keeps angles, and the projection is not one (it "
+                    "is not even affine). n·l, r·v and n·h come out wrong, and the picture differs from object, world "
+                    "and eye space.");
     if (s.space == Space::Object && !is_uniform(s.scale) && !is_singular(glm::mat3(model_matrix(s))))
         warning_box("The scale is nonuniform: M⁻¹ does not preserve angles, so n·l, r·v and n·h measured in object "
                     "space differ from world and eye space, and so does the picture.");
@@ -300,9 +300,10 @@ void mistakes_group(LabState& s, PanelState& panel) {
         "far apart (Blinn-Phong).",
         "mistake.unnormalized_halfway");
     s.mistake.no_renormalize = mistake_switch(
-        panel, s.mistake.no_renormalize, "normal not renormalised per pixel",
-        "Interpolated unit normals are shorter than 1 between the vertices: n·l and the highlight sag in a pattern "
-        "that follows the triangles (Phong shading).",
+        panel, s.mistake.no_renormalize, "normal never renormalised",
+        "The normal is used as it comes (Phong shading): a scale in the normal matrix changes its length (normals "
+        "by M under scale 2 double n·l, and the diffuse term clamps), and interpolation shortens it between the "
+        "vertices, so the highlight sags in a pattern that follows the triangles.",
         "mistake.no_renormalize");
     const bool by_model = mistake_switch(
         panel, s.normal_transform == NormalTransform::Model, "normals transformed by M",
@@ -312,7 +313,7 @@ void mistakes_group(LabState& s, PanelState& panel) {
         s.normal_transform = by_model ? NormalTransform::Model : NormalTransform::InverseTranspose;
     const bool in_clip = mistake_switch(
         panel, s.space == Space::Clip, "lighting in clip space",
-        "The projection is not affine: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
+        "The projection is not a similarity: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
     if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
 }
 
@@ -383,7 +384,7 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
         shading_group(s, panel, info);
     if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s, panel);
     if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s, panel);
-    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, fonts);
+    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, info, fonts);
     if (group("Light and material",
               {"light.attach", "light.position", "light.color", "material.color", "material.ka", "material.kd",
                "material.ks"},

@@ -1,5 +1,6 @@
-// Sections, in the order shown: where (the space), status in words, vectors, dot products and
-// angles, S and the terms, colours (CPU against GPU), what the shading model did.
+// Sections, in the order shown: where (the space), status in words, vectors (and the light and
+// the eye), the light's clip-space w, lengths, dot products and angles, S and the terms, colours
+// (CPU against GPU), what the shading model did.
 #include "ui/readout_view.h"
 
 #include "core/lighting.h"
@@ -20,13 +21,6 @@ namespace {
 
 // CPU and GPU evaluate the same equation; beyond this many /255 they are not looking at the same point.
 constexpr int kAgreeingDifference = 3;
-
-// Angle between two directions in degrees, or nothing when either has no direction.
-std::optional<float> angle_degrees(glm::vec3 a, glm::vec3 b) {
-    const glm::vec3 ua = safe_normalize(a), ub = safe_normalize(b);
-    if (ua == glm::vec3(0.0f) || ub == glm::vec3(0.0f)) return std::nullopt;
-    return glm::degrees(std::acos(std::clamp(glm::dot(ua, ub), -1.0f, 1.0f)));
-}
 
 // The readout's tables: columns as wide as their numbers, with room between them.
 bool begin_table(const char* id, int columns) {
@@ -58,6 +52,19 @@ void status(const Readout& r) {
     if (r.faces_away_from_viewer) status_text("Faces away from the viewer (n·v ≤ 0).");
 }
 
+void vector_row(const char* label, const char* meaning, ImVec4 color, const std::optional<glm::vec3>& value,
+                const char* missing) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    ImGui::TextColored(color, "%s", label);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", meaning);
+    for (int c = 0; c < 3; ++c) {
+        ImGui::TableSetColumnIndex(c + 1);
+        ImGui::TextUnformatted(value ? fixed((*value)[c], 3, 6).c_str() : c == 0 ? missing : "");
+    }
+}
+
+// The five vectors, then the light's and the eye's positions, all in the lighting space.
 void vectors(const Readout& r, const UiFonts& fonts) {
     const SurfaceSample& s = r.sample;
     const glm::vec3 values[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
@@ -67,20 +74,31 @@ void vectors(const Readout& r, const UiFonts& fonts) {
     ImGui::PushFont(fonts.mono);
     for (std::size_t i = 0; i < 5; ++i) {
         const VectorStyle& style = vector_styles()[i];
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        ImGui::TextColored(to_imvec4(style.color), "%s", style.label);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", style.meaning);
-        for (int c = 0; c < 3; ++c) {
-            ImGui::TableSetColumnIndex(c + 1);
-            ImGui::TextUnformatted(fixed(values[i][c], 3, 6).c_str());
-        }
+        vector_row(style.label, style.meaning, to_imvec4(style.color), values[i], "");
     }
+    const ImVec4 point_color = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
+    vector_row("L", "the light's position in this space", point_color, r.light, "");
+    vector_row("e", "the eye's position in this space", point_color, r.eye, "at infinity");
     ImGui::PopFont();
     ImGui::EndTable();
 }
 
-// The lengths that the classic mistakes leave short of 1.
+// Where the light is for the projection: w = −z in eye space, and what dividing by it does.
+void light_w(const Readout& r) {
+    if (r.space != Space::Clip) return;
+    const std::string w = "The light's clip-space w = " + fixed(r.light_clip_w) + ".";
+    if (r.light_clip_w > 0.0f) {
+        note_text(w.c_str());
+        return;
+    }
+    status_text((w + (r.light_clip_w < 0.0f ? " w < 0: the light is behind the eye, and dividing by w mirrors it."
+                                            : " w = 0: the light is on the eye plane, and dividing by w sends it "
+                                              "to infinity."))
+                    .c_str());
+}
+
+// The lengths the classic mistakes change, ‖l + v‖ for Blinn-Phong, and how far a wrong normal
+// transform turns the normal.
 void lengths(const LabState& state, const Readout& r) {
     const SurfaceSample& s = r.sample;
     if (state.mistake.unnormalized_halfway) {
@@ -90,7 +108,15 @@ void lengths(const LabState& state, const Readout& r) {
     }
     if (state.mistake.no_renormalize && state.shading == Shading::Phong) {
         const std::string text = "|n| = " + fixed(glm::length(s.n)) +
-                                 ": the interpolated normal was not renormalised, so it is shorter than 1.";
+                                 ": the normal was not renormalised, so n·l and r carry its length.";
+        status_text(text.c_str());
+    }
+    if (state.lighting == Lighting::BlinnPhong) {
+        const std::string text = "‖l + v‖ = " + fixed(glm::length(s.l + s.v)) + " = 2 cos(½∠(l,v))";
+        note_text(text.c_str());
+    }
+    if (state.normal_transform != NormalTransform::InverseTranspose && r.normal_error) {
+        const std::string text = "The normal in use is " + fixed(*r.normal_error, 1) + "° off the correct one (M⁻ᵀ).";
         status_text(text.c_str());
     }
 }
@@ -105,10 +131,11 @@ void dot_products(const LabState& state, const Readout& r, const UiFonts& fonts)
         bool used_by_s;
     };
     const bool phong = state.lighting == Lighting::Phong;
-    const Row rows[3] = {
+    const Row rows[4] = {
         {"n·l", s.terms.n_dot_l, "∠(n,l)", angle_degrees(s.n, s.l), false},
         {"r·v", s.terms.r_dot_v, "∠(r,v)", angle_degrees(s.terms.r, s.v), phong},
         {"n·h", s.terms.n_dot_h, "∠(n,h)", angle_degrees(s.n, s.terms.h), !phong},
+        {"l·v", glm::dot(s.l, s.v), "∠(l,v)", angle_degrees(s.l, s.v), false},
     };
     if (!begin_table("dots", 5)) return;
     ImGui::PushFont(fonts.mono);
@@ -133,7 +160,7 @@ void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
     const LightingTerms& t = r.sample.terms;
     const bool phong = state.lighting == Lighting::Phong;
     ImGui::PushFont(fonts.mono);
-    ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'",
+    ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α′",
                 fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(), double(lighting_inputs(state).exponent),
                 fixed(t.specular_factor).c_str());
     ImGui::PopFont();
@@ -182,11 +209,11 @@ void colours(const LabState& state, const FrameInfo& info, const UiFonts& fonts)
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("CPU");
     ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
-    if (!info.gpu_color) {
+    if (!info.readout.gpu_pixel) {
         ImGui::TextDisabled("GPU pixel: not in the view");
         return;
     }
-    swatch("##gpu", *info.gpu_color);
+    swatch("##gpu", *info.readout.gpu_pixel);
     ImGui::SameLine();
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("GPU pixel");
@@ -194,7 +221,7 @@ void colours(const LabState& state, const FrameInfo& info, const UiFonts& fonts)
         note_text(caveat->c_str());
         return;
     }
-    const glm::vec3 difference = glm::abs(glm::round(cpu * 255.0f) - glm::round(*info.gpu_color * 255.0f));
+    const glm::vec3 difference = glm::abs(glm::round(cpu * 255.0f) - glm::round(*info.readout.gpu_pixel * 255.0f));
     const int largest = int(std::max({difference.x, difference.y, difference.z}));
     ImGui::PushFont(fonts.mono);
     ImGui::Text("difference %d/255", largest);
@@ -251,6 +278,7 @@ void draw_readout(const LabState& state, const FrameInfo& info, const UiFonts& f
     where(state, r);
     status(r);
     vectors(r, fonts);
+    light_w(r);
     lengths(state, r);
     dot_products(state, r, fonts);
     ImGui::Spacing();

@@ -44,3 +44,56 @@ TEST_F(CliTest, AStepBeyondTheLessonIsRefused) {
 }
 
 }  // namespace shadelab::test
+
+namespace shadelab::test {
+
+const std::string kClaims = std::string(SHADELAB_TEST_DATA) + "/lessons/claims/";
+
+// A claim is judged in its own step's state and pick: a false one is named with its place in the
+// file and the value the lab shows, and one on a readout key with nothing picked cannot hold.
+TEST_F(CliTest, CheckLessonReportsEachFalseClaimWithItsPlaceAndValue) {
+    const std::string lesson = kClaims + "false_claim.toml";
+    EXPECT_BAD_INPUT(shadelab({"check-lesson", lesson}),
+                     lesson + ":15:1: claim readout.n_dot_l 0.89..0.91 is false: it is 0.298",
+                     lesson + ":24:1: claim readout.n_dot_l <= 1 is false: it is undefined (nothing picked)");
+}
+
+TEST_F(CliTest, CheckLessonJudgesTheGpuPixelWithGl) {
+    const auto r = shadelab({"check-lesson", kClaims + "gpu_claims.toml"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(": ok, 1 steps, 2 claims"), std::string::npos) << r.out;
+    std::string lit = read_file(kClaims + "gpu_claims.toml");
+    lit.replace(lit.find("material.kd = 0"), 15, "material.kd = 1");  // kd·(n·l)·C: red 0.298·0.85
+    const std::filesystem::path lesson = write_input("lit.toml", lit);
+    EXPECT_BAD_INPUT(shadelab({"check-lesson", lesson.string()}),
+                     lesson.string() + ":16:1: claim readout.pixel_r <= 0.01 is false: it is 0.25",
+                     lesson.string() + ":20:1: claim readout.color_g <= 0.01 is false: it is 0.1");
+}
+
+// Without a frame drawn with GL the GPU's pixel cannot be judged: that is said, with why, and the
+// exit status is 1; the claims on the CPU's numbers are still judged.
+TEST_F(CliTest, CheckLessonWithoutGlSaysSoAndStillJudgesTheCpuClaims) {
+    const std::string no_shaders = "SHADELAB_SHADERS=" + path("no-shaders").string();
+    const auto gpu = run_process("/usr/bin/env",
+                                 {no_shaders, SHADELAB_EXE, "check-lesson", kClaims + "gpu_claims.toml"}, dir());
+    EXPECT_EQ(gpu.exit_code, 1) << gpu.err;
+    EXPECT_NE(gpu.err.find("1 claims on the GPU's pixel (readout.pixel_r, _g, _b) were not judged"), std::string::npos)
+        << gpu.err;
+    const auto cpu = run_process("/usr/bin/env",
+                                 {no_shaders, SHADELAB_EXE, "check-lesson", kClaims + "false_claim.toml"}, dir());
+    EXPECT_EQ(cpu.exit_code, 2) << cpu.err;
+    EXPECT_NE(cpu.err.find("claim readout.n_dot_l 0.89..0.91 is false"), std::string::npos) << cpu.err;
+}
+
+// Every shipped lesson's claims hold (and every lesson validates), as `check-lesson` judges them.
+TEST_F(CliTest, EveryShippedLessonsClaimsHold) {
+    std::vector<std::string> args{"check-lesson"};
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(SHADELAB_SOURCE_DIR) + "/lessons"))
+        if (entry.path().extension() == ".toml") args.push_back(entry.path().string());
+    ASSERT_GT(args.size(), 1u);
+    const auto r = shadelab(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+}
+
+}  // namespace shadelab::test

@@ -2,6 +2,7 @@
 // plane of incidence ∠(n,h) is half of ∠(r,v), so Blinn-Phong's (n·h)^α' is cos^α'(θ/2) with
 // θ = ∠(r,v); off that plane the two angles part; and α' = 4α gives about Phong's lobe.
 #include "core/lighting.h"
+#include "core/lobe.h"
 
 #include <gtest/gtest.h>
 
@@ -57,5 +58,39 @@ TEST(Lobe, FourTimesTheExponentGivesAboutPhongsLobe) {
         EXPECT_NEAR(phong, std::pow(std::cos(glm::radians(theta)), alpha), 1e-4f) << "θ = " << theta;
         EXPECT_NEAR(blinn, std::pow(std::cos(glm::radians(theta / 2.0f)), 4.0f * alpha), 1e-4f) << "θ = " << theta;
         EXPECT_NEAR(phong, blinn, 0.01f) << "θ = " << theta;
+    }
+}
+
+// The across-plane lobe of core/lobe.h against the lighting equation: n tilted from h by φ
+// perpendicular to the plane of l and v (each ψ from h) gives r·v = 1 − 2cos²ψ sin²φ, and the
+// plot's S(θ) is the Blinn-Phong S of that n.
+TEST(Lobe, AcrossThePlaneTheFormulaIsTheLightingEquation) {
+    for (const float psi : {10.0f, 32.0f, 40.0f, 60.0f})
+        for (const float phi : {0.0f, 2.0f, 5.0f, 12.0f, 25.0f}) {
+            const glm::vec3 l = in_plane(psi), v = in_plane(-psi);  // h = (0, 0, 1) = kN before the tilt
+            const float p = glm::radians(phi);
+            const glm::vec3 n{0.0f, std::sin(p), std::cos(p)};
+            LightingInputs in;
+            in.model = Lighting::BlinnPhong;
+            in.exponent = 100.0f;
+            const LightingTerms t = evaluate_lighting(in, n, l, v);
+            const float c = std::cos(glm::radians(psi)), s = std::sin(p);
+            EXPECT_NEAR(t.r_dot_v, 1.0f - 2.0f * c * c * s * s, 1e-5f);
+            const auto across = blinn_lobe_across(angle(t.r, v), 100.0f, 2.0f * psi);
+            ASSERT_TRUE(across);
+            EXPECT_NEAR(*across, t.specular_factor, 2e-3f) << "ψ = " << psi << "°, φ = " << phi << "°";
+            EXPECT_NEAR(blinn_lobe_in_plane(2.0f * phi, 100.0f), std::pow(std::cos(p), 100.0f), 1e-4f);
+        }
+    EXPECT_FALSE(blinn_lobe_across(80.0f, 100.0f, 150.0f)) << "sin 40° > cos 75°: no n reflects there";
+}
+
+// Across the plane θ ≈ 2cosψ·φ, so α′ = 4α·cos²ψ matches Phong's lobe there (to second order),
+// while 4α, the in-plane match, makes Blinn-Phong's lobe narrower.
+TEST(Lobe, AcrossThePlaneTheMatchingExponentIsFourAlphaCosSquaredPsi) {
+    const float alpha = 32.0f, angle_l_v = 80.0f, c = std::cos(glm::radians(angle_l_v / 2.0f));
+    for (float theta = 1.0f; theta <= 15.0f; theta += 1.0f) {
+        EXPECT_NEAR(*blinn_lobe_across(theta, 4.0f * alpha * c * c, angle_l_v), phong_lobe(theta, alpha), 0.01f)
+            << "θ = " << theta;
+        EXPECT_LT(*blinn_lobe_across(theta, 4.0f * alpha, angle_l_v), phong_lobe(theta, alpha)) << "θ = " << theta;
     }
 }

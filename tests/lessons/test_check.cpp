@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
 using namespace shadelab;
 
 namespace {
@@ -132,15 +136,53 @@ TEST(EvaluateTask, UnknownKeysInAHandMadeTaskThrow) {
     EXPECT_THROW(evaluate_task(task, LabState{}, Readout{}), std::invalid_argument);
 }
 
-TEST(CheckKeys, TheReadoutKeysAreTheDocumentedOnes) {
-    std::vector<std::string> names;
-    for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"readout.hit", "readout.n_dot_l", "readout.r_dot_v", "readout.n_dot_h",
-                                               "readout.specular_factor", "readout.faces_away_from_light",
-                                               "readout.faces_away_from_viewer"}));
-    for (const std::string& name : names) EXPECT_TRUE(CheckKey::find(name)) << name;
+// lessons/FORMAT.md is where a lesson's author finds the keys: every one is named there.
+TEST(CheckKeys, EveryReadoutKeyIsInTheFormatsTable) {
+    std::ifstream file(std::string(SHADELAB_SOURCE_DIR) + "/lessons/FORMAT.md");
+    const std::string format((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(format.empty());
+    for (const ReadoutKey& k : readout_keys()) {
+        EXPECT_TRUE(CheckKey::find(k.name)) << k.name;
+        EXPECT_NE(format.find("`" + k.name + "`"), std::string::npos) << k.name << " is not in lessons/FORMAT.md";
+    }
     for (const Param& p : params()) EXPECT_TRUE(CheckKey::find(p.name)) << p.name;
     EXPECT_FALSE(CheckKey::find("readout.colour"));
+}
+
+// The readout keys read the lab's own readout: at the centre of the default sphere, n = v =
+// (0, 0, 1) in eye space, and the default light (2, 2.5, 2) lies at L_e = (2, 2.5, −1), 1 in front
+// of the eye plane (w = 1), so l = (2, 2.5, 1)/√11.25.
+TEST(CheckKeys, ReadoutKeysReadTheReadout) {
+    LabState state;
+    state.pick = Pick{true, {0.0f, 0.0f, 1.0f}};
+    const Mesh mesh = make_sphere(64);
+    const Readout readout = readout_at_pick(state, mesh, {800, 600});
+    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, readout); };
+    const float root = std::sqrt(11.25f);
+    EXPECT_NEAR(*number("readout.n_z"), 1.0f, 1e-4f);
+    EXPECT_NEAR(*number("readout.l_x"), 2.0f / root, 1e-4f);
+    EXPECT_NEAR(*number("readout.angle_n_l"), glm::degrees(std::acos(1.0f / root)), 0.01f);
+    EXPECT_NEAR(*number("readout.angle_l_v"), glm::degrees(std::acos(1.0f / root)), 0.01f);
+    EXPECT_NEAR(*number("readout.l_plus_v_length"),
+                glm::length(glm::vec3(2.0f, 2.5f, 1.0f) / root + glm::vec3(0, 0, 1)), 1e-4f);
+    EXPECT_NEAR(*number("readout.light_y"), 2.5f, 1e-4f);
+    EXPECT_NEAR(*number("readout.light_z"), -1.0f, 1e-4f);
+    EXPECT_NEAR(*number("readout.light_clip_w"), 1.0f, 1e-4f);
+    EXPECT_NEAR(*number("readout.eye_z"), 0.0f, 1e-6f);
+    EXPECT_NEAR(*number("readout.normal_error"), 0.0f, 0.01f);
+    EXPECT_NEAR(*number("readout.diffuse_r"), 0.7f * 0.85f / root, 1e-4f);
+    EXPECT_FALSE(number("readout.pixel_r")) << "no frame drew it";
+    EXPECT_EQ(CheckKey::find("readout.pixel_r")->undefined_reason(readout),
+              "no GPU pixel: nothing was drawn with GL, or the pick is outside the view");
+    EXPECT_TRUE(CheckKey::find("readout.pixel_g")->needs_gpu());
+    EXPECT_FALSE(CheckKey::find("readout.color_g")->needs_gpu());
+
+    state.space = Space::Clip;
+    const Readout clip = readout_at_pick(state, mesh, {800, 600});
+    EXPECT_FALSE(CheckKey::find("readout.eye_x")->current_number(state, clip));
+    EXPECT_EQ(CheckKey::find("readout.eye_x")->undefined_reason(clip), "the eye is at infinity in clip space");
+    EXPECT_NEAR(*CheckKey::find("readout.light_clip_w")->current_number(state, clip), 1.0f, 1e-4f);
+    EXPECT_EQ(CheckKey::find("readout.n_x")->undefined_reason(Readout{}), "nothing picked");
 }
 
 TEST(CheckKeys, TextFormsFollowTheParameter) {

@@ -26,7 +26,7 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"unknown_step_field.toml",
      {"7:1: missing field 'text' in step 2 (expected a string)",
       "9:1: unknown field 'txt' in step 2 (did you mean 'text'? accepted: title, text, teacher_notes, highlight, "
-      "pick, state, check)"}},
+      "pick, state, check, claim)"}},
     {"missing_step_text.toml", {"3:1: missing field 'text' in step 1 (expected a string)"}},
     {"wrong_type.toml", {"1:9: field 'title' at the top of the lesson must be a string (got an integer)"}},
     {"no_steps.toml", {"1:1: the lesson has no steps (expected at least one [[step]] table with a title and text)"}},
@@ -58,8 +58,13 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
      {"6:1: missing field 'require' in the check of step 1 (expected at least one [[step.check.require]] table)"}},
     {"unknown_requirement_key.toml",
      {"10:7: requirement 1 of step 1: unknown key 'blin_exponent' (did you mean 'blinn_exponent'? accepted: a "
-      "parameter name (see `shadelab params`) or one of readout.hit, readout.n_dot_l, readout.r_dot_v, "
-      "readout.n_dot_h, readout.specular_factor, readout.faces_away_from_light, readout.faces_away_from_viewer)"}},
+      "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
+      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...)"}},
+    {"claim_unknown_key.toml",
+     {"9:7: claim 1 of step 1: unknown key 'readout.n_dot_k' (did you mean 'readout.n_dot_l'? accepted: a "
+      "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
+      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...)"}},
+    {"claims_not_tables.toml", {"6:9: field 'claim' in step 1 must be a list of [[step.claim]] tables (got a string)"}},
     {"min_greater_than_max.toml", {"11:7: requirement 1 of step 1: min (160) is greater than max (100)"}},
     {"equals_with_min.toml",
      {"12:10: requirement 1 of step 1 has equals together with min/max (expected min and/or max, or equals alone)"}},
@@ -150,6 +155,10 @@ TEST(LessonParser, GoodLessonParsesWithEveryField) {
     EXPECT_TRUE(third.highlight.empty());
     EXPECT_TRUE(third.teacher_notes.empty());
     EXPECT_FALSE(third.check);
+    EXPECT_TRUE(first.claims.empty());
+    const std::vector<Claim> claims{{{"exponent", 1.0f, 2048.0f, std::nullopt}, 75, 1},
+                                    {{"normal_transform", std::nullopt, std::nullopt, "inverse-transpose"}, 80, 1}};
+    EXPECT_EQ(third.claims, claims);  // with the line and column of each [[step.claim]]
 }
 
 TEST(LessonParser, EachBadLessonGivesItsExactErrors) {
@@ -261,8 +270,8 @@ task = "Raise alpha."
 key = "exponent"
 minn = 100
 [[step.check.require]]
-key = "readout.n_dot_l"
-min = 2
+key = "readout.angle_n_l"
+min = 200
 [[step.check.require]]
 key = "readout.hit"
 equals = [1]
@@ -272,7 +281,7 @@ equals = [1]
               (std::vector<std::string>{
                   "x.toml:10:1: unknown field 'minn' in requirement 1 of step 1 (did you mean 'min'? accepted: key, "
                   "min, max, equals)",
-                  "x.toml:12:7: requirement 2 of step 1 can never hold: 'readout.n_dot_l' lies in [-1, 1]",
+                  "x.toml:12:7: requirement 2 of step 1 can never hold: 'readout.angle_n_l' lies in [0, 180]",
                   "x.toml:16:10: field 'equals' in requirement 3 of step 1 must be a string, number or boolean (got a "
                   "list)",
               }));

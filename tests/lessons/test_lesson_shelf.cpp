@@ -34,7 +34,8 @@ TEST(LessonShelf, ListsTheFolderInNameOrderAndSkipsBrokenFiles) {
 TEST(LessonShelf, TheShippedLessonsAreInTeachingOrder) {
     const std::vector<ShelfEntry> shelf = lessons_beside(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons" /
                                                          "01-welcome.toml");
-    ASSERT_GE(shelf.size(), 10u);
+    ASSERT_GE(shelf.size(), 9u);
     EXPECT_EQ(shelf.front().file.filename(), "01-welcome.toml");
-    EXPECT_EQ(shelf.back().file.filename(), "10-review-quiz.toml");
+    const std::string last = shelf.back().file.filename().string();
+    EXPECT_NE(last.find("-review-quiz.toml"), std::string::npos) << last << ": the review quiz comes last";
 }

@@ -49,7 +49,7 @@ TEST(LabView, APickOnTheScreenStaysOnTheSurfaceWhenTheModelChanges) {
     EXPECT_EQ(state.pick.position, kept) << "the pick is kept in object coordinates";
     const glm::vec3 expected = model_matrix(state) * glm::vec4(kept, 1.0f);
     EXPECT_LT(glm::distance(r.at.world_position, expected), 1e-4f);
-    EXPECT_TRUE(lab->view().info().gpu_color.has_value());
+    EXPECT_TRUE(lab->view().info().readout.gpu_pixel.has_value());
 }
 
 TEST(LabView, AZeroScaleWarnsAndTheReadoutStaysFinite) {
