@@ -3,6 +3,8 @@
 #include "core/camera_control.h"
 #include "core/transforms.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace shadelab {
@@ -123,6 +125,9 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
     r.sample = shade_surface(state, frame, mesh, hit.triangle, hit.barycentric);
     r.faces_away_from_light = r.sample.terms.n_dot_l <= 0.0f;
     r.faces_away_from_viewer = glm::dot(r.sample.n, r.sample.v) <= 0.0f;
+    const LightingTerms& t = r.sample.terms;
+    r.phong_factor = std::pow(std::max(0.0f, t.r_dot_v), state.exponent);
+    r.blinn_factor = std::pow(std::max(0.0f, t.n_dot_h), blinn_exponent(state));
     r.light = frame.light;
     const glm::vec4 light_eye = view_matrix(state.camera) * glm::vec4(light_world_position(state), 1.0f);
     r.light_clip_w = (projection_matrix(state.camera, aspect_of(image_size)) * light_eye).w;

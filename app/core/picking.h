@@ -40,6 +40,8 @@ struct Readout {
     SurfaceSample sample;
     bool faces_away_from_light = false;   // n.l <= 0: only ambient light
     bool faces_away_from_viewer = false;  // n.v <= 0
+    float phong_factor = 0.0f;            // S of each lighting model there, max(0, r·v)^α and
+    float blinn_factor = 0.0f;            // max(0, n·h)^α′ (the one in use is sample.terms.specular_factor)
     glm::vec3 light{0.0f};                // the light's position in the space
     float light_clip_w = 0.0f;            // the light's clip-space w (-z in eye space): <= 0 on or behind the eye plane
     std::optional<glm::vec3> eye;         // the eye's position in the space; none in clip space (it is at infinity)

@@ -56,6 +56,12 @@ std::vector<ReadoutKey> make_readout_keys() {
         number(
             "readout.specular_factor", "the specular factor S at the picked point",
             [](R r) { return r.sample.terms.specular_factor; }, 0.0f, kUnbounded),
+        number(
+            "readout.phong_factor", "Phong's S there, max(0, r·v)^α, whichever model is in use",
+            [](R r) { return r.phong_factor; }, 0.0f, kUnbounded),
+        number(
+            "readout.blinn_factor", "Blinn-Phong's S there, max(0, n·h)^α′, whichever model is in use",
+            [](R r) { return r.blinn_factor; }, 0.0f, kUnbounded),
         flag("readout.faces_away_from_light", "n·l <= 0 at the picked point (only ambient light)",
              [](R r) { return r.faces_away_from_light; }),
         flag("readout.faces_away_from_viewer", "n·v <= 0 at the picked point",

@@ -102,8 +102,7 @@ std::string pick_caption(const LabState& state, const Readout& readout, float th
                   "At the pick: θ = ∠(r,v) = %.1f°, ∠(l,v) = %.1f°; Phong S = %.3f, Blinn-Phong S = %.3f "
                   "(∠(n,h) = %.1f°).",
                   double(theta), double(angle_degrees(readout.sample.l, readout.sample.v).value_or(0.0f)),
-                  double(phong_lobe(theta, state.exponent)),
-                  double(std::pow(std::max(0.0f, t.n_dot_h), blinn_exponent(state))), double(degrees_of(t.n_dot_h)));
+                  double(readout.phong_factor), double(readout.blinn_factor), double(degrees_of(t.n_dot_h)));
     std::string caption = text;
     if (theta > kMaxDegrees) caption += " θ past 90° is off the plot (S = 0 for Phong).";
     if (state.mistake.unnormalized_halfway)
@@ -146,9 +145,8 @@ void draw_lobe_plot(const LabState& state, const Readout& readout) {
     }
     const float theta = readout.hit ? degrees_of(readout.sample.terms.r_dot_v) : 0.0f;
     if (readout.hit && theta <= kMaxDegrees) {
-        const float blinn_s = std::pow(std::max(0.0f, readout.sample.terms.n_dot_h), alpha_blinn);
-        draw_marker(list, area, theta, std::min(1.0f, blinn_s), blinn_color);
-        draw_marker(list, area, theta, phong_lobe(theta, alpha), phong_color);
+        draw_marker(list, area, theta, std::min(1.0f, readout.blinn_factor), blinn_color);
+        draw_marker(list, area, theta, std::min(1.0f, readout.phong_factor), phong_color);
     }
     list->PopClipRect();
 
