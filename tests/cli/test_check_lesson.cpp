@@ -28,7 +28,7 @@ TEST_F(CliTest, CheckLessonNeedsAFile) {
 namespace shadelab::test {
 
 TEST_F(CliTest, StateFromALessonStepRendersItsState) {
-    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/09-normal-matrix.toml";
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/06-normal-matrix.toml";
     const auto r = shadelab({"render", "--state", lesson, "--step", "2", "--size", "64x48", "--pick", "32,24",
                              "--report", "r.json", "--out", "a.png"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -38,7 +38,7 @@ TEST_F(CliTest, StateFromALessonStepRendersItsState) {
 }
 
 TEST_F(CliTest, AStepBeyondTheLessonIsRefused) {
-    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/09-normal-matrix.toml";
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/06-normal-matrix.toml";
     EXPECT_BAD_INPUT(shadelab({"render", "--state", lesson, "--step", "99", "--out", "a.png"}),
                      "--step 99 is not accepted: " + lesson + " has steps 1 to ");
 }

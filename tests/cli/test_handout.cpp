@@ -146,14 +146,14 @@ TEST_F(HandoutTest, TeacherNotesOnlyWithTheFlag) {
 }
 
 TEST_F(HandoutTest, AShippedLessonMakesAHandout) {
-    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/04-blinn-phong-halfway.toml";
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/03-blinn-phong-halfway.toml";
     const auto r = shadelab({"handout", lesson, "--out", ".", "--size", "64x48"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const std::string html = read_file(path("04-blinn-phong-halfway.html"));
+    const std::string html = read_file(path("03-blinn-phong-halfway.html"));
     EXPECT_EQ(count(html, "<section class=\"step\""), 7u);
     EXPECT_EQ(count(html, "data:image/png;base64,"), 7u);
     EXPECT_NE(html.find("The classic mistake: h = ½(l + v)"), std::string::npos);
-    EXPECT_NE(r.out.find("04-blinn-phong-halfway.html"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("03-blinn-phong-halfway.html"), std::string::npos) << r.out;
 }
 
 TEST_F(HandoutTest, BadInputExitsTwoAndWritesNothing) {

@@ -8,7 +8,7 @@ namespace {
 
 using LessonOptions = CliTest;
 
-const std::string kLesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/04-blinn-phong-halfway.toml";
+const std::string kLesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/03-blinn-phong-halfway.toml";
 
 TEST_F(LessonOptions, AMissingLessonIsNamed) {
     EXPECT_BAD_INPUT(shadelab({"render", "--lesson", "no-such.toml", "--out", "a.png"}),

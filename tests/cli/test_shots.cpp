@@ -7,13 +7,13 @@ namespace shadelab::test {
 
 TEST_F(CliTest, ShotsRendersEveryStepOfEachLesson) {
     const std::string lessons = std::string(SHADELAB_SOURCE_DIR) + "/lessons/";
-    const auto r = shadelab({"shots", lessons + "08-clip-space.toml", lessons + "03-phong-reflection.toml", "--out-dir",
+    const auto r = shadelab({"shots", lessons + "08-clip-space.toml", lessons + "02-phong-reflection.toml", "--out-dir",
                              "out", "--size", "64x48"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::set<std::string> expected{"out"};
     for (int i = 1; i <= 6; ++i) {
         expected.insert("out/08-clip-space-step0" + std::to_string(i) + ".png");
-        expected.insert("out/03-phong-reflection-step0" + std::to_string(i) + ".png");
+        expected.insert("out/02-phong-reflection-step0" + std::to_string(i) + ".png");
     }
     EXPECT_EQ(outputs(), expected);
     EXPECT_EQ(read_file(path("out/08-clip-space-step01.png")).substr(1, 3), "PNG");

@@ -1,7 +1,8 @@
 // Every decimal number and every angle that a shipped lesson's step states (in its text, its
 // question, its answers and their explanations) is backed by a claim of that step, which
-// `shadelab check-lesson` judges against the lab (tests/cli/test_check_lesson.cpp). Exempt are
-// the numbers of a wrong answer (false on purpose; its explanation is checked) and the few pure
+// `shadelab check-lesson` judges against the lab (tests/cli/test_check_lesson.cpp), or is a target
+// the step's task requires (the text says what the task asks; its script proves the task). Exempt
+// are the numbers of a wrong answer (false on purpose; its explanation is checked) and the few pure
 // maths fragments of kPureMaths, each with its reason.
 #include "lessons/lesson_parser.h"
 
@@ -27,14 +28,28 @@ struct Exemption {
 // Statements about numbers, not about what the lab shows.
 const std::vector<Exemption> kPureMaths{
     {"cos 45° ≈ 0.707", "cos 45° = √2/2 = 0.7071"},
+    {"11.9° for α = 32 and 6.0° for α = 128", "θ½ = arccos(2^(−1/α)): 11.88° and 5.96°"},
+    {"from 11.9° to 8.4°", "arccos(2^(−1/32)) = 11.88°, arccos(2^(−1/64)) = 8.41°"},
+    {"about 0.71 times", "1/√2 = 0.7071"},
+    {"only about 3° from (0, 0, 1)", "arccos of the v_z = 0.999 the step claims: 2.6°"},
+    {"1/12 ≈ 5°", "1/12 rad = 4.8°"},
+    {"= 30°. What is ∠(n, h)?", "a point the question supposes, not one the lab shows"},
+    {"Half of it: 15°", "half of the question's supposed 30°"},
+    {"cos 40.2°", "half the ∠(l, v) = 80.4° the step claims"},
+    {"S⁻¹ = diag(0.625, 2, 1)", "the inverse of the scale (1.6, 0.5, 1) the lesson claims: 1/1.6 = 0.625"},
+    {"S = diag(2, 0.5, 1). What is", "a scale the question supposes, not the step's"},
+    {"S⁻¹ n = (0.5, 2, 0)/√2", "S⁻¹ = diag(0.5, 2, 1) of the question's supposed scale"},
     {"√2 ≈ 1.41", "√2 = 1.4142"},
-    {"cot 6° ≈ 9.5", "cot 6° = 1/tan 6° = 9.514"},
+    {"cot 6° ≈ 9.5 at 12°", "cot(12°/2) = 1/tan 6° = 9.514"},
     {"cot 22.5° ≈ 2.41", "cot 22.5° = 1 + √2 = 2.414"},
     {"cot 45° = 1", "tan 45° = 1"},
     {"0°, yellow 90°", "the heatmap's colour scale (ui/heatmap_legend.cpp: violet at 0°, yellow from 90°)"},
-    {"90° − 72.7°", "the complement of an angle the step claims"},
-    {"2·72.7° = 145.4°", "twice an angle the step claims"},
-    {"cos(½·64.8°)", "half an angle the step claims"},
+    {"n = (0, 1, 0) and l = (0.6, 0.8, 0)", "a point the question supposes, worked by hand"},
+    {"(−0.6, 0.8, 0)", "r = 2(n·l)n − l for the question's supposed n and l"},
+    {"n·l = 0.8, so r = 1.6·(0, 1, 0) − (0.6, 0.8, 0)", "the same, worked out: n·l = 0.8, 2(n·l) = 1.6"},
+    {"If l and v are 90° apart", "an angle the question supposes"},
+    {"so for 90° it is", "the question's supposed angle"},
+    {"0.707^128", "(√2/2)^128 = 2^−64"},
 };
 
 struct Number {
@@ -131,6 +146,16 @@ std::vector<Text> statements_of(const Step& step) {
     return texts;
 }
 
+// The requirements that back a step's numbers: its claims, and its task's targets.
+std::vector<Requirement> backers_of(const Step& step) {
+    std::vector<Requirement> backers;
+    for (const Claim& c : step.claims) backers.push_back(c.requirement);
+    if (step.check)
+        if (const auto* task = std::get_if<Task>(&*step.check))
+            backers.insert(backers.end(), task->requirements.begin(), task->requirements.end());
+    return backers;
+}
+
 std::vector<fs::path> shipped_lessons() {
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(fs::path(SHADELAB_SOURCE_DIR) / "lessons"))
@@ -169,6 +194,7 @@ TEST(LessonNumbers, EveryNumberAShippedStepStatesIsClaimed) {
         ASSERT_TRUE(loaded.lesson) << loaded.errors.front();
         for (std::size_t s = 0; s < loaded.lesson->steps.size(); ++s) {
             const Step& step = loaded.lesson->steps[s];
+            const std::vector<Requirement> backers = backers_of(step);
             for (const Text& t : statements_of(step)) {
                 std::vector<std::pair<std::size_t, std::size_t>> exempt;  // byte ranges of pure maths
                 for (const Exemption& e : kPureMaths)
@@ -182,11 +208,12 @@ TEST(LessonNumbers, EveryNumberAShippedStepStatesIsClaimed) {
                     const bool pure = std::any_of(exempt.begin(), exempt.end(), [&](const auto& range) {
                         return n.begin >= range.first && n.end <= range.second;
                     });
-                    const bool claimed = std::any_of(step.claims.begin(), step.claims.end(),
-                                                     [&](const Claim& c) { return backs(c.requirement, n); });
+                    const bool claimed = std::any_of(backers.begin(), backers.end(),
+                                                     [&](const Requirement& r) { return backs(r, n); });
                     if (!pure && !claimed)
                         ADD_FAILURE() << file.filename().string() << " step " << s + 1 << " (" << step.title
-                                      << "): " << n.text << " in " << t.where << " is backed by no claim of the step";
+                                      << "): " << n.text << " in " << t.where
+                                      << " is backed by no claim or task target of the step";
                 }
             }
         }

@@ -115,7 +115,7 @@ awk -F, -v p="$position" 'BEGIN { split(p, c, ","); r = sqrt(c[1]^2 + c[2]^2 + c
 echo "input: orbit moved the eye to $eye, the click picked $position, the key 1 chose flat shading"
 
 # --- 3. a lesson: steps on the keys, progress saved, and the next session resumes there ----------
-lesson="$(cd "$(dirname "$0")/../.." && pwd)/lessons/02-flat-gouraud-phong.toml"
+lesson="$(cd "$(dirname "$0")/../.." && pwd)/lessons/04-flat-gouraud-phong.toml"
 export XDG_DATA_HOME="$work/data"
 timeout 60 "$shadelab" --size 1000x700 --lesson "$lesson" &
 app=$!
