@@ -36,6 +36,7 @@ const std::vector<Exemption> kPureMaths{
     {"= 30°. What is ∠(n, h)?", "a point the question supposes, not one the lab shows"},
     {"Half of it: 15°", "half of the question's supposed 30°"},
     {"cos 40.2°", "half the ∠(l, v) = 80.4° the step claims"},
+    {"cos²(78.2°) ≈ 0.04", "half the ∠(l, v) = 156.4° the step claims: cos² 78.2° = 0.042"},
     {"S⁻¹ = diag(0.625, 2, 1)", "the inverse of the scale (1.6, 0.5, 1) the lesson claims: 1/1.6 = 0.625"},
     {"S = diag(2, 0.5, 1). What is", "a scale the question supposes, not the step's"},
     {"S⁻¹ n = (0.5, 2, 0)/√2", "S⁻¹ = diag(0.5, 2, 1) of the question's supposed scale"},
