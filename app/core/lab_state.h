@@ -20,7 +20,10 @@ enum class LightType { Point, Directional };
 // position points to (the homogeneous point (position, 0)), so l is the same at every point.
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{2.0f, 2.5f, 3.0f};  // in the frame given by attach; directional: towards the light
+    // In the frame given by attach (directional: towards the light). Up, to the right and 1 in front
+    // of the default eye plane (z = 3): its clip-space w is 1, not the degenerate 0 of a light on the
+    // eye plane.
+    glm::vec3 position{2.0f, 2.5f, 2.0f};
     LightAttach attach = LightAttach::World;
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     bool operator==(const Light&) const = default;
@@ -31,7 +34,7 @@ constexpr int kMaxLights = 4;
 // The first light is the lab's one light of old; the others wait, placed around the model and
 // tinted so that their highlights can be told apart, until `lights` lets them shine.
 constexpr std::array<Light, kMaxLights> kDefaultLights{{
-    {LightType::Point, {2.0f, 2.5f, 3.0f}, LightAttach::World, {1.0f, 1.0f, 1.0f}},
+    {LightType::Point, {2.0f, 2.5f, 2.0f}, LightAttach::World, {1.0f, 1.0f, 1.0f}},
     {LightType::Point, {-3.0f, 1.0f, 2.0f}, LightAttach::World, {0.35f, 0.55f, 1.0f}},
     {LightType::Point, {0.5f, -3.0f, 2.0f}, LightAttach::World, {1.0f, 0.6f, 0.25f}},
     {LightType::Point, {0.0f, 2.0f, -3.0f}, LightAttach::World, {0.5f, 1.0f, 0.5f}},
@@ -71,7 +74,7 @@ struct Overlays {
 // The classic mistakes, each a switch that shows what goes wrong.
 struct Mistakes {
     bool unnormalized_halfway = false;  // h = (l + v) / 2 instead of normalised
-    bool no_renormalize = false;        // interpolated normal used without renormalising
+    bool no_renormalize = false;        // normal used as the normal matrix and the interpolation leave it
     bool operator==(const Mistakes&) const = default;
 };
 
