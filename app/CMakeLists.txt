@@ -8,6 +8,7 @@ set(CORE_SOURCES
   core/atomic_file.cpp
   core/camera_control.cpp
   core/colormap.cpp
+  core/framing.cpp
   core/lighting.cpp
   core/mesh.cpp
   core/mesh_loading.cpp
@@ -33,6 +34,7 @@ target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 set(RENDER_SOURCES
   render/arrow_geometry.cpp
   render/gpu_mesh.cpp
+  render/multisample_target.cpp
   render/overlay_renderer.cpp
   render/renderer.cpp
   render/shader_defines.cpp
@@ -71,11 +73,13 @@ pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 
 # ui: Dear ImGui over render, with the lesson pane and session over lessons.
 set(UI_SOURCES
+  ui/axis_ticks.cpp
   ui/gizmos.cpp
   ui/heatmap_legend.cpp
   ui/help_overlay.cpp
   ui/imgui_session.cpp
   ui/interaction.cpp
+  ui/label_layout.cpp
   ui/lab_view.cpp
   ui/lesson_pane.cpp
   ui/lesson_session.cpp
@@ -84,11 +88,16 @@ set(UI_SOURCES
   ui/markdown_layout.cpp
   ui/markdown_view.cpp
   ui/matrix_view.cpp
+  ui/mode_caption.cpp
   ui/panel.cpp
   ui/param_widgets.cpp
   ui/readout_view.cpp
   ui/text_style.cpp
-  ui/theme.cpp)
+  ui/theme.cpp
+  ui/view_framing.cpp
+  ui/view_labels.cpp
+  ui/view_legend.cpp
+  ui/view_text.cpp)
 add_library(shadelab_ui STATIC ${UI_SOURCES})
 target_link_libraries(shadelab_ui PUBLIC shadelab_render shadelab_lessons imgui_backends PRIVATE PkgConfig::MD4C)
 target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})

@@ -1,6 +1,7 @@
 #version 330 core
 // Overlay colours, never the lab's lighting: a fixed headlight for the arrows, an emissive light
-// marker, and its halo, a soft ring around the marker. Linear RGB, written as is.
+// marker, its halo (a soft ring around the marker), and the flat colour of outlines. Linear RGB,
+// written as is.
 const float HALO_RING = 0.7;     // ring radius, in the halo square's half-widths
 const float HALO_WIDTH = 0.09;
 const float HALO_ALPHA = 0.45;
@@ -20,6 +21,10 @@ void main() {
         float alpha = HALO_ALPHA * exp(-off_ring * off_ring);
         if (alpha < 1.0 / 255.0) discard;
         frag_color = vec4(u_color, alpha);
+        return;
+    }
+    if (u_mode == OVERLAY_MODE_OUTLINE) {
+        frag_color = vec4(u_color, 1.0);
         return;
     }
     float facing = abs(dot(normalize(v_normal), normalize(u_eye - v_world)));

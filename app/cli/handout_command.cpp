@@ -22,6 +22,7 @@ struct HandoutOptions {
     fs::path out_dir;
     glm::ivec2 size{800, 600};
     bool teacher_notes = false;
+    Look look;
 };
 
 // What CLI11 fills for `handout`, and how it becomes HandoutOptions.
@@ -32,10 +33,11 @@ public:
         out_dir_.add_to(app, "the folder to write LESSON.html to (needed)", "Options");
         size_.add_to(app, "the size of each step's picture", "Options");
         add_teacher_notes_flag(app, teacher_notes_);
+        look_.add_to(app);
     }
     HandoutOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
         report_left_over(app, "handout takes one lesson file (see shadelab handout --help)", errors);
-        HandoutOptions o{lesson_, {}, size_.read(errors), teacher_notes_};
+        HandoutOptions o{lesson_, {}, size_.read(errors), teacher_notes_, look_.read({}, errors)};
         if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
         if (o.lesson.empty()) errors.push_back("handout needs a lesson file (LESSON.toml)");
         if (!out_dir_.given()) errors.push_back("handout needs --out DIR");
@@ -47,6 +49,7 @@ private:
     TextOption out_dir_{"--out", "DIR", "a folder for the handout (DIR)"};
     SizeOption size_{{800, 600}};
     bool teacher_notes_ = false;
+    LookOptions look_;
 };
 
 int report(const std::vector<std::string>& errors, int status) {
@@ -61,7 +64,7 @@ int run_handout(const HandoutOptions& o) {
     const Lesson& lesson = *loaded.lesson;
 
     std::string error;
-    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error, o.look);
     if (!lab) return report({error}, kExitFailure);
     lab->view().ui.show_panel = false;  // the 3D view alone, as `shots` without --ui
 

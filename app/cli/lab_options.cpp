@@ -84,12 +84,45 @@ void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes) {
         ->group(kPresentationGroup);
 }
 
+LookOptions::LookOptions()
+    : theme_("--theme", "NAME", "one of " + comma_list(theme_names())),
+      ui_scale_("--ui-scale", "F", "a number from " + format_float(kMinUiScale) + " to " + format_float(kMaxUiScale)) {}
+
+void LookOptions::add_to(CLI::App& app) {
+    theme_.add_to(app, "dark (default), light (white, for slides and print) or high-contrast", kPresentationGroup);
+    ui_scale_.add_to(app,
+                     "fonts, panels, labels and lines F times larger (0.5 to 4; default 1 in the window, and in a "
+                     "picture as a 1280x720 one is)",
+                     kPresentationGroup);
+    app.add_flag("--high-contrast", high_contrast_, "the high-contrast theme: white on black, bright frames")
+        ->group(kPresentationGroup);
+    app.add_flag("--no-antialiasing", no_antialiasing_, "draw the view without multisampling (faster, jagged edges)")
+        ->group(kPresentationGroup);
+}
+
+Look LookOptions::read(Look look, std::vector<std::string>& errors) const {
+    if (high_contrast_) look.theme = Theme::HighContrast;
+    if (const auto text = theme_.value(errors)) {
+        const auto theme = parse_theme(*text);
+        if (!theme) errors.push_back(theme_.not_accepted(*text));
+        else if (high_contrast_ && *theme != Theme::HighContrast)
+            errors.push_back("--theme " + *text + " and --high-contrast exclude each other");
+        else look.theme = *theme;
+    }
+    if (const auto text = ui_scale_.value(errors)) {
+        const auto scale = parse_float(*text);
+        if (scale && *scale >= kMinUiScale && *scale <= kMaxUiScale) look.ui_scale = *scale;
+        else errors.push_back(ui_scale_.not_accepted(*text));
+    }
+    if (no_antialiasing_) look.antialiasing = false;
+    return look;
+}
+
 LabOptions::LabOptions()
     : lesson_("--lesson", "FILE", "a lesson file (.toml)"),
       step_("--step", "N", "a step number (1 is the first)"),
       state_("--state", "FILE", "a file of KEY=VALUE lines, or a lesson (.toml)"),
       set_("--set", "KEY=VALUE", "KEY=VALUE (shadelab params lists the keys)"),
-      ui_scale_("--ui-scale", "F", "a number from " + format_float(kMinUiScale) + " to " + format_float(kMaxUiScale)),
       shaders_("--shaders", "DIR", "a folder of GLSL files") {}
 
 void LabOptions::add_to(CLI::App& app) {
@@ -100,8 +133,7 @@ void LabOptions::add_to(CLI::App& app) {
     set_.add_to(app, "set one parameter (repeatable; applied last; shadelab params lists them)", kStateGroup);
     app.add_flag("--present", present_, "classroom mode: high contrast, UI scale 1.5, fullscreen in the window")
         ->group(kPresentationGroup);
-    ui_scale_.add_to(app, "fonts and panels F times larger (0.5 to 4)", kPresentationGroup);
-    app.add_flag("--high-contrast", high_contrast_, "white on black, bright frames")->group(kPresentationGroup);
+    look_.add_to(app);
     add_teacher_notes_flag(app, teacher_notes_);
     shaders_.add_to(app, "load the GLSL files from DIR (also: SHADELAB_SHADERS)", kPresentationGroup);
 }
@@ -115,22 +147,12 @@ LabSetup LabOptions::read(const LabState& base, std::vector<std::string>& errors
         else errors.push_back(step_.not_accepted(*text));
         setup.step = std::size_t(std::max(step - 1, 0));
     }
-    read_look(setup, errors);
+    setup.present = present_;
+    setup.teacher_notes = teacher_notes_;
+    setup.look = look_.read(present_ ? Look{kPresenterUiScale, Theme::HighContrast} : Look{}, errors);
     if (const auto shaders = shaders_.value(errors)) setup.shaders = *shaders;
     read_state(setup, step, errors);
     return setup;
-}
-
-void LabOptions::read_look(LabSetup& setup, std::vector<std::string>& errors) const {
-    setup.present = present_;
-    setup.teacher_notes = teacher_notes_;
-    if (high_contrast_) setup.look.theme = Theme::HighContrast;
-    if (present_) setup.look = Look{kPresenterUiScale, Theme::HighContrast};
-    if (const auto text = ui_scale_.value(errors)) {
-        const auto scale = parse_float(*text);
-        if (scale && *scale >= kMinUiScale && *scale <= kMaxUiScale) setup.look.ui_scale = *scale;
-        else errors.push_back(ui_scale_.not_accepted(*text));
-    }
 }
 
 void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>& errors) const {

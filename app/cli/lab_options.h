@@ -1,8 +1,9 @@
 // The option groups the window and the subcommands share. Each is added to a CLI11 app (each
 // group under its heading in the help) and then read: every value checked by our own parsers,
 // every problem one line in errors. The lab options: the lesson (--lesson, --step), the state
-// (--set, --state), the presentation (--present, --ui-scale, --high-contrast, --teacher-notes)
-// and --shaders, for the window and `render`; the size (--size) for every command that draws.
+// (--set, --state), the presentation (--present, the look, --teacher-notes) and --shaders, for the
+// window and `render`; the look (--theme, --high-contrast, --ui-scale, --no-antialiasing) and the
+// size (--size) for every command that draws.
 #pragma once
 #include "cli/command_line.h"
 #include "core/lab_state.h"
@@ -39,13 +40,27 @@ private:
 // --teacher-notes, in the presentation group: the lab options and `handout` take it.
 void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes);
 
+// The look: --theme dark|light|high-contrast (--high-contrast is --theme high-contrast),
+// --ui-scale F and --no-antialiasing.
+class LookOptions {
+public:
+    LookOptions();
+    void add_to(CLI::App& app);
+    // Over base (the presenter's look with --present): what was given wins.
+    Look read(Look base, std::vector<std::string>& errors) const;
+
+private:
+    TextOption theme_, ui_scale_;
+    bool high_contrast_ = false, no_antialiasing_ = false;
+};
+
 // What the window and `render` open: a state, perhaps a lesson at a step, and how the lab looks.
 struct LabSetup {
     LabState state;
     std::optional<Lesson> lesson;          // --lesson FILE: its step's state, and its pane
     std::optional<std::size_t> step;       // --step N, from 0; nullopt when not given
     std::vector<std::string> assignments;  // the --set values, re-applied over a lesson's step when it opens
-    Look look;                             // --ui-scale, --high-contrast, --present
+    Look look;                             // --theme, --ui-scale, --no-antialiasing, --present
     bool present = false;                  // --present: the presenter look, fullscreen in the window
     bool teacher_notes = false;            // --teacher-notes: the lesson pane shows each step's notes
     std::filesystem::path shaders;         // --shaders DIR; empty: find_shader_directory()
@@ -60,11 +75,11 @@ public:
     LabSetup read(const LabState& base, std::vector<std::string>& errors) const;
 
 private:
-    void read_look(LabSetup& setup, std::vector<std::string>& errors) const;
     void read_state(LabSetup& setup, int step, std::vector<std::string>& errors) const;
 
-    TextOption lesson_, step_, state_, set_, ui_scale_, shaders_;
-    bool present_ = false, high_contrast_ = false, teacher_notes_ = false;
+    TextOption lesson_, step_, state_, set_, shaders_;
+    LookOptions look_;
+    bool present_ = false, teacher_notes_ = false;
 };
 
 }  // namespace shadelab

@@ -3,12 +3,16 @@
 #include "cli/exit_codes.h"
 #include "cli/report_json.h"
 #include "core/atomic_file.h"
+#include "core/camera_control.h"
+#include "core/framing.h"
 #include "core/mesh_loading.h"
 #include "core/params.h"
 #include "core/picking.h"
 #include "core/png_io.h"
+#include "core/transforms.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
+#include "render/multisample_target.h"
 #include "render/renderer.h"
 
 #include <CLI/CLI.hpp>
@@ -125,22 +129,36 @@ struct Rendered {
 // bar, the lobe plot or the panel need the lab's ImGui frame; the rest the renderer alone draws.
 bool needs_lab_frame(const RenderOptions& o) {
     const Overlays& show = o.lab.state.show;
-    return !o.plain && (o.ui || o.pick || show.normals || show.view_vectors || show.heatmap || show.split ||
+    const bool picked = o.pick || (o.lab.state.pick.active && show.gizmos);
+    return !o.plain && (o.ui || picked || show.normals || show.view_vectors || show.heatmap || show.split ||
                         show.lobe_plot || show.observer);
 }
 
 // The lit surface only: the renderer alone, the readout over the whole image. Without overlays
-// the lab frame draws these same pixels; this path just starts faster.
+// the lab frame draws these same pixels (framed and antialiased the same way); this path just
+// starts faster.
 Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& error) {
     auto context = HeadlessContext::create(o.size, error);
     if (!context) return {};
     Renderer renderer(find_shader_directory(o.lab.shaders));
     renderer.set_mesh(mesh);
-    renderer.draw_lit_frame(o.lab.state, o.size);
+    const LabState& state = o.lab.state;
+    const Look& look = o.lab.look;
+    const Camera camera = viewing_camera(state, float(o.size.x) / float(o.size.y));
+    const float view_scale = look.ui_scale.value_or(output_ui_scale(o.size));
+    const Camera viewer = with_lens(camera,
+                                    fitting_lens(camera, o.size, object_points(mesh, model_matrix(state), view_scale)));
+    MultisampleTarget target;
+    target.begin(o.size, look.antialiasing ? kAntialiasingSamples : 1);
+    renderer.draw_lit_frame(state, o.size, viewer, view_background(state, theme_palette(look.theme)));
+    target.resolve_all();
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
-        r.readout = make_readout(o.lab.state, mesh, o.size, *o.pick);
-        if (r.readout.hit) r.pixel_color = r.image.color(o.pick->x, o.pick->y);
+        if (const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewer, o.size, glm::vec2(*o.pick)))) {
+            r.readout = make_readout(state, mesh, o.size, *hit);
+            r.pixel_color = r.image.color(o.pick->x, o.pick->y);
+        }
+        r.readout.pixel = *o.pick;
     }
     return r;
 }

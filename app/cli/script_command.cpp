@@ -1,6 +1,7 @@
 #include "cli/script_command.h"
 
 #include "cli/exit_codes.h"
+#include "cli/lab_options.h"
 #include "cli/script_parser.h"
 #include "cli/script_runner.h"
 #include "render/shader_program.h"
@@ -17,6 +18,7 @@ namespace {
 struct ScriptOptions {
     fs::path script;
     fs::path out_dir = ".";
+    Look look;
 };
 
 // What CLI11 fills for `script`, and how it becomes ScriptOptions.
@@ -25,10 +27,11 @@ public:
     void add_to(CLI::App& app) {
         app.add_option("FILE", script_, "the script (see tests/scripts/README.md)")->type_name("FILE.script");
         out_dir_.add_to(app, "the folder for the captures, default the current one", "Options");
+        look_.add_to(app);
     }
     ScriptOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
         report_left_over(app, "script takes one script file (see shadelab script --help)", errors);
-        ScriptOptions o{script_, "."};
+        ScriptOptions o{script_, ".", look_.read({}, errors)};
         if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
         if (o.script.empty()) errors.push_back("script needs a script file (see tests/scripts/README.md)");
         return o;
@@ -37,6 +40,7 @@ public:
 private:
     std::string script_;
     TextOption out_dir_{"--out-dir", "DIR", "a folder for the captures (DIR)"};
+    LookOptions look_;
 };
 
 std::string summary(const ScriptOutcome& outcome, const ScriptOptions& o) {
@@ -52,7 +56,8 @@ int run_script_file(const ScriptOptions& o) {
     if (!parsed.script) return report_bad_input("", parsed.errors);  // each one "FILE:LINE: ..."
 
     std::string error;
-    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error,
+                                                                 o.look);
     if (!lab) {
         std::cerr << "shadelab script: " << error << "\n";
         return kExitFailure;

@@ -21,6 +21,7 @@ struct ShotsOptions {
     fs::path out_dir;
     glm::ivec2 size{800, 600};
     bool ui = false;
+    Look look;
 };
 
 // What CLI11 fills for `shots`, and how it becomes ShotsOptions.
@@ -31,10 +32,11 @@ public:
         out_dir_.add_to(app, "the folder for the PNGs (needed)", "Options");
         size_.add_to(app, "image size", "Options");
         app.add_flag("--ui", ui_, "also draw both panels: the lesson pane at that step, and the controls");
+        look_.add_to(app);
     }
     ShotsOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
         report_left_over(app, "shots takes lesson files and options", errors);
-        ShotsOptions o{{lessons_.begin(), lessons_.end()}, {}, size_.read(errors), ui_};
+        ShotsOptions o{{lessons_.begin(), lessons_.end()}, {}, size_.read(errors), ui_, look_.read({}, errors)};
         if (const auto out_dir = out_dir_.value(errors)) o.out_dir = *out_dir;
         if (o.lessons.empty()) errors.push_back("shots needs at least one lesson file (.toml)");
         if (!out_dir_.given()) errors.push_back("shots needs --out-dir DIR");
@@ -46,6 +48,7 @@ private:
     TextOption out_dir_{"--out-dir", "DIR", "a folder for the PNGs (DIR)"};
     SizeOption size_{{800, 600}};
     bool ui_ = false;
+    LookOptions look_;
 };
 
 std::string shot_name(const fs::path& lesson, std::size_t step) {
@@ -67,7 +70,7 @@ int run_shots(const ShotsOptions& o) {
     fs::create_directories(o.out_dir, ignored);
 
     std::string error;
-    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
+    const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error, o.look);
     if (!lab) {
         std::cerr << "shadelab shots: " << error << "\n";
         return kExitFailure;

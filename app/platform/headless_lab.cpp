@@ -10,13 +10,15 @@ std::unique_ptr<HeadlessLab> HeadlessLab::create(glm::ivec2 size, const std::fil
     std::unique_ptr<HeadlessLab> lab(new HeadlessLab);
     lab->context_ = HeadlessContext::create(size, error);
     if (!lab->context_) return nullptr;
-    lab->imgui_ = std::make_unique<ImGuiSession>(look.ui_scale, look.theme);
+    lab->imgui_ = std::make_unique<ImGuiSession>(look.ui_scale.value_or(output_ui_scale(size)), look.theme);
     try {
         lab->view_ = std::make_unique<LabView>(shader_directory);
     } catch (const ShaderError& e) {
         error = e.what();
         return nullptr;
     }
+    lab->view_->ui.theme = look.theme;
+    lab->view_->ui.antialiasing = look.antialiasing;
     return lab;
 }
 

@@ -13,7 +13,8 @@ namespace shadelab {
 
 class HeadlessLab {
 public:
-    // nullptr and the message when no GL context can be made or a shader does not compile.
+    // nullptr and the message when no GL context can be made or a shader does not compile. Without
+    // a UI scale in look, the one that keeps a 1280x720 picture's proportions at size (theme.h).
     static std::unique_ptr<HeadlessLab> create(glm::ivec2 size, const std::filesystem::path& shader_directory,
                                                std::string& error, Look look = {});
 

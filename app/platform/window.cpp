@@ -157,11 +157,13 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
 int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
     float content_scale = 1.0f;
     glfwGetWindowContentScale(window.glfw(), &content_scale, nullptr);
-    ImGuiSession imgui(content_scale * options.look.ui_scale, options.look.theme);
+    ImGuiSession imgui(content_scale * options.look.ui_scale.value_or(1.0f), options.look.theme);
     ImGui_ImplGlfw_InitForOpenGL(window.glfw(), true);
     int status = 0;
     try {
         LabView view(find_shader_directory(options.shaders));
+        view.ui.theme = options.look.theme;
+        view.ui.antialiasing = options.look.antialiasing;
         std::unique_ptr<LessonSession> lesson;
         if (options.lesson) {
             lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);

@@ -83,10 +83,13 @@ glm::mat3 frame_along(glm::vec3 n) {
     return {glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x), glm::vec3(b, sign + n.y * n.y * a, -n.y), n};
 }
 
-std::optional<glm::mat4> arrow_model_matrix(glm::vec3 origin, glm::vec3 direction, float length) {
+std::optional<glm::mat4> arrow_model_matrix(glm::vec3 origin, glm::vec3 direction, float length,
+                                            float min_shaft_radius) {
     const float norm = glm::length(direction);
     if (!(norm > 1e-12f) || !std::isfinite(norm) || !(length > 0.0f) || !std::isfinite(length)) return std::nullopt;
-    const float width = std::max(length, kArrowMinShaftRadius / kArrowShaftRadius);  // scales x and y
+    const float thinnest = std::isfinite(min_shaft_radius) ? std::max(kArrowMinShaftRadius, min_shaft_radius)
+                                                           : kArrowMinShaftRadius;
+    const float width = std::max(length, thinnest / kArrowShaftRadius);  // scales x and y
     const glm::mat3 frame = frame_along(direction / norm);
     return glm::mat4(glm::vec4(frame[0] * width, 0.0f), glm::vec4(frame[1] * width, 0.0f),
                      glm::vec4(frame[2] * length, 0.0f), glm::vec4(origin, 1.0f));

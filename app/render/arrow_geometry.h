@@ -29,8 +29,10 @@ ArrowMesh make_unit_arrow();
 // exact for every direction, ±z included).
 glm::mat3 frame_along(glm::vec3 unit_direction);
 
-// Maps the unit arrow to one from origin along normalize(direction) with the given length, or
-// nothing for a zero, non-finite or non-positive direction or length.
-std::optional<glm::mat4> arrow_model_matrix(glm::vec3 origin, glm::vec3 direction, float length);
+// Maps the unit arrow to one from origin along normalize(direction) with the given length, its
+// shaft at least min_shaft_radius (and kArrowMinShaftRadius) thick, or nothing for a zero,
+// non-finite or non-positive direction or length.
+std::optional<glm::mat4> arrow_model_matrix(glm::vec3 origin, glm::vec3 direction, float length,
+                                            float min_shaft_radius = 0.0f);
 
 }  // namespace shadelab

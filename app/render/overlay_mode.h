@@ -8,6 +8,7 @@ enum class OverlayMode {
     Headlight,  // the arrows: lit by a light at the eye
     Emissive,   // the light marker: its own colour, barely shaded
     Halo,       // the marker's halo: a soft ring, blended
+    Outline,    // the back faces of a solid pushed out on screen, in one flat colour
 };
 
 }  // namespace shadelab

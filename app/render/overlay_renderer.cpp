@@ -19,10 +19,14 @@ constexpr float kXrayBrightness = 0.35f;
 constexpr int kMarkerTessellation = 32;
 constexpr float kHaloSize = 2.4f;  // half-width of the halo's square, in marker radii
 
-struct ColoredVertex {
-    glm::vec3 position;
-    glm::vec3 color;
-};
+// World units per pixel at a world point, for a perspective view_projection whose view part
+// turns by an orthonormal rotation: clip w is the point's depth, and the length of the projection's
+// y row is 1 / tan(fovy / 2).
+float world_per_pixel(const glm::mat4& view_projection, glm::vec3 point, const OverlayStyle& style) {
+    const float w = (view_projection * glm::vec4(point, 1.0f)).w;
+    const float y_scale = glm::length(glm::vec3(view_projection[0][1], view_projection[1][1], view_projection[2][1]));
+    return std::max(w, 0.0f) * 2.0f / (float(style.viewport.y) * std::max(y_scale, 1e-6f));
+}
 
 // Saves the GL state the overlays change, and restores it when it goes out of scope.
 class SavedState {
@@ -74,14 +78,22 @@ OverlayRenderer::OverlayRenderer(const std::filesystem::path& shader_directory)
 
     glGenVertexArrays(1, &line_vertex_array_);
     glBindVertexArray(line_vertex_array_);
+    // The quad's corners: x 0 at a segment's start and 1 at its end, y -1 and 1 across it.
+    const glm::vec2 corners[4] = {{0, -1}, {0, 1}, {1, -1}, {1, 1}};
+    glGenBuffers(1, &line_corners_);
+    glBindBuffer(GL_ARRAY_BUFFER, line_corners_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
     glGenBuffers(1, &line_buffer_);
     glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ColoredVertex),
-                          reinterpret_cast<const void*>(offsetof(ColoredVertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ColoredVertex),
-                          reinterpret_cast<const void*>(offsetof(ColoredVertex, color)));
+    const std::size_t offsets[3] = {offsetof(LineSegment, a), offsetof(LineSegment, b), offsetof(LineSegment, color)};
+    for (GLuint i = 0; i < 3; ++i) {
+        glEnableVertexAttribArray(i + 1);
+        glVertexAttribPointer(i + 1, 3, GL_FLOAT, GL_FALSE, sizeof(LineSegment),
+                              reinterpret_cast<const void*>(offsets[i]));
+        glVertexAttribDivisor(i + 1, 1);  // one segment per instance
+    }
     glBindVertexArray(0);
 }
 
@@ -90,6 +102,7 @@ OverlayRenderer::~OverlayRenderer() {
     release(sphere_);
     release(halo_);
     glDeleteBuffers(1, &line_buffer_);
+    glDeleteBuffers(1, &line_corners_);
     glDeleteVertexArrays(1, &line_vertex_array_);
 }
 
@@ -135,7 +148,8 @@ void OverlayRenderer::draw(const Shape& shape, const glm::mat4& model, GLsizei f
 }
 
 // Depth-tested, back faces culled, opaque: the state every solid overlay starts from.
-void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye, OverlayMode mode) {
+void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye, OverlayMode mode,
+                                 const OverlayStyle& style) {
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
@@ -145,24 +159,43 @@ void OverlayRenderer::use_solids(const glm::mat4& view_projection, glm::vec3 eye
     solids_.set("u_view_projection", view_projection);
     solids_.set("u_eye", eye);
     solids_.set("u_mode", int(mode));
+    solids_.set("u_viewport_size", glm::vec2(style.viewport));
+    solids_.set("u_outline_width", 0.0f);
 }
 
-void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::mat4& view_projection, glm::vec3 eye) {
+void OverlayRenderer::draw_outline(const Shape& shape, const glm::mat4& model, GLsizei first, GLsizei count,
+                                   const OverlayStyle& style, OverlayMode then) {
+    if (!(style.outline_width > 0.0f)) return;
+    glCullFace(GL_FRONT);
+    solids_.set("u_mode", int(OverlayMode::Outline));
+    solids_.set("u_outline_width", style.outline_width);
+    solids_.set("u_color", style.outline_color);
+    draw(shape, model, first, count);
+    glCullFace(GL_BACK);
+    solids_.set("u_mode", int(then));
+    solids_.set("u_outline_width", 0.0f);
+}
+
+void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::mat4& view_projection, glm::vec3 eye,
+                                  const OverlayStyle& style) {
     struct Placed {
         glm::mat4 model;
         glm::vec3 color;
         bool head_nearer;  // the eye is on the tip's side of the plane between shaft and head
     };
     std::vector<Placed> placed;
-    for (const Arrow& arrow : arrows)
-        if (const auto model = arrow_model_matrix(arrow.origin, arrow.direction, arrow.length)) {
+    for (const Arrow& arrow : arrows) {
+        const glm::vec3 middle = arrow.origin + 0.5f * arrow.length * glm::normalize(arrow.direction);
+        const float thinnest = style.min_shaft_radius * world_per_pixel(view_projection, middle, style);
+        if (const auto model = arrow_model_matrix(arrow.origin, arrow.direction, arrow.length, thinnest)) {
             const glm::vec3 head_base = arrow.origin + (1.0f - kArrowHeadLength) * glm::vec3((*model)[2]);
             placed.push_back({*model, arrow.color, glm::dot(eye - head_base, glm::vec3((*model)[2])) > 0.0f});
         }
+    }
     if (placed.empty()) return;
 
     const SavedState saved;
-    use_solids(view_projection, eye, OverlayMode::Headlight);
+    use_solids(view_projection, eye, OverlayMode::Headlight, style);
     const auto draw_arrow = [&](const Placed& p) {  // the nearer part last
         const auto shaft = [&] { draw(arrow_, p.model, 0, arrow_shaft_triangles_); };
         const auto head = [&] {
@@ -185,46 +218,47 @@ void OverlayRenderer::draw_arrows(const std::vector<Arrow>& arrows, const glm::m
     }
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    for (const Placed& p : placed) {
+    for (const Placed& p : placed) {  // each outline just behind its arrow, so a nearer arrow covers both
+        draw_outline(arrow_, p.model, 0, arrow_.triangles, style, OverlayMode::Headlight);
         solids_.set("u_color", p.color);
         draw_arrow(p);
     }
 }
 
-void OverlayRenderer::draw_lines(const std::vector<LineSegment>& lines, const glm::mat4& view_projection) {
+void OverlayRenderer::draw_lines(const std::vector<LineSegment>& lines, const glm::mat4& view_projection,
+                                 const OverlayStyle& style) {
     if (lines.empty()) return;
-    std::vector<ColoredVertex> vertices;
-    vertices.reserve(lines.size() * 2);
-    for (const LineSegment& line : lines) {
-        vertices.push_back({line.a, line.color});
-        vertices.push_back({line.b, line.color});
-    }
     const SavedState saved;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     lines_.use();
     lines_.set("u_view_projection", view_projection);
+    lines_.set("u_viewport_size", glm::vec2(style.viewport));
+    lines_.set("u_width", style.line_width);
     glBindVertexArray(line_vertex_array_);
     glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
-    const auto bytes = GLsizeiptr(vertices.size() * sizeof(ColoredVertex));
+    const auto bytes = GLsizeiptr(lines.size() * sizeof(LineSegment));
     if (bytes > line_capacity_) {
         line_capacity_ = std::max(bytes, 2 * line_capacity_);
         glBufferData(GL_ARRAY_BUFFER, line_capacity_, nullptr, GL_STREAM_DRAW);
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, vertices.data());
-    glDrawArrays(GL_LINES, 0, GLsizei(vertices.size()));
+    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines.data());
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(lines.size()));
 }
 
 void OverlayRenderer::draw_marker(glm::vec3 position, float radius, glm::vec3 color, const glm::mat4& view_projection,
-                                  glm::vec3 eye) {
+                                  glm::vec3 eye, const OverlayStyle& style) {
     if (!(radius > 0.0f)) return;
     const SavedState saved;
-    use_solids(view_projection, eye, OverlayMode::Emissive);
+    use_solids(view_projection, eye, OverlayMode::Emissive, style);
     glDepthFunc(GL_LESS);
-    solids_.set("u_color", color);
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), position);
-    draw(sphere_, glm::scale(at, glm::vec3(radius)), 0, sphere_.triangles);
+    const glm::mat4 sphere = glm::scale(at, glm::vec3(radius));
+    draw_outline(sphere_, sphere, 0, sphere_.triangles, style, OverlayMode::Emissive);
+    solids_.set("u_color", color);
+    draw(sphere_, sphere, 0, sphere_.triangles);
 
     const glm::vec3 to_eye = eye - position;
     if (!(glm::length(to_eye) > radius)) return;  // the eye is inside the marker: no halo

@@ -1,6 +1,5 @@
 #include "render/renderer.h"
 
-#include "core/camera_control.h"
 #include "core/colormap.h"
 #include "core/lighting.h"
 #include "core/transforms.h"
@@ -50,17 +49,16 @@ static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state,
     surface.set("u_light", frame.light);
 }
 
-void Renderer::clear(const LabState& state, glm::ivec2 framebuffer_size) {
+void Renderer::clear(glm::vec3 background, glm::ivec2 framebuffer_size) {
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, framebuffer_size.x, framebuffer_size.y);
-    glClearColor(state.background.x, state.background.y, state.background.z, 1.0f);
+    glClearColor(background.x, background.y, background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring coloring) {
+void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring) {
     if (!mesh_) return;
     const glm::mat4 model = model_matrix(state);
-    const Camera viewer = viewing_camera(state, viewport.aspect());  // the lighting keeps state.camera
     const glm::mat4 model_view_projection = projection_matrix(viewer, viewport.aspect()) * view_matrix(viewer) * model;
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
@@ -80,10 +78,10 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, Coloring colo
     mesh_->draw(state.shading);
 }
 
-void Renderer::draw_surface(const LabState& state, Viewport viewport) {
+void Renderer::draw_surface(const LabState& state, Viewport viewport, const Camera& viewer) {
     const Coloring coloring = state.show.heatmap ? Coloring::Heatmap : Coloring::Lit;
     if (!state.show.split) {
-        draw_mesh(state, viewport, coloring);
+        draw_mesh(state, viewport, viewer, coloring);
         return;
     }
     // Both parts share the camera and the viewport; the scissor decides who draws where.
@@ -92,15 +90,16 @@ void Renderer::draw_surface(const LabState& state, Viewport viewport) {
     correct.normal_transform = NormalTransform::InverseTranspose;
     glEnable(GL_SCISSOR_TEST);
     glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
-    draw_mesh(correct, viewport, coloring);
+    draw_mesh(correct, viewport, viewer, coloring);
     glScissor(divider, viewport.origin.y, viewport.origin.x + viewport.size.x - divider, viewport.size.y);
-    draw_mesh(state, viewport, coloring);
+    draw_mesh(state, viewport, viewer, coloring);
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size) {
-    clear(state, framebuffer_size);
-    draw_mesh(state, Viewport{{0, 0}, framebuffer_size}, Coloring::Lit);
+void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer,
+                              glm::vec3 background) {
+    clear(background, framebuffer_size);
+    draw_mesh(state, Viewport{{0, 0}, framebuffer_size}, viewer, Coloring::Lit);
 }
 
 std::vector<std::string> Renderer::undeclared_uniforms() const {

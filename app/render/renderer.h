@@ -29,16 +29,17 @@ public:
 
     void set_mesh(const Mesh& mesh);  // uploads it; drawn until the next set_mesh
 
-    // Clears the whole framebuffer to the state's background.
-    static void clear(const LabState& state, glm::ivec2 framebuffer_size);
+    // Clears the whole framebuffer to background.
+    static void clear(glm::vec3 background, glm::ivec2 framebuffer_size);
 
-    // The surface in a viewport as the state's overlays ask: lit, or coloured by the angle-error
-    // heatmap; in split view the left part with the correct normal transform, the right part as chosen.
-    void draw_surface(const LabState& state, Viewport viewport);
+    // The surface in a viewport, seen from viewer (the lighting keeps state.camera), as the state's
+    // overlays ask: lit, or coloured by the angle-error heatmap; in split view the left part with
+    // the correct normal transform, the right part as chosen.
+    void draw_surface(const LabState& state, Viewport viewport, const Camera& viewer);
 
     // clear, then the lit surface over the whole framebuffer (no heatmap, no split): what
     // `render --plain` shows.
-    void draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size);
+    void draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer, glm::vec3 background);
 
     // The pixels of the current framebuffer, top row first.
     static Image read_pixels(glm::ivec2 size);
@@ -53,7 +54,7 @@ private:
     // One program per shading model and colouring, compiled when first needed.
     ShaderProgram& surface_program(Shading shading, Coloring coloring);
     // The mesh once, into viewport, with the state's normal transform.
-    void draw_mesh(const LabState& state, Viewport viewport, Coloring coloring);
+    void draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
 
     std::filesystem::path shader_directory_;
     std::map<std::pair<Shading, Coloring>, std::unique_ptr<ShaderProgram>> programs_;

@@ -15,6 +15,7 @@ const std::vector<ShaderConstant>& shader_constants() {
         {"OVERLAY_MODE_HEADLIGHT", int(OverlayMode::Headlight)},
         {"OVERLAY_MODE_EMISSIVE", int(OverlayMode::Emissive)},
         {"OVERLAY_MODE_HALO", int(OverlayMode::Halo)},
+        {"OVERLAY_MODE_OUTLINE", int(OverlayMode::Outline)},
     };
     return constants;
 }

@@ -31,6 +31,7 @@ public:
     void set(const char* name, int value);
     void set(const char* name, bool value) { set(name, value ? 1 : 0); }
     void set(const char* name, float value);
+    void set(const char* name, const glm::vec2& value);
     void set(const char* name, const glm::vec3& value);
     void set(const char* name, const glm::vec4& value);
     void set(const char* name, const glm::mat3& value);

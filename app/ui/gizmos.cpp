@@ -3,9 +3,7 @@
 #include "core/camera_control.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
-#include "ui/imgui_color.h"
-
-#include <imgui.h>
+#include "ui/theme.h"
 
 namespace shadelab {
 
@@ -13,31 +11,50 @@ namespace {
 constexpr float kArrowLength = 0.55f;  // world units; the built-in meshes fit the unit sphere
 constexpr float kHedgehogLength = 0.12f;
 constexpr std::size_t kMaxHedgehogs = 1500;
+constexpr float kLineWidth = 1.6f, kOutlineWidth = 1.2f, kMinShaftRadius = 1.3f;  // design points
 
-glm::mat4 view_projection(const LabState& state, const FrameInfo& info) {
-    const Camera viewer = viewing_camera(state, info.view.aspect());
-    return projection_matrix(viewer, info.view.aspect()) * view_matrix(viewer);
+glm::mat4 view_projection(const FrameInfo& info) {
+    return projection_matrix(info.viewer, info.view.aspect()) * view_matrix(info.viewer);
 }
-}  // namespace
 
-const std::array<VectorStyle, 5>& vector_styles() {
-    static const std::array<VectorStyle, 5> styles{{
-        {"n", "surface normal", {1.00f, 1.00f, 1.00f}},
-        {"l", "to the light", {1.00f, 0.80f, 0.10f}},
-        {"v", "to the eye", {0.20f, 0.75f, 1.00f}},
-        {"r", "l reflected about n", {1.00f, 0.30f, 0.85f}},
-        {"h", "halfway between l and v", {0.30f, 1.00f, 0.40f}},
-    }};
+// The styles of the vectors in each theme's colours, in the order of Theme.
+template <std::size_t N>
+using ThemedStyles = std::array<std::array<VectorStyle, N>, 3>;
+
+const ThemedStyles<5>& themed_vector_styles() {
+    static const ThemedStyles<5> styles = [] {
+        const VectorStyle names[5] = {{"n", "surface normal", {}},
+                                      {"l", "to the light", {}},
+                                      {"v", "to the eye", {}},
+                                      {"r", "l reflected about n", {}},
+                                      {"h", "halfway between l and v", {}}};
+        ThemedStyles<5> all;
+        for (const Theme theme : {Theme::Dark, Theme::Light, Theme::HighContrast})
+            for (std::size_t i = 0; i < 5; ++i) {
+                all[std::size_t(theme)][i] = names[i];
+                all[std::size_t(theme)][i].color = theme_palette(theme).view.vectors[i];
+            }
+        return all;
+    }();
     return styles;
 }
 
+}  // namespace
+
+const std::array<VectorStyle, 5>& vector_styles() { return themed_vector_styles()[std::size_t(current_theme())]; }
+
 const VectorStyle& correct_normal_style() {
-    static const VectorStyle style{"n (correct)", "normal by M⁻ᵀ", {0.62f, 0.55f, 1.00f}};
-    return style;
+    static const std::array<VectorStyle, 3> styles = [] {
+        std::array<VectorStyle, 3> all;
+        for (const Theme theme : {Theme::Dark, Theme::Light, Theme::HighContrast})
+            all[std::size_t(theme)] = {"n (correct)", "normal by M⁻ᵀ", theme_palette(theme).view.vectors[5]};
+        return all;
+    }();
+    return styles[std::size_t(current_theme())];
 }
 
-std::optional<glm::vec2> project_to_pixel(const LabState& state, const FrameInfo& info, glm::vec3 world) {
-    const glm::vec4 clip = view_projection(state, info) * glm::vec4(world, 1.0f);
+std::optional<glm::vec2> project_to_pixel(const FrameInfo& info, glm::vec3 world) {
+    const glm::vec4 clip = view_projection(info) * glm::vec4(world, 1.0f);
     if (clip.w <= 1e-6f) return std::nullopt;
     const glm::vec2 ndc = glm::vec2(clip) / clip.w;
     const Viewport& v = info.view;
@@ -77,12 +94,8 @@ static void add_hedgehogs(const LabState& state, const FrameInfo& info, const Me
     }
 }
 
-Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh) {
-    Gizmos g;
-    if (state.show.normals || state.show.view_vectors) add_hedgehogs(state, info, mesh, g);
+static void add_arrows(const LabState& state, const FrameInfo& info, const Mesh& mesh, Gizmos& g) {
     const Readout& r = info.world_readout;
-    if (!state.show.gizmos || !r.hit) return g;
-
     const glm::vec3 origin = r.at.world_position;
     const SurfaceSample& s = r.sample;
     const glm::vec3 directions[5] = {s.n, s.l, s.v, s.terms.r, s.terms.h};
@@ -92,109 +105,48 @@ Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& me
         const float length = kArrowLength * (i == 4 ? glm::length(directions[i]) : 1.0f);
         if (glm::length(directions[i]) < 1e-6f) continue;
         g.arrows.push_back({origin, directions[i], length, style.color});
-        g.labels.push_back({origin + (length + 0.06f) * glm::normalize(directions[i]), style.label, style.color});
+        g.labels.push_back({origin + length * glm::normalize(directions[i]), origin, style.label, style.color});
     }
-    if (state.normal_transform != NormalTransform::InverseTranspose) {
-        LabState correct = state;
-        correct.normal_transform = NormalTransform::InverseTranspose;
-        correct.space = Space::World;
-        const glm::vec3 n = make_readout(correct, mesh, info.view.size, r.at).sample.n;
-        if (glm::length(n) > 1e-6f) {
-            g.arrows.push_back({origin, n, kArrowLength, correct_normal_style().color});
-            g.labels.push_back({origin + (kArrowLength + 0.06f) * n, "n correct", correct_normal_style().color});
-        }
-    }
+    if (state.normal_transform == NormalTransform::InverseTranspose) return;
+    LabState correct = state;
+    correct.normal_transform = NormalTransform::InverseTranspose;
+    correct.space = Space::World;
+    const glm::vec3 n = make_readout(correct, mesh, info.view.size, r.at).sample.n;
+    if (glm::length(n) <= 1e-6f) return;
+    g.arrows.push_back({origin, n, kArrowLength, correct_normal_style().color});
+    g.labels.push_back({origin + kArrowLength * n, origin, "n correct", correct_normal_style().color});
+}
+
+Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh) {
+    Gizmos g;
+    if (state.show.normals || state.show.view_vectors) add_hedgehogs(state, info, mesh, g);
+    const bool at_pick = state.show.gizmos && info.world_readout.hit;
+    if (at_pick) add_arrows(state, info, mesh, g);
+    // The light's label in l's colour (the light's own may be the background's); the eye's in v's.
+    const auto add_marker = [&](glm::vec3 position, float radius, glm::vec3 color, const char* text,
+                                glm::vec3 text_color) {
+        g.markers.push_back({position, radius, color});
+        g.labels.push_back({position, position, text, text_color});
+    };
+    if (at_pick) add_marker(light_world_position(state), 0.05f, state.light.color, "light", vector_styles()[1].color);
+    if (state.show.observer)
+        add_marker(state.camera.eye, 0.07f, vector_styles()[2].color, "eye", vector_styles()[2].color);
     return g;
 }
 
-void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const Gizmos& g, OverlayRenderer& overlays) {
+OverlayStyle overlay_style(const FrameInfo& info) {
+    const float s = info.view_scale;
+    return {info.view.size, kLineWidth * s, kOutlineWidth * s, kMinShaftRadius * s, palette().view.outline};
+}
+
+void draw_overlay_geometry(const FrameInfo& info, const Gizmos& g, OverlayRenderer& overlays) {
     const Viewport& v = info.view;
     glViewport(v.origin.x, v.origin.y, v.size.x, v.size.y);
-    const glm::mat4 vp = view_projection(state, info);
-    overlays.draw_lines(g.hedgehogs, vp);
-    const glm::vec3 viewer = viewing_camera(state, v.aspect()).eye;
-    overlays.draw_arrows(g.arrows, vp, viewer);
-    if (state.show.gizmos && info.readout.hit)
-        overlays.draw_marker(light_world_position(state), 0.05f, state.light.color, vp, viewer);
-    if (state.show.observer) overlays.draw_marker(state.camera.eye, 0.07f, vector_styles()[2].color, vp, viewer);
-}
-
-static void text_with_outline(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* text) {
-    const ImU32 shadow = IM_COL32(0, 0, 0, 200);
-    for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1), ImVec2(1, 1)})
-        list->AddText(font, size, ImVec2(at.x + d.x, at.y + d.y), shadow, text);
-    list->AddText(font, size, at, color, text);
-}
-
-void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& g, const UiFonts& fonts) {
-    ImDrawList* list = ImGui::GetBackgroundDrawList();
-    const float size = fonts.text->FontSize * 1.35f;
-    const float points = 1.0f / info.pixels_per_point;
-    const Viewport& v = info.view;  // labels stay inside the 3D view, off the panel
-    const glm::vec2 corner = info.view_top_left() * points;
-    list->PushClipRect(ImVec2(corner.x, corner.y),
-                       ImVec2(float(v.origin.x + v.size.x) * points, corner.y + float(v.size.y) * points), true);
-    for (const Label& label : g.labels) {
-        const auto pixel = project_to_pixel(state, info, label.world);
-        if (!pixel) continue;
-        const ImVec2 extent = fonts.text->CalcTextSizeA(size, 1e9f, 0.0f, label.text.c_str());
-        const ImVec2 at(pixel->x * points - extent.x / 2, pixel->y * points - extent.y / 2);
-        text_with_outline(list, fonts.text, size, at, to_imu32(label.color), label.text.c_str());
-    }
-    if (state.show.gizmos && info.readout.hit) {
-        if (const auto light = project_to_pixel(state, info, light_world_position(state)))
-            text_with_outline(list, fonts.text, fonts.text->FontSize,
-                              ImVec2(light->x * points + 10, light->y * points - 8), to_imu32(state.light.color),
-                              "light");
-    }
-    if (state.show.observer)
-        if (const auto eye = project_to_pixel(state, info, state.camera.eye))
-            text_with_outline(list, fonts.text, fonts.text->FontSize, ImVec2(eye->x * points + 12, eye->y * points - 8),
-                              to_imu32(vector_styles()[2].color), "eye");
-    list->PopClipRect();
-}
-
-void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
-    if (!state.show.gizmos || !info.readout.hit) return;
-    ImDrawList* list = ImGui::GetBackgroundDrawList();
-    const float points = 1.0f / info.pixels_per_point;
-    const float line = fonts.text->FontSize * 1.3f;
-    const bool wrong = state.normal_transform != NormalTransform::InverseTranspose;
-    std::vector<VectorStyle> styles(vector_styles().begin(), vector_styles().begin() + 5);
-    if (wrong) styles.push_back(correct_normal_style());
-    const auto swatch = [&](ImVec2 at, const VectorStyle& s) {
-        list->AddRectFilled(ImVec2(at.x, at.y + 3), ImVec2(at.x + line - 6, at.y + line - 3), to_imu32(s.color), 2.0f);
-    };
-    const ImU32 text_color = IM_COL32(230, 230, 230, 255), box_color = IM_COL32(20, 22, 26, 190);
-    const float left = float(info.view.origin.x) * points + 12, bottom = float(info.framebuffer_size.y) * points - 12;
-
-    // A small view (a thumbnail, a handout) gets one row of labels only, so the key covers little.
-    if (float(info.view.size.y) * points < 24.0f * line) {
-        float width = 0.0f;
-        for (const VectorStyle& s : styles)
-            width += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
-        const ImVec2 origin(left, bottom - line - 2);
-        list->AddRectFilled(ImVec2(origin.x - 6, origin.y - 4), ImVec2(origin.x + width - 6, origin.y + line + 2),
-                            box_color, 4.0f);
-        float x = origin.x;
-        for (const VectorStyle& s : styles) {
-            swatch(ImVec2(x, origin.y), s);
-            list->AddText(fonts.text, fonts.text->FontSize, ImVec2(x + line - 2, origin.y + 1), text_color, s.label);
-            x += line + fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, s.label).x + 12;
-        }
-        return;
-    }
-    const ImVec2 origin(left, bottom - line * float(styles.size()) - 8);
-    list->AddRectFilled(
-        ImVec2(origin.x - 6, origin.y - 6),
-        ImVec2(origin.x + 230.0f * design_scale(fonts.text->FontSize), origin.y + line * float(styles.size()) + 2),
-        box_color, 4.0f);
-    for (std::size_t i = 0; i < styles.size(); ++i) {
-        const ImVec2 at(origin.x, origin.y + line * float(i));
-        swatch(at, styles[i]);
-        const std::string text = std::string(styles[i].label) + "  " + styles[i].meaning;
-        list->AddText(fonts.text, fonts.text->FontSize, ImVec2(at.x + line + 2, at.y + 1), text_color, text.c_str());
-    }
+    const glm::mat4 vp = view_projection(info);
+    const OverlayStyle style = overlay_style(info);
+    overlays.draw_lines(g.hedgehogs, vp, style);
+    overlays.draw_arrows(g.arrows, vp, info.viewer.eye, style);
+    for (const Marker& m : g.markers) overlays.draw_marker(m.position, m.radius, m.color, vp, info.viewer.eye, style);
 }
 
 }  // namespace shadelab

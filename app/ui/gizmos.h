@@ -1,5 +1,6 @@
-// The lighting vectors at the pick as 3D arrows with labels, the light marker, the hedgehogs,
-// and the legend. Built from the frame's readout; arrows are drawn in world space.
+// The lighting vectors at the pick as 3D arrows, the markers (the light, the observed eye), the
+// hedgehogs, and what names them. Built from the frame's readout; arrows are drawn in world space.
+// Where their labels go is view_labels.h; the key to their colours is view_legend.h.
 #pragma once
 #include "core/mesh.h"
 #include "render/overlay_renderer.h"
@@ -13,7 +14,7 @@ namespace shadelab {
 struct VectorStyle {
     const char* label;    // "n"
     const char* meaning;  // "surface normal"
-    glm::vec3 color;      // linear RGB
+    glm::vec3 color;      // linear RGB, the current theme's (theme.h)
 };
 
 // n, l, v, r, h in that order, and the correct normal drawn beside a wrong one.
@@ -21,26 +22,34 @@ const std::array<VectorStyle, 5>& vector_styles();
 const VectorStyle& correct_normal_style();
 
 struct Label {
-    glm::vec3 world;  // where (an arrow's tip)
+    glm::vec3 world;  // what it names: an arrow's tip, a marker (the label goes beside it)
+    glm::vec3 from;   // where that arrow starts (world itself for a marker): the label goes on beyond
     std::string text;
+    glm::vec3 color;
+};
+
+struct Marker {
+    glm::vec3 position;
+    float radius;  // world units
     glm::vec3 color;
 };
 
 struct Gizmos {
     std::vector<Arrow> arrows;
-    std::vector<Label> labels;
+    std::vector<Label> labels;  // the arrows' first, then the markers'
     std::vector<LineSegment> hedgehogs;
+    std::vector<Marker> markers;
 };
 
 Gizmos build_gizmos(const LabState& state, const FrameInfo& info, const Mesh& mesh);
 
-// Draws the overlays of a frame: hedgehogs, arrows, light marker (GL), then labels (ImGui).
-void draw_overlay_geometry(const LabState& state, const FrameInfo& info, const Gizmos& gizmos,
-                           OverlayRenderer& overlays);
-void draw_labels(const LabState& state, const FrameInfo& info, const Gizmos& gizmos, const UiFonts& fonts);
-void draw_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
+// The overlays' widths on screen for a frame: they grow with the UI scale and the output's size.
+OverlayStyle overlay_style(const FrameInfo& info);
 
-// Framebuffer pixel (top-left origin) of a world point, or nullopt behind the eye.
-std::optional<glm::vec2> project_to_pixel(const LabState& state, const FrameInfo& info, glm::vec3 world);
+// Draws the 3D overlays of a frame from info.viewer: hedgehogs, arrows, markers.
+void draw_overlay_geometry(const FrameInfo& info, const Gizmos& gizmos, OverlayRenderer& overlays);
+
+// Framebuffer pixel (top-left origin) of a world point as the view shows it, or nullopt behind the eye.
+std::optional<glm::vec2> project_to_pixel(const FrameInfo& info, glm::vec3 world);
 
 }  // namespace shadelab

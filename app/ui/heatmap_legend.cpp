@@ -1,7 +1,11 @@
 #include "ui/heatmap_legend.h"
 
 #include "core/colormap.h"
+#include "ui/axis_ticks.h"
 #include "ui/imgui_color.h"
+#include "ui/theme.h"
+#include "ui/view_legend.h"
+#include "ui/view_text.h"
 
 #include <imgui.h>
 
@@ -12,7 +16,6 @@ namespace shadelab {
 
 namespace {
 
-constexpr int kTickDegrees = 15;
 constexpr int kBarSegments = 64;
 
 // The 3D view in ImGui points (top-left origin); info.view is in framebuffer pixels, GL origin bottom-left.
@@ -22,83 +25,77 @@ struct ViewRect {
 
 ViewRect view_rect(const FrameInfo& info) {
     const float points = 1.0f / info.pixels_per_point;
-    const Viewport& v = info.view;
-    const float top = info.view_top_left().y;
-    return {float(v.origin.x) * points, top * points, float(v.origin.x + v.size.x) * points,
-            (top + float(v.size.y)) * points};
+    const Rect v = info.view_rect();
+    return {v.min.x * points, v.min.y * points, v.max.x * points, v.max.y * points};
 }
 
-void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
-    const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
-    list->AddRectFilled(ImVec2(at.x - 5, at.y - 3), ImVec2(at.x + size.x + 5, at.y + size.y + 3),
-                        IM_COL32(20, 22, 26, 200), 4.0f);
-    list->AddText(font, font->FontSize, at, IM_COL32(235, 235, 235, 255), text);
+Rect to_pixels(ImVec2 min, ImVec2 max, const FrameInfo& info) {
+    return {glm::vec2(min.x, min.y) * info.pixels_per_point, glm::vec2(max.x, max.y) * info.pixels_per_point};
 }
 
-}  // namespace
+std::string tick_text(int degrees) {  // angles past the scale show its end colour
+    char text[16];
+    std::snprintf(text, sizeof text, degrees == int(kHeatmapMaxDegrees) ? "≥%d°" : "%d°", degrees);
+    return text;
+}
 
-void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
-    ImDrawList* list = ImGui::GetBackgroundDrawList();
+// The colour bar's geometry in ImGui points.
+struct HeatmapLegend {
+    ImVec2 box_min, box_max;
+    ImVec2 bar_min;
+    float bar_width, bar_height, line, pad;
+    const char* title;
+    int tick_step;
+};
+
+HeatmapLegend heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     ImFont* font = fonts.text;
     const float ui = design_scale(font->FontSize), line = font->FontSize;
     const ViewRect view = view_rect(info);
-
-    // Clear of the arrow legend (gizmos.cpp: bottom-left, about 250 points wide) when it is shown.
-    const bool arrow_legend = state.show.gizmos && info.readout.hit;
-    const float free_left = view.left + (arrow_legend ? 262.0f : 16.0f) * ui, free_right = view.right - 16.0f * ui;
-    const float pad = 8.0f * ui, label_room = 22.0f * ui, bar_height = 14.0f * ui;
-    const float bar_width = std::clamp(free_right - free_left - 2.0f * (pad + label_room), 120.0f * ui, 420.0f * ui);
-    const float box_width = bar_width + 2.0f * (pad + label_room);
-    const float box_height = pad + line + 5.0f + bar_height + 5.0f + line + pad;
-    const float box_left = std::max(view.left + 8.0f, (free_left + free_right - box_width) * 0.5f);
+    HeatmapLegend h{};
+    h.line = line;
+    h.pad = 8.0f * ui;
+    // Clear of the arrow legend at the bottom left, when it is shown.
+    const auto arrows = legend_rect(state, info, fonts);
+    const float free_left = arrows ? arrows->max.x / info.pixels_per_point + 12.0f * ui : view.left + 16.0f * ui;
+    const float free_right = view.right - 16.0f * ui;
+    const float label_room = font->CalcTextSizeA(line, 1e9f, 0.0f, tick_text(90).c_str()).x * 0.5f + 4.0f * ui;
+    h.bar_height = 14.0f * ui;
+    h.bar_width = std::clamp(free_right - free_left - 2.0f * (h.pad + label_room), 120.0f * ui, 420.0f * ui);
+    const float box_width = h.bar_width + 2.0f * (h.pad + label_room);
+    const float box_height = h.pad + line + 5.0f * ui + h.bar_height + 5.0f * ui + line + h.pad;
+    const float box_left = std::max(view.left + 8.0f * ui, (free_left + free_right - box_width) * 0.5f);
     const float box_top = view.bottom - 12.0f * ui - box_height;
-    list->AddRectFilled(ImVec2(box_left, box_top), ImVec2(box_left + box_width, box_top + box_height),
-                        IM_COL32(20, 22, 26, 200), 4.0f);
+    h.box_min = ImVec2(box_left, box_top);
+    h.box_max = ImVec2(box_left + box_width, box_top + box_height);
+    h.bar_min = ImVec2(box_left + h.pad + label_room, box_top + h.pad + line + 5.0f * ui);
 
-    const char* title = "angle between the normal used and the correct one";
-    float title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
-    if (title_width > box_width - 2.0f * pad) {  // a narrow view (large UI, both panels shown)
-        title = "error of the normal used";
-        title_width = font->CalcTextSizeA(line, 1e9f, 0.0f, title).x;
-    }
-    list->AddText(font, line, ImVec2(box_left + (box_width - title_width) * 0.5f, box_top + pad),
-                  IM_COL32(235, 235, 235, 255), title);
-
-    const float bar_left = box_left + pad + label_room, bar_top = box_top + pad + line + 5.0f;
-    for (int i = 0; i < kBarSegments; ++i) {
-        const float t0 = float(i) / kBarSegments, t1 = float(i + 1) / kBarSegments;
-        const ImU32 c0 = to_imu32(heat_color(t0)), c1 = to_imu32(heat_color(t1));
-        list->AddRectFilledMultiColor(ImVec2(bar_left + t0 * bar_width, bar_top),
-                                      ImVec2(bar_left + t1 * bar_width, bar_top + bar_height), c0, c1, c1, c0);
-    }
-    list->AddRect(ImVec2(bar_left, bar_top), ImVec2(bar_left + bar_width, bar_top + bar_height),
-                  IM_COL32(200, 200, 200, 160));
-
-    const int max_degrees = int(kHeatmapMaxDegrees);
-    char text[16];
-    for (int d = 0; d <= max_degrees; d += kTickDegrees) {
-        const float x = bar_left + bar_width * float(d) / kHeatmapMaxDegrees;
-        list->AddLine(ImVec2(x, bar_top + bar_height), ImVec2(x, bar_top + bar_height + 4.0f),
-                      IM_COL32(220, 220, 220, 255));
-        std::snprintf(text, sizeof text, d == max_degrees ? "≥%d°" : "%d°",
-                      d);  // angles past the scale show its end colour
-        const float w = font->CalcTextSizeA(line, 1e9f, 0.0f, text).x;
-        list->AddText(font, line, ImVec2(x - w * 0.5f, bar_top + bar_height + 5.0f), IM_COL32(220, 220, 220, 255),
-                      text);
-    }
+    h.title = "angle between the normal used and the correct one";
+    if (font->CalcTextSizeA(line, 1e9f, 0.0f, h.title).x > box_width - 2.0f * h.pad)  // a narrow view
+        h.title = "error of the normal used";
+    const float widest_tick = font->CalcTextSizeA(line, 1e9f, 0.0f, tick_text(90).c_str()).x;
+    h.tick_step = degree_tick_step(h.bar_width, widest_tick, 0.8f * line);
+    return h;
 }
 
-void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
-    ImDrawList* list = ImGui::GetBackgroundDrawList();
+void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
+    const float ui = design_scale(font->FontSize);
+    const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text);
+    draw_view_box(list, ImVec2(at.x - 5 * ui, at.y - 3 * ui), ImVec2(at.x + size.x + 5 * ui, at.y + size.y + 3 * ui),
+                  4.0f * ui);
+    list->AddText(font, font->FontSize, at, view_box_text_color(), text);
+}
+
+// The split view's captions: where each goes (ImGui points), or nothing when it does not fit.
+struct SplitCaption {
+    const char* text;
+    ImVec2 at;
+};
+
+std::vector<SplitCaption> split_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     const ViewRect view = view_rect(info);
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
     const float x = split_divider_x(state, info.view) * points;
-    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), IM_COL32(0, 0, 0, 150), 4.0f);
-    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), IM_COL32(240, 240, 240, 230), 2.0f);
-    const float middle = (view.top + view.bottom) * 0.5f;
-    list->AddRectFilled(ImVec2(x - 5.0f * ui, middle - 18.0f * ui), ImVec2(x + 5.0f * ui, middle + 18.0f * ui),
-                        IM_COL32(240, 240, 240, 230), 3.0f);  // the grip: drag it
-
     const char* chosen = state.normal_transform == NormalTransform::Model      ? "chosen: M"
                          : state.normal_transform == NormalTransform::Cofactor ? "chosen: cof(M)"
                                                                                : "chosen: M⁻ᵀ (the same)";
@@ -107,8 +104,75 @@ void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFo
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
     const float correct_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, correct).x;
     const float chosen_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, chosen).x;
-    if (x - gap - correct_width >= view.left + 4.0f) caption(list, font, ImVec2(x - gap - correct_width, y), correct);
-    if (x + gap + chosen_width <= view.right - 4.0f) caption(list, font, ImVec2(x + gap, y), chosen);
+    std::vector<SplitCaption> captions;
+    if (x - gap - correct_width >= view.left + 4.0f * ui)
+        captions.push_back({correct, ImVec2(x - gap - correct_width, y)});
+    if (x + gap + chosen_width <= view.right - 4.0f * ui) captions.push_back({chosen, ImVec2(x + gap, y)});
+    return captions;
+}
+
+}  // namespace
+
+std::optional<Rect> heatmap_legend_rect(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    if (!state.show.heatmap) return std::nullopt;
+    const HeatmapLegend h = heatmap_legend(state, info, fonts);
+    return to_pixels(h.box_min, h.box_max, info);
+}
+
+void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    ImFont* font = fonts.text;
+    const float ui = design_scale(font->FontSize);
+    const HeatmapLegend h = heatmap_legend(state, info, fonts);
+    draw_view_box(list, h.box_min, h.box_max, 4.0f * ui);
+    const ImU32 ink = view_box_text_color();
+    const float title_width = font->CalcTextSizeA(h.line, 1e9f, 0.0f, h.title).x;
+    list->AddText(font, h.line, ImVec2((h.box_min.x + h.box_max.x - title_width) * 0.5f, h.box_min.y + h.pad), ink,
+                  h.title);
+
+    const ImVec2 bar_max(h.bar_min.x + h.bar_width, h.bar_min.y + h.bar_height);
+    for (int i = 0; i < kBarSegments; ++i) {
+        const float t0 = float(i) / kBarSegments, t1 = float(i + 1) / kBarSegments;
+        const ImU32 c0 = to_imu32(heat_color(t0)), c1 = to_imu32(heat_color(t1));
+        list->AddRectFilledMultiColor(ImVec2(h.bar_min.x + t0 * h.bar_width, h.bar_min.y),
+                                      ImVec2(h.bar_min.x + t1 * h.bar_width, bar_max.y), c0, c1, c1, c0);
+    }
+    list->AddRect(h.bar_min, bar_max, ink);
+
+    const int max_degrees = int(kHeatmapMaxDegrees);
+    for (int d = 0; d <= max_degrees; d += h.tick_step) {
+        const float x = h.bar_min.x + h.bar_width * float(d) / kHeatmapMaxDegrees;
+        list->AddLine(ImVec2(x, bar_max.y), ImVec2(x, bar_max.y + 4.0f * ui), ink, ui);
+        const std::string text = tick_text(d);
+        const float w = font->CalcTextSizeA(h.line, 1e9f, 0.0f, text.c_str()).x;
+        list->AddText(font, h.line, ImVec2(x - w * 0.5f, bar_max.y + 5.0f * ui), ink, text.c_str());
+    }
+}
+
+std::vector<Rect> split_caption_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    std::vector<Rect> rects;
+    if (!state.show.split) return rects;
+    const float ui = design_scale(fonts.text->FontSize);
+    for (const SplitCaption& c : split_captions(state, info, fonts)) {
+        const ImVec2 size = fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, c.text);
+        rects.push_back(to_pixels(ImVec2(c.at.x - 5 * ui, c.at.y - 3 * ui),
+                                  ImVec2(c.at.x + size.x + 5 * ui, c.at.y + size.y + 3 * ui), info));
+    }
+    return rects;
+}
+
+void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const ViewRect view = view_rect(info);
+    const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
+    const float x = split_divider_x(state, info.view) * points;
+    const ImU32 halo = to_imu32(palette().view.label_halo), line = to_imu32(palette().view.divider);
+    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
+    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);
+    const float middle = (view.top + view.bottom) * 0.5f;
+    list->AddRectFilled(ImVec2(x - 5.0f * ui, middle - 18.0f * ui), ImVec2(x + 5.0f * ui, middle + 18.0f * ui), line,
+                        3.0f * ui);  // the grip: drag it
+    for (const SplitCaption& c : split_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text);
 }
 
 }  // namespace shadelab

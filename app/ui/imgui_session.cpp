@@ -46,13 +46,13 @@ ImFont* load_font(std::initializer_list<const char*> files, float size) {
 
 }  // namespace
 
-ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale), palette_(theme_palette(theme)) {
+ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : theme_{theme, ui_scale, theme_palette(theme)} {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
-    io.UserData = &palette_;
+    io.UserData = &theme_;
     const float size = kDesignFontSize * ui_scale;
     fonts_.text = load_font({"DejaVuSans.ttf"}, size);  // first: ImGui's default font
     fonts_.mono = load_font({"DejaVuSansMono.ttf"}, kDesignMonoFontSize * ui_scale);
@@ -61,7 +61,7 @@ ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : ui_scale_(ui_scale), p
     fonts_.bold_italic = load_font({"DejaVuSans-BoldOblique.ttf", "DejaVuSans-Bold.ttf"}, size);
     fonts_.heading = load_font({"DejaVuSans-Bold.ttf"}, std::round(1.35f * size));
     fonts_.heading2 = load_font({"DejaVuSans-Bold.ttf"}, std::round(1.15f * size));
-    apply_theme(theme, ui_scale);
+    switch_theme(theme);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 

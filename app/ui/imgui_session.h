@@ -38,12 +38,11 @@ public:
     void render();     // ImGui::Render and draw it into the current framebuffer
 
     const UiFonts& fonts() const { return fonts_; }
-    float ui_scale() const { return ui_scale_; }
+    float ui_scale() const { return theme_.ui_scale; }
 
 private:
     UiFonts fonts_;
-    float ui_scale_;
-    Palette palette_;  // the theme's colours, found by palette() through io.UserData
+    ThemeInUse theme_;  // found by palette() and switch_theme() through io.UserData
 };
 
 }  // namespace shadelab

@@ -43,7 +43,10 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
     if (pressed(keys::letter('d'))) s.show.split = !s.show.split;
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
-    if (pressed(keys::letter('r'))) s.camera = Camera{};
+    if (pressed(keys::letter('r'))) {
+        s.camera = Camera{};
+        ui.framing.follow = true;
+    }
     if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
     if (pressed(keys::letter('l'))) ui.show_side_pane = !ui.show_side_pane;
     // A presenter remote sends page up and down.
@@ -111,7 +114,10 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
             ui.drag = pick_at(mouse) ? Drag::MovePick : Drag::Orbit;
         }
         ui.drag_last = mouse;
-        if (free && io.MouseWheel != 0.0f) s.camera = zoom(s.camera, std::pow(kZoomPerWheelStep, io.MouseWheel));
+        if (free && io.MouseWheel != 0.0f) {
+            s.camera = zoom(s.camera, std::pow(kZoomPerWheelStep, io.MouseWheel));
+            ui.framing.follow = false;  // the camera is the user's now: the framing keeps still
+        }
     }
     if (ui.drag == Drag::None) return;
 
@@ -119,10 +125,14 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
     ui.drag_last = mouse;
     switch (ui.drag) {
         case Drag::Orbit:
+            if (delta == glm::vec2(0.0f)) break;
             s.camera = orbit(s.camera, -delta.x * kOrbitDegreesPerPixel, delta.y * kOrbitDegreesPerPixel);
+            ui.framing.follow = false;
             break;
         case Drag::Pan:
+            if (delta == glm::vec2(0.0f)) break;
             s.camera = pan(s.camera, -delta.x / float(info.view.size.y), delta.y / float(info.view.size.y));
+            ui.framing.follow = false;
             break;
         case Drag::MovePick:
             if (const auto hit = pick_at(mouse)) s.pick = Pick{true, hit->object_position};

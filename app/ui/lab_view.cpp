@@ -1,13 +1,19 @@
 #include "ui/lab_view.h"
 
 #include "core/camera_control.h"
+#include "core/framing.h"
 #include "core/mesh_loading.h"
 #include "core/transforms.h"
 #include "ui/gizmos.h"
 #include "ui/heatmap_legend.h"
 #include "ui/help_overlay.h"
 #include "ui/interaction.h"
+#include "ui/mode_caption.h"
 #include "ui/panel.h"
+#include "ui/theme.h"
+#include "ui/view_framing.h"
+#include "ui/view_labels.h"
+#include "ui/view_legend.h"
 
 #include <imgui.h>
 
@@ -62,55 +68,81 @@ void LabView::update_readout(const LabState& state) {
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
     const Viewport& v = info_.view;
     const glm::vec2 in_view = pixel - info_.view_top_left();
-    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(viewing_camera(state, v.aspect()), v.size, in_view));
+    const auto hit = pick(mesh_, model_matrix(state), pixel_ray(info_.viewer, v.size, in_view));
     if (!hit) return false;
     state.pick = Pick{true, hit->object_position};
     return true;
 }
 
-std::optional<glm::vec3> LabView::surface_pixel_at_pick(const LabState& state) const {
+std::optional<glm::vec3> LabView::surface_pixel_at_pick() {
     if (!info_.readout.hit) return std::nullopt;
-    const auto pixel = project_to_pixel(state, info_, info_.readout.at.world_position);
+    const auto pixel = project_to_pixel(info_, info_.readout.at.world_position);
     if (!pixel) return std::nullopt;
     const glm::ivec2 p(int(pixel->x), info_.framebuffer_size.y - 1 - int(pixel->y));  // the GL row of that pixel
     const Viewport& v = info_.view;  // outside it lie the panels, not the surface
     if (p.x < v.origin.x || p.y < v.origin.y || p.x >= v.origin.x + v.size.x || p.y >= v.origin.y + v.size.y)
         return std::nullopt;
-    return Renderer::read_pixel(p);
+    return target_.read_pixel(p);
 }
 
-void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts& fonts) {
+void LabView::draw_view(const LabState& state, const Gizmos& gizmos, GLuint destination) {
+    target_.begin(info_.framebuffer_size, ui.antialiasing ? kAntialiasingSamples : 1, destination);
+    Renderer::clear(view_background(state, palette()), info_.framebuffer_size);
+    renderer_.draw_surface(state, info_.view, info_.viewer);
+    info_.gpu_color = surface_pixel_at_pick();
+    draw_overlay_geometry(info_, gizmos, overlays_);
+    target_.resolve_all();
+}
+
+void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts& fonts, GLuint destination) {
     const ImGuiIO& io = ImGui::GetIO();
+    if (ui.theme != current_theme()) switch_theme(ui.theme);
     info_.framebuffer_size = framebuffer_size;
     info_.pixels_per_point = io.DisplaySize.x > 0 ? float(framebuffer_size.x) / io.DisplaySize.x : 1.0f;
+    info_.view_scale = design_scale(fonts.text->FontSize) * info_.pixels_per_point;
     info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
     sync_mesh(state);
 
+    notice_camera_set(state, ui);
+    const LabState before_input = state;
     handle_input(state, ui, info_, [&](glm::vec2 pixel) -> std::optional<PickHit> {
         LabState probe = state;
         if (!pick_pixel(probe, pixel)) return std::nullopt;
         return closest_surface_point(mesh_, probe.pick.position);
     });
+    caption_changes(before_input, state, ui);  // a key changed a mode
+    const Camera after_input = state.camera;
     if (side_pane) side_pane->update(state, ui);
     ui.step_request = 0;
+    if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
+    remember_camera(state, ui);
     sync_mesh(state);  // a shortcut or the side pane may have changed it
     info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
     update_readout(state);
     if (side_pane) side_pane->observe(state, info_);
 
-    Renderer::clear(state, framebuffer_size);
-    renderer_.draw_surface(state, info_.view);
-    info_.gpu_color = surface_pixel_at_pick(state);
     const Gizmos gizmos = build_gizmos(state, info_, mesh_);
-    draw_overlay_geometry(state, info_, gizmos, overlays_);
+    std::vector<Rect> legends;
+    for (const auto& rect : {legend_rect(state, info_, fonts), heatmap_legend_rect(state, info_, fonts)})
+        if (rect) legends.push_back(*rect);
+    const float lens = frame_view(state, ui, info_, gizmos, mesh_, fonts, legends);
+    info_.viewer = with_lens(viewing_camera(state, info_.view.aspect()), lens);
+    draw_view(state, gizmos, destination);
 
-    draw_labels(state, info_, gizmos, fonts);
+    std::vector<Rect> obstacles = legends;
+    for (const Rect& r : split_caption_rects(state, info_, fonts)) obstacles.push_back(r);
+    const std::vector<ViewLabel> labels = place_view_labels(state, info_, gizmos, fonts, obstacles);
+    info_.layout = view_layout(labels, info_, gizmos);
+    draw_view_labels(labels, info_, fonts);
     draw_legend(state, info_, fonts);
     if (state.show.split) draw_split_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
     const PanelWidths widths = panel_widths(ui, side_pane);
+    const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
+    caption_changes(before_panel, state, ui);  // a control changed a mode
     if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
+    draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
 }
 

@@ -169,7 +169,7 @@ void swatch(const char* id, glm::vec3 color) {
 std::optional<std::string> gpu_caveat(const LabState& state, const FrameInfo& info) {
     if (state.show.heatmap) return "The view shows the heatmap, so the GPU pixel is its colour, not the lit one.";
     if (!state.show.split || state.normal_transform == NormalTransform::InverseTranspose) return std::nullopt;
-    const auto pixel = project_to_pixel(state, info, info.readout.at.world_position);
+    const auto pixel = project_to_pixel(info, info.readout.at.world_position);
     if (pixel && pixel->x < split_divider_x(state, info.view))
         return "The pick is in the left half of the split view, where the GPU uses M⁻ᵀ, not the chosen transform.";
     return std::nullopt;

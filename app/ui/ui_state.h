@@ -1,6 +1,9 @@
 // What the user interface itself remembers between frames (not part of the lab state: a lesson
 // or a saved state never sets it).
 #pragma once
+#include "core/lab_state.h"
+#include "ui/theme.h"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -24,6 +27,19 @@ struct PanelState {
     bool scroll_to_highlight = false;    // its groups open and its first control scrolls into view, once
 };
 
+// How the view is framed (ui/view_framing.h).
+struct Framing {
+    float lens = 1.0f;   // the field of view widened by 1 / lens
+    bool follow = true;  // the lens follows what must stay in sight (off once the mouse moves the camera)
+    Camera camera;       // the state's camera at the last frame, to notice it being set
+};
+
+// A short caption in the view naming the mode just chosen (ui/mode_caption.h).
+struct Caption {
+    std::string text;
+    float seconds_left = 0.0f;
+};
+
 struct UiState {
     bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
@@ -36,6 +52,10 @@ struct UiState {
     int step_request = 0;                // lesson steps to move by (arrows, page up/down); the pane clears it
     std::vector<std::string> highlight;  // parameter names the panel draws attention to (a lesson step's)
     PanelState panel;
+    Theme theme = Theme::Dark;  // the window may switch it
+    bool antialiasing = true;   // multisampled view (render/multisample_target.h)
+    Framing framing;
+    Caption caption;
 };
 
 }  // namespace shadelab

@@ -85,14 +85,14 @@ void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shad
     state.tessellation = tessellation;
 
     // Untimed warm-up frame, which also checks that the sphere is there (centre != corner).
-    lab->renderer->draw_lit_frame(state, size);
+    lab->renderer->draw_lit_frame(state, size, state.camera, state.background);
     const Image first = Renderer::read_pixels(size);
     if (glGetError() != GL_NO_ERROR) return st.SkipWithError("OpenGL error in the warm-up frame");
     if (std::memcmp(first.at(size.x / 2, size.y / 2), first.at(0, 0), 4) == 0)
         return st.SkipWithError("the warm-up frame shows no sphere at the centre");
 
     for (auto _ : st) {
-        lab->renderer->draw_lit_frame(state, size);
+        lab->renderer->draw_lit_frame(state, size, state.camera, state.background);
         if (what == Frame::Draw) glFinish();
         else benchmark::DoNotOptimize(Renderer::read_pixels(size));
     }

@@ -69,7 +69,7 @@ TEST_F(CommandLine, AnUnknownOptionGetsTheLikelySpelling) {
                      "unknown option '--sise' for render (did you mean '--size'? accepted: ");
     EXPECT_BAD_INPUT(shadelab({"shots", "a.toml", "--out-dri", "out"}),
                      "shadelab shots: unknown option '--out-dri' for shots (did you mean '--out-dir'? accepted: "
-                     "--out-dir DIR, --size WxH, --ui)",
+                     "--out-dir DIR, --size WxH, --ui, --theme NAME, --ui-scale F, --high-contrast, --no-antialiasing)",
                      "shots needs --out-dir DIR");
 }
 

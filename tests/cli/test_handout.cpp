@@ -162,7 +162,8 @@ TEST_F(HandoutTest, BadInputExitsTwoAndWritesNothing) {
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out"}), "--out needs a value: a folder for the handout (DIR)");
     EXPECT_BAD_INPUT(shadelab({"handout", "missing.toml", "--out", "out"}), "missing.toml: cannot open");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--frobnicate"}),
-                     "unknown option '--frobnicate' for handout (accepted: --out DIR, --size WxH, --teacher-notes)");
+                     "unknown option '--frobnicate' for handout (accepted: --out DIR, --size WxH, --teacher-notes, "
+                     "--theme NAME, --ui-scale F, --high-contrast, --no-antialiasing)");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size", "0x5"}),
                      "--size '0x5' is not accepted: expected WxH, each side from 1 to 8192");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size"}), "--size needs a value");

@@ -87,7 +87,8 @@ TEST_F(Options, UnknownOptionIsNamedWithTheAcceptedOnes) {
     // 'red' is taken as the value of --colour, not reported as a second problem.
     EXPECT_BAD_INPUT(shadelab({"render", "--colour", "red", "--out", "a.png"}),
                      "shadelab render: unknown option '--colour' for render (accepted: --lesson FILE, --step N, "
-                     "--state FILE, --set KEY=VALUE, --present, --ui-scale F, --high-contrast, --teacher-notes, "
+                     "--state FILE, --set KEY=VALUE, --present, --theme NAME, --ui-scale F, --high-contrast, "
+                     "--no-antialiasing, --teacher-notes, "
                      "--shaders DIR, --size WxH, --plain, --ui, --pick X,Y, --report FILE.json, --out FILE.png)");
 }
 

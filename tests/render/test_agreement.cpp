@@ -86,7 +86,7 @@ TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
     auto& gl = test::headless_gl(kSize);
     ASSERT_TRUE(gl.renderer);
     gl.renderer->set_mesh(mesh);
-    gl.renderer->draw_lit_frame(s, kSize);
+    gl.renderer->draw_lit_frame(s, kSize, s.camera, s.background);
     const Image image = Renderer::read_pixels(kSize);
 
     const glm::mat4 model = model_matrix(s);

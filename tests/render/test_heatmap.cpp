@@ -14,8 +14,8 @@ constexpr glm::ivec2 kSize{160, 120};
 Image render_heatmap(const LabState& s, const Mesh& mesh) {
     auto& gl = test::headless_gl(kSize);
     gl.renderer->set_mesh(mesh);
-    Renderer::clear(s, kSize);
-    gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize});
+    Renderer::clear(s.background, kSize);
+    gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
     return Renderer::read_pixels(kSize);
 }
 }  // namespace

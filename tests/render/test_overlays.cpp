@@ -182,6 +182,8 @@ bool all_black(const Image& image) {
 }
 
 const Arrow kRedArrowPointingRight{{-0.6f, 0, 0}, {1, 0, 0}, 1.2f, {1, 0, 0}};
+// Lines 1 pixel wide and no outlines, as the pixels these tests expect were drawn.
+const OverlayStyle kStyle{kSize, 1.0f, 0.0f, 0.0f, glm::vec3(0.0f)};
 
 }  // namespace
 
@@ -189,7 +191,7 @@ TEST(OverlayDrawing, ArrowPointingRightIsRedOnItsShaftAndBlackFarAway) {
     OverlayRenderer* r = overlays();
     ASSERT_TRUE(r);
     clear_to_black();
-    r->draw_arrows({kRedArrowPointingRight}, view_projection(), kEye);
+    r->draw_arrows({kRedArrowPointingRight}, view_projection(), kEye, kStyle);
     const Image image = Renderer::read_pixels(kSize);
     for (const glm::vec3 p : {glm::vec3(-0.4f, 0, 0), glm::vec3(0, 0, 0), glm::vec3(0.2f, 0, 0)}) {
         const glm::ivec2 at = pixel_of(p);
@@ -210,9 +212,9 @@ TEST(OverlayDrawing, ZeroDirectionAndEmptyListDrawNothing) {
     OverlayRenderer* r = overlays();
     ASSERT_TRUE(r);
     clear_to_black();
-    r->draw_arrows({{{0, 0, 0}, {0, 0, 0}, 1.0f, {1, 1, 1}}}, view_projection(), kEye);
-    r->draw_arrows({}, view_projection(), kEye);
-    r->draw_lines({}, view_projection());
+    r->draw_arrows({{{0, 0, 0}, {0, 0, 0}, 1.0f, {1, 1, 1}}}, view_projection(), kEye, kStyle);
+    r->draw_arrows({}, view_projection(), kEye, kStyle);
+    r->draw_lines({}, view_projection(), kStyle);
     EXPECT_TRUE(all_black(Renderer::read_pixels(kSize)));
 }
 
@@ -221,7 +223,7 @@ TEST(OverlayDrawing, HorizontalLineHasItsColourAtItsProjectedPixels) {
     ASSERT_TRUE(r);
     clear_to_black();
     const glm::vec3 green(0.0f, 1.0f, 0.0f);
-    r->draw_lines({{{-0.8f, 0.3f, 0}, {0.8f, 0.3f, 0}, green}}, view_projection());
+    r->draw_lines({{{-0.8f, 0.3f, 0}, {0.8f, 0.3f, 0}, green}}, view_projection(), kStyle);
     const Image image = Renderer::read_pixels(kSize);
     for (float x = -0.7f; x <= 0.7f; x += 0.1f) {
         const glm::ivec2 at = pixel_of({x, 0.3f, 0});
@@ -240,9 +242,9 @@ TEST(OverlayDrawing, HiddenPartOfAnArrowShowsDimmed) {
     auto& gl = test::headless_gl(kSize);
     const LabState state;
     gl.renderer->set_mesh(make_sphere(48));
-    gl.renderer->draw_lit_frame(state, kSize);
+    gl.renderer->draw_lit_frame(state, kSize, state.camera, state.background);
     const glm::mat4 vp = projection_matrix(state.camera, float(kSize.x) / float(kSize.y)) * view_matrix(state.camera);
-    r->draw_arrows({{{0, 0, 0}, {1, 0, 0}, 1.6f, {1, 0, 0}}}, vp, state.camera.eye);
+    r->draw_arrows({{{0, 0, 0}, {1, 0, 0}, 1.6f, {1, 0, 0}}}, vp, state.camera.eye, kStyle);
     const Image image = Renderer::read_pixels(kSize);
     const glm::ivec2 hidden = pixel_of({0.5f, 0, 0}, vp), shown = pixel_of({1.3f, 0, 0}, vp);
     for (const glm::ivec2 at : {hidden, shown - glm::ivec2(0, 1), shown}) {
@@ -259,7 +261,7 @@ TEST(OverlayDrawing, MarkerIsItsColourAtItsCentreWithAFaintHalo) {
     ASSERT_TRUE(r);
     clear_to_black();
     const glm::vec3 yellow(1.0f, 0.9f, 0.2f);
-    r->draw_marker({0, 0, 0}, 0.2f, yellow, view_projection(), kEye);
+    r->draw_marker({0, 0, 0}, 0.2f, yellow, view_projection(), kEye, kStyle);
     const Image image = Renderer::read_pixels(kSize);
     const glm::ivec2 centre = pixel_of({0, 0, 0});
     EXPECT_NEAR(glm::length(image.color(centre.x, centre.y) - yellow), 0.0f, 0.02f);
@@ -279,9 +281,9 @@ TEST(OverlayDrawing, EveryCallRestoresTheGlState) {
     glBlendFunc(GL_ONE, GL_ONE);
     glDepthMask(GL_FALSE);
     glUseProgram(0);
-    r->draw_arrows({kRedArrowPointingRight}, view_projection(), kEye);
-    r->draw_lines({{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}}}, view_projection());
-    r->draw_marker({0, 0.5f, 0}, 0.1f, {1, 1, 1}, view_projection(), kEye);
+    r->draw_arrows({kRedArrowPointingRight}, view_projection(), kEye, kStyle);
+    r->draw_lines({{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}}}, view_projection(), kStyle);
+    r->draw_marker({0, 0.5f, 0}, 0.1f, {1, 1, 1}, view_projection(), kEye, kStyle);
     GLint depth_func = 0, blend_src = 0, blend_dst = 0, program = -1;
     GLboolean depth_mask = GL_TRUE;
     glGetIntegerv(GL_DEPTH_FUNC, &depth_func);

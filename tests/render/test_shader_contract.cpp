@@ -60,7 +60,7 @@ std::string compile_error(const fs::path& dir) {
                 LabState state;
                 state.shading = shading;
                 state.show.heatmap = heatmap;
-                renderer.draw_surface(state, Viewport{{0, 0}, kSize});
+                renderer.draw_surface(state, Viewport{{0, 0}, kSize}, state.camera);
             }
     } catch (const ShaderError& e) {
         return e.what();
@@ -73,7 +73,7 @@ std::string compile_error(const fs::path& dir) {
 TEST(ShaderContract, EveryEnumValueTheShadersTestHasOneDefine) {
     EXPECT_EQ(constants_named("SHADING_"), find_param("shading")->words.size());
     EXPECT_EQ(constants_named("LIGHTING_"), find_param("lighting")->words.size());
-    EXPECT_EQ(constants_named("OVERLAY_MODE_"), 3u);
+    EXPECT_EQ(constants_named("OVERLAY_MODE_"), 4u);  // headlight, emissive, halo, outline
     std::set<std::string> names;
     for (const ShaderConstant& c : shader_constants()) EXPECT_TRUE(names.insert(c.name).second) << c.name << " twice";
 }

@@ -43,18 +43,21 @@ TEST(Uniforms, EveryProgramAndEveryOverlaySetsOnlyDeclaredUniforms) {
                 state.show.heatmap = heatmap;
                 state.show.split = split;
                 state.normal_transform = NormalTransform::Model;
-                Renderer::clear(state, kSize);
-                renderer.draw_surface(state, view);
-                renderer.draw_lit_frame(state, kSize);
+                Renderer::clear(state.background, kSize);
+                renderer.draw_surface(state, view, state.camera);
+                renderer.draw_lit_frame(state, kSize, state.camera, state.background);
             }
     EXPECT_TRUE(renderer.undeclared_uniforms().empty()) << listed(renderer.undeclared_uniforms());
 
     OverlayRenderer overlays(find_shader_directory());
     const glm::vec3 eye(0.0f, 0.0f, 3.0f);
     const glm::mat4 view_projection = glm::mat4(1.0f);
-    overlays.draw_arrows({{glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0.5f, glm::vec3(1.0f)}}, view_projection, eye);
-    overlays.draw_lines({{glm::vec3(0.0f), glm::vec3(0.5f), glm::vec3(1.0f)}}, view_projection);
-    overlays.draw_marker(glm::vec3(0.0f), 0.1f, glm::vec3(1.0f), view_projection, eye);  // the sphere, then its halo
+    const OverlayStyle style{kSize};
+    overlays.draw_arrows({{glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 0.5f, glm::vec3(1.0f)}}, view_projection, eye,
+                         style);  // the outlines, then the arrows
+    overlays.draw_lines({{glm::vec3(0.0f), glm::vec3(0.5f), glm::vec3(1.0f)}}, view_projection, style);
+    overlays.draw_marker(glm::vec3(0.0f), 0.1f, glm::vec3(1.0f), view_projection, eye,
+                         style);  // the sphere, then its halo
     EXPECT_TRUE(overlays.undeclared_uniforms().empty()) << listed(overlays.undeclared_uniforms());
 }
 

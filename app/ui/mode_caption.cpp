@@ -1,0 +1,117 @@
+#include "ui/mode_caption.h"
+
+#include "ui/theme.h"
+#include "ui/view_text.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace shadelab {
+
+namespace {
+
+constexpr float kFadeSeconds = 0.5f;
+
+const char* shading_caption(Shading s) {
+    switch (s) {
+        case Shading::Flat: return "Flat shading: one colour per triangle";
+        case Shading::Gouraud: return "Gouraud shading: lit at the vertices, colours interpolated";
+        case Shading::Phong: return "Phong shading: lit at every pixel";
+    }
+    return "";
+}
+
+const char* space_caption(Space s) {
+    switch (s) {
+        case Space::Object: return "Lighting in object space";
+        case Space::World: return "Lighting in world space";
+        case Space::Eye: return "Lighting in eye space";
+        case Space::Clip: return "Clip space: don't light here";
+    }
+    return "";
+}
+
+const char* normal_transform_caption(NormalTransform t) {
+    switch (t) {
+        case NormalTransform::InverseTranspose: return "Normals by M⁻ᵀ: correct";
+        case NormalTransform::Model: return "Normals by M: the classic mistake";
+        case NormalTransform::Cofactor: return "Normals by cof(M) = det(M)·M⁻ᵀ";
+    }
+    return "";
+}
+
+const char* light_caption(LightAttach a) {
+    switch (a) {
+        case LightAttach::World: return "Light in the world (a street light)";
+        case LightAttach::Object: return "Light on the object (a headlight)";
+        case LightAttach::Camera: return "Light on the camera (a flashlight)";
+    }
+    return "";
+}
+
+std::string on_off(const char* what, bool on) { return std::string(what) + (on ? " on" : " off"); }
+
+}  // namespace
+
+std::string mode_caption(const LabState& a, const LabState& b) {
+    std::vector<std::string> changes;
+    if (a.shading != b.shading) changes.push_back(shading_caption(b.shading));
+    if (a.lighting != b.lighting)
+        changes.push_back(b.lighting == Lighting::Phong ? "Phong lighting: S = (r·v)^α"
+                                                        : "Blinn-Phong lighting: S = (n·h)^α′");
+    if (a.blinn_match != b.blinn_match)
+        changes.push_back(b.blinn_match ? "α′ = 4α: Blinn-Phong matches Phong" : "α′ set on its own");
+    if (a.viewer != b.viewer)
+        changes.push_back(b.viewer == Viewer::Infinite ? "Infinite viewer: one v for the whole frame"
+                                                       : "Local viewer: v = (e − p)/‖e − p‖ at each point");
+    if (a.space != b.space) changes.push_back(space_caption(b.space));
+    if (a.normal_transform != b.normal_transform) changes.push_back(normal_transform_caption(b.normal_transform));
+    if (a.light.attach != b.light.attach) changes.push_back(light_caption(b.light.attach));
+    const Overlays &x = a.show, &y = b.show;
+    if (x.gizmos != y.gizmos) changes.push_back(on_off("Arrows at the pick", y.gizmos));
+    if (x.normals != y.normals) changes.push_back(on_off("Normal hedgehog", y.normals));
+    if (x.view_vectors != y.view_vectors) changes.push_back(on_off("v hedgehog", y.view_vectors));
+    if (x.heatmap != y.heatmap) changes.push_back(on_off("Angle-error heatmap", y.heatmap));
+    if (x.split != y.split)
+        changes.push_back(y.split ? "Split view: M⁻ᵀ on the left, the chosen transform on the right" : "Split view off");
+    if (x.observer != y.observer)
+        changes.push_back(y.observer ? "Watching from the side: the eye is drawn" : "Back to the eye's own view");
+    if (x.lobe_plot != y.lobe_plot) changes.push_back(on_off("Specular lobe plot", y.lobe_plot));
+    if (a.mistake.unnormalized_halfway != b.mistake.unnormalized_halfway)
+        changes.push_back(b.mistake.unnormalized_halfway ? "Mistake: h = ½(l+v), not normalised" : "h normalised again");
+    if (a.mistake.no_renormalize != b.mistake.no_renormalize)
+        changes.push_back(b.mistake.no_renormalize ? "Mistake: the normal is not renormalised per pixel"
+                                                   : "Normal renormalised per pixel again");
+    std::string caption;
+    for (const std::string& c : changes) caption += (caption.empty() ? "" : "  ·  ") + c;
+    return caption;
+}
+
+void caption_changes(const LabState& before, const LabState& after, UiState& ui) {
+    std::string text = mode_caption(before, after);
+    if (text.empty()) return;
+    ui.caption = {std::move(text), kCaptionSeconds};
+}
+
+void draw_mode_caption(UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
+    if (ui.caption.seconds_left <= 0.0f) return;
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    ImFont* font = fonts.heading2;
+    const float points = 1.0f / info.pixels_per_point, ui_scale = design_scale(fonts.text->FontSize);
+    const Rect view = info.view_rect();
+    const float width = view.size().x * points - 24.0f * ui_scale;
+    const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, width, ui.caption.text.c_str());
+    const float pad = 8.0f * ui_scale;
+    const ImVec2 at(view.centre().x * points - 0.5f * size.x, view.min.y * points + 44.0f * ui_scale);
+    const float alpha = std::clamp(ui.caption.seconds_left / kFadeSeconds, 0.0f, 1.0f);
+    const ImVec4 box = palette().view.box, text = palette().view.box_text;
+    list->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
+                        ImGui::ColorConvertFloat4ToU32(ImVec4(box.x, box.y, box.z, box.w * alpha)), 6.0f * ui_scale);
+    list->AddText(font, font->FontSize, at, ImGui::ColorConvertFloat4ToU32(ImVec4(text.x, text.y, text.z, alpha)),
+                  ui.caption.text.c_str(), nullptr, width);
+    ui.caption.seconds_left -= ImGui::GetIO().DeltaTime;
+}
+
+}  // namespace shadelab
