@@ -13,7 +13,7 @@
 
 namespace shadelab {
 
-constexpr float kMinLens = 0.35f;     // at most this much wider: about 2.9 times the field of view's tangent
+constexpr float kMinLens = 0.35f;      // at most this much wider: about 2.9 times the field of view's tangent
 constexpr float kObjectMargin = 3.0f;  // design points between the object and the view's edge
 
 // A point that has to stay in sight: margin is the room it needs to the view's edges in pixels (a

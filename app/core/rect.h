@@ -14,7 +14,9 @@ struct Rect {
     glm::vec2 centre() const { return 0.5f * (min + max); }
     Rect grown(float by) const { return {min - glm::vec2(by), max + glm::vec2(by)}; }
     // Interiors meet (rectangles that only touch do not overlap).
-    bool overlaps(const Rect& o) const { return min.x < o.max.x && o.min.x < max.x && min.y < o.max.y && o.min.y < max.y; }
+    bool overlaps(const Rect& o) const {
+        return min.x < o.max.x && o.min.x < max.x && min.y < o.max.y && o.min.y < max.y;
+    }
     bool contains(glm::vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
     bool contains(const Rect& o) const { return contains(o.min) && contains(o.max); }
     // Whether the segment from a to b passes through the rectangle (Liang-Barsky clipping).

@@ -75,12 +75,14 @@ std::string mode_caption(const LabState& a, const LabState& b) {
     if (x.view_vectors != y.view_vectors) changes.push_back(on_off("v hedgehog", y.view_vectors));
     if (x.heatmap != y.heatmap) changes.push_back(on_off("Angle-error heatmap", y.heatmap));
     if (x.split != y.split)
-        changes.push_back(y.split ? "Split view: M⁻ᵀ on the left, the chosen transform on the right" : "Split view off");
+        changes.push_back(y.split ? "Split view: M⁻ᵀ on the left, the chosen transform on the right"
+                                  : "Split view off");
     if (x.observer != y.observer)
         changes.push_back(y.observer ? "Watching from the side: the eye is drawn" : "Back to the eye's own view");
     if (x.lobe_plot != y.lobe_plot) changes.push_back(on_off("Specular lobe plot", y.lobe_plot));
     if (a.mistake.unnormalized_halfway != b.mistake.unnormalized_halfway)
-        changes.push_back(b.mistake.unnormalized_halfway ? "Mistake: h = ½(l+v), not normalised" : "h normalised again");
+        changes.push_back(b.mistake.unnormalized_halfway ? "Mistake: h = ½(l+v), not normalised"
+                                                         : "h normalised again");
     if (a.mistake.no_renormalize != b.mistake.no_renormalize)
         changes.push_back(b.mistake.no_renormalize ? "Mistake: the normal is not renormalised per pixel"
                                                    : "Normal renormalised per pixel again");

@@ -11,8 +11,8 @@ namespace shadelab {
 
 namespace {
 
-constexpr float kGap = 4.0f;       // design points between a label and its anchor, or another label
-constexpr float kHalo = 1.5f;      // design points of halo around a name
+constexpr float kGap = 4.0f;   // design points between a label and its anchor, or another label
+constexpr float kHalo = 1.5f;  // design points of halo around a name
 constexpr float kBoxPadding = 4.0f;
 
 float gap(const FrameInfo& info) { return kGap * info.view_scale; }
@@ -127,7 +127,8 @@ ViewLayout view_layout(const std::vector<ViewLabel>& labels, const FrameInfo& in
     for (const Arrow& arrow : gizmos.arrows)
         if (const auto tip = project_to_pixel(info, arrow.origin + arrow.length * glm::normalize(arrow.direction)))
             layout.tips.push_back(*tip);
-    for (const ViewLabel& label : labels) layout.labels.push_back({joined(label.parts, label.numbers ? " / " : ""), label.rect});
+    for (const ViewLabel& label : labels)
+        layout.labels.push_back({joined(label.parts, label.numbers ? " / " : ""), label.rect});
     return layout;
 }
 

@@ -45,7 +45,8 @@ std::optional<Legend> legend(const LabState& state, const FrameInfo& info, const
         return l;
     }
     float widest = 0.0f;
-    for (const VectorStyle& s : l.styles) widest = std::max(widest, text_width(std::string(s.label) + "  " + s.meaning));
+    for (const VectorStyle& s : l.styles)
+        widest = std::max(widest, text_width(std::string(s.label) + "  " + s.meaning));
     const float top = bottom - l.line * float(l.styles.size());
     for (std::size_t i = 0; i < l.styles.size(); ++i) l.entries.emplace_back(left, top + l.line * float(i));
     l.min = ImVec2(left - pad, top - pad);

@@ -7,8 +7,7 @@
 namespace shadelab {
 
 // text at its top-left corner, ringed by a halo halo points wide.
-void draw_haloed_text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* text,
-                      float halo);
+void draw_haloed_text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* text, float halo);
 void draw_view_box(ImDrawList* list, ImVec2 min, ImVec2 max, float rounding);
 ImU32 view_box_text_color();
 
