@@ -74,6 +74,7 @@ pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 # ui: Dear ImGui over render, with the lesson pane and session over lessons.
 set(UI_SOURCES
   ui/axis_ticks.cpp
+  ui/fitted_widgets.cpp
   ui/gizmos.cpp
   ui/heatmap_legend.cpp
   ui/help_overlay.cpp

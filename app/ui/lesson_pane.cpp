@@ -1,6 +1,7 @@
 #include "ui/lesson_pane.h"
 
 #include "lessons/lesson_parser.h"
+#include "ui/fitted_widgets.h"
 #include "ui/markdown_view.h"
 #include "ui/panel.h"
 #include "ui/text_style.h"
@@ -8,6 +9,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 
 namespace shadelab {
@@ -41,19 +43,27 @@ void step_strip(LessonPlayer& player, LabState& state) {
     }
 }
 
-// Returns true when the student asks for the next lesson (Next on the last step).
+// Returns true when the student asks for the next lesson (Next on the last step). The three
+// buttons share a line when their labels fit in it, else each takes a line of its own.
 bool navigation(LessonPlayer& player, LabState& state, bool has_next_lesson) {
-    const float third = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
-    ImGui::BeginDisabled(player.step() == 0);
-    if (ImGui::Button("◀ Previous", ImVec2(third, 0))) player.previous(state);
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    if (ImGui::Button("Reset this step", ImVec2(third, 0))) player.reset_step(state);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to this step's own state: camera, pick and every setting.");
-    ImGui::SameLine();
     const bool last = player.step() + 1 == player.step_count();
+    const char* labels[3] = {"◀ Previous", "Reset this step", last && has_next_lesson ? "Next lesson ▶" : "Next ▶"};
+    const float spacing = ImGui::GetStyle().ItemSpacing.x, available = ImGui::GetContentRegionAvail().x;
+    const float third = (available - 2.0f * spacing) / 3.0f;
+    const bool one_line = std::all_of(labels, labels + 3, [&](const char* l) { return button_width(l) <= third; });
+    const ImVec2 size(one_line ? third : available, 0);
+    const auto next_to = [&] {
+        if (one_line) ImGui::SameLine();
+    };
+    ImGui::BeginDisabled(player.step() == 0);
+    if (ImGui::Button(labels[0], size)) player.previous(state);
+    ImGui::EndDisabled();
+    next_to();
+    if (ImGui::Button(labels[1], size)) player.reset_step(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to this step's own state: camera, pick and every setting.");
+    next_to();
     ImGui::BeginDisabled(last && !has_next_lesson);
-    const bool pressed = ImGui::Button(last && has_next_lesson ? "Next lesson ▶" : "Next ▶", ImVec2(third, 0));
+    const bool pressed = ImGui::Button(labels[2], size);
     ImGui::EndDisabled();
     if (pressed && !last) player.next(state);
     return pressed && last;
@@ -131,9 +141,13 @@ void LessonPane::open(const std::filesystem::path& file, LabState& state) {
 void LessonPane::lesson_chooser(LabState& state) {
     const std::size_t at = shelf_index(shelf_, player_->lesson().source);
     ImGui::SetNextItemWidth(-1.0f);
-    const std::string preview = at < shelf_.size() ? "Lesson " + std::to_string(at + 1) + " of " +
-                                                         std::to_string(shelf_.size()) + "  ·  choose another"
-                                                   : "Choose a lesson";
+    const std::string count = "Lesson " + std::to_string(at + 1) + " of " + std::to_string(shelf_.size());
+    const std::string longer = count + "  ·  choose another";
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() -
+                       2.0f * ImGui::GetStyle().FramePadding.x;
+    const std::string preview = at >= shelf_.size()                             ? "Choose a lesson"
+                                : ImGui::CalcTextSize(longer.c_str()).x <= room ? longer
+                                                                                : count;
     if (ImGui::BeginCombo("##lessons", preview.c_str())) {
         for (std::size_t i = 0; i < shelf_.size(); ++i)
             if (ImGui::Selectable((std::to_string(i + 1) + ". " + shelf_[i].title).c_str(), i == at) && i != at)
@@ -150,7 +164,14 @@ void LessonPane::update(LabState& state, UiState& ui) {
         if (target >= long(player_->step_count()) && next) open(next->file, state);
         else player_->go_to(std::size_t(std::max(0L, target)), state);
     }
+    show_step(ui);
+}
+
+void LessonPane::show_step(UiState& ui) const {
     ui.highlight = player_->current().highlight;
+    ui.task_keys.clear();
+    if (const Task* task = player_->current().check ? std::get_if<Task>(&*player_->current().check) : nullptr)
+        for (const Requirement& r : task->requirements) ui.task_keys.push_back(r.key);
 }
 
 void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFonts& fonts) {
@@ -197,7 +218,7 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
         ImGui::PopFont();
         note_text(step.teacher_notes.c_str());
     }
-    ui.highlight = player_->current().highlight;
+    show_step(ui);
 }
 
 }  // namespace shadelab

@@ -35,6 +35,8 @@ private:
     void open(const std::filesystem::path& file, LabState& state);  // another lesson, where it was left
     void lesson_chooser(LabState& state);
     const ShelfEntry* next_lesson() const;
+    // Points the panel at what the current step is about: its highlight and what its task checks.
+    void show_step(UiState& ui) const;
 
     std::unique_ptr<LessonPlayer> player_;
     LessonOptions options_;

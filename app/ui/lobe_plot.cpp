@@ -93,7 +93,7 @@ void legend_row(const char* text, ImU32 color, float thickness) {
     ImGui::GetWindowDrawList()->AddLine(ImVec2(p.x, p.y + font * 0.55f), ImVec2(p.x + font * 1.6f, p.y + font * 0.55f),
                                         color, thickness);
     ImGui::SetCursorScreenPos(ImVec2(p.x + font * 2.0f, p.y));
-    ImGui::TextUnformatted(text);
+    ImGui::TextWrapped("%s", text);
 }
 
 std::string pick_caption(const LabState& state, float theta_phong, float theta_blinn) {

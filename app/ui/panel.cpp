@@ -1,9 +1,10 @@
-// The side panel, top to bottom: warnings; the readout at the pick (readout_view); shading and
-// lighting with the lobe plot (lobe_plot); viewer and space, with the formulas and the cost of
-// the chosen space; the model (scale with a uniform lock, rotation, translation); the normal
-// transform (matrix_view); light and material; mesh; camera; overlays, whose heatmap colour bar
-// and split divider are drawn over the 3D view (heatmap_legend); the classic mistakes.
-// At the end, the text styles the sections share (panel.h).
+// The side panel, top to bottom: warnings; the readout at the pick (readout_view), pinned at the
+// top unless the student unpins it; then, scrolling: shading and lighting with the lobe plot
+// (lobe_plot); viewer and space, with the formulas and the cost of the chosen space; the model
+// (scale with a uniform lock, rotation, translation); the normal transform (matrix_view); light
+// and material; mesh; camera; overlays, whose heatmap colour bar and split divider are drawn over
+// the 3D view (heatmap_legend); the classic mistakes; the view (theme, antialiasing). Labels that
+// do not fit the panel's width go on their own line (fitted_widgets).
 #include "ui/panel.h"
 
 #include "core/lighting.h"
@@ -11,6 +12,7 @@
 #include "core/space_costs.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
+#include "ui/fitted_widgets.h"
 #include "ui/lobe_plot.h"
 #include "ui/matrix_view.h"
 #include "ui/param_widgets.h"
@@ -22,6 +24,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <variant>
 
 namespace shadelab {
@@ -190,7 +193,7 @@ void vec3_slider(LabState& s, PanelState& panel, const char* name, const char* l
     const Param* p = find_param(name);
     glm::vec3& v = std::get<Vec3Access>(p->access)(s);
     const glm::vec3 before = v;
-    const bool changed = ImGui::SliderFloat3(label, &v.x, -shown_range, shown_range, format);
+    const bool changed = ImGui::SliderFloat3(fitted_label(label).c_str(), &v.x, -shown_range, shown_range, format);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\nctrl+click to type a value in [%g, %g]", p->meaning.c_str(), double(p->min),
                           double(p->max));
@@ -212,7 +215,7 @@ const char* scale_status(const LabState& s) {
 
 void model_group(LabState& s, PanelState& panel) {
     vec3_slider(s, panel, "scale", "Scale", 3.0f, "%.2f", panel.uniform_scale);
-    ImGui::Checkbox("uniform (x = y = z)", &panel.uniform_scale);
+    fitted_checkbox("uniform (x = y = z)", &panel.uniform_scale);
     note_text(scale_status(s));
     vec3_slider(s, panel, "rotate", "Rotate °", 180.0f, "%.0f");
     vec3_slider(s, panel, "translate", "Translate", 3.0f, "%.2f");
@@ -221,10 +224,12 @@ void model_group(LabState& s, PanelState& panel) {
         s.rotate = s.translate = glm::vec3(0.0f);
     }
     ImGui::SameLine();
-    ImGui::TextDisabled("M = T R S;  ctrl+click a slider to type");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("M = T R S;  ctrl+click a slider to type");
+    ImGui::PopStyleColor();
 }
 
-// --- Light, mesh, camera, overlays, mistakes ----------------------------------------------------
+// --- Light, mesh, camera, overlays, mistakes, view ----------------------------------------------
 
 void light_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "light.attach", "Light on");
@@ -251,7 +256,8 @@ void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
         ImGui::EndCombo();
     }
     frame_if_highlighted(panel, "mesh");
-    if (ImGui::InputTextWithHint("##obj", "path/to/model.obj, then Enter", &ui.obj_path_field,
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::InputTextWithHint("##obj", "an .obj file, then Enter", &ui.obj_path_field,
                                  ImGuiInputTextFlags_EnterReturnsTrue))
         s.mesh = ui.obj_path_field;
     param_widget(s, panel, "tessellation", "Tessellation");
@@ -285,7 +291,7 @@ void overlays_group(LabState& s, PanelState& panel) {
 
 // A switch with its one-line explanation of what goes wrong; returns the new value.
 bool mistake_switch(PanelState& panel, bool on, const char* label, const char* why, const char* param = "") {
-    ImGui::Checkbox(label, &on);
+    fitted_checkbox(label, &on);
     frame_if_highlighted(panel, param);
     ImGui::Indent();
     note_text(why);
@@ -314,6 +320,29 @@ void mistakes_group(LabState& s, PanelState& panel) {
         panel, s.space == Space::Clip, "lighting in clip space",
         "The projection is not affine: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
     if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
+}
+
+// How the window looks (the UI state, never a lab parameter): the theme and the antialiasing.
+void view_group(UiState& ui) {
+    ImGui::TextUnformatted("Theme");
+    int theme = int(ui.theme);
+    for (std::size_t i = 0; i < theme_names().size(); ++i) {
+        if (i > 0) same_line_if_fits(radio_button_width(theme_names()[i].c_str()));
+        ImGui::RadioButton(theme_names()[i].c_str(), &theme, int(i));
+    }
+    ui.theme = Theme(theme);
+    fitted_checkbox("antialiasing (multisampled edges)", &ui.antialiasing);
+    fitted_checkbox("readout pinned at the top", &ui.panel.readout_pinned);
+}
+
+// On the readout's header, at its right: keep it at the top of the panel, or let it scroll.
+void pin_button(PanelState& panel) {
+    const char* label = panel.readout_pinned ? "unpin" : "pin";
+    ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - button_width(label));
+    if (ImGui::SmallButton(label)) panel.readout_pinned = !panel.readout_pinned;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(panel.readout_pinned ? "Let the readout scroll with the rest of the panel"
+                                               : "Keep the readout at the top while the panel scrolls");
 }
 
 }  // namespace
@@ -352,55 +381,121 @@ void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const
     ImGui::End();
 }
 
+namespace {
+
+// What each group draws, in the order of panel_groups().
+using GroupBody = void (*)(LabState&, UiState&, const FrameInfo&, const UiFonts&);
+const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
+    static const std::vector<std::pair<PanelGroup, GroupBody>> list{
+        {{kReadoutGroup, {"pick.active", "pick.position"}, true},
+         [](LabState& s, UiState&, const FrameInfo& info, const UiFonts& fonts) { draw_readout(s, info, fonts); }},
+        {{"Shading and lighting",
+          {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"},
+          true},
+         [](LabState& s, UiState& ui, const FrameInfo& info, const UiFonts&) { shading_group(s, ui.panel, info); }},
+        {{"Viewer and space", {"viewer", "space"}, true},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { space_group(s, ui.panel); }},
+        {{"Model", {"scale", "rotate", "translate"}, true},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { model_group(s, ui.panel); }},
+        {{"Normal transform", {"normal_transform"}, true},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts& fonts) {
+             draw_normal_transform(s, ui.panel, fonts);
+         }},
+        {{"Light and material",
+          {"light.attach", "light.position", "light.color", "material.color", "material.ka", "material.kd",
+           "material.ks"},
+          false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { light_group(s, ui.panel); }},
+        {{"Mesh", {"mesh", "tessellation"}, false},
+         [](LabState& s, UiState& ui, const FrameInfo& info, const UiFonts&) { mesh_group(s, ui, info); }},
+        {{"Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { camera_group(s, ui.panel); }},
+        {{"Overlays",
+          {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
+           "show.split_position"},
+          false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
+        {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { mistakes_group(s, ui.panel); }},
+        {{"View", {}, false}, [](LabState&, UiState& ui, const FrameInfo&, const UiFonts&) { view_group(ui); }},
+    };
+    return list;
+}
+
+// The group's header (opened once when a new step points at it) and, when open, its body.
+void draw_group(const PanelGroup& group, GroupBody body, bool highlight_changed, LabState& s, UiState& ui,
+                const FrameInfo& info, const UiFonts& fonts) {
+    const bool pointed_at = points_at(group, ui.panel.highlight);
+    if (highlight_changed && pointed_at) ImGui::SetNextItemOpen(true);  // once: the student may close it again
+    if (pointed_at) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
+    const bool readout = group.title == std::string(kReadoutGroup);
+    ImGuiTreeNodeFlags flags = group.open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+    if (readout) flags |= ImGuiTreeNodeFlags_AllowItemOverlap;  // the pin button sits on the header
+    const bool open = ImGui::CollapsingHeader(group.title, flags);
+    if (pointed_at) ImGui::PopStyleColor();
+    if (readout) pin_button(ui.panel);
+    if (open) body(s, ui, info, fonts);
+}
+
+}  // namespace
+
+bool points_at(const PanelGroup& group, const std::vector<std::string>& highlight) {
+    for (const std::string& key : highlight)
+        if (std::find(group.keys.begin(), group.keys.end(), key) != group.keys.end() ||
+            (group.title == std::string(kReadoutGroup) && key.rfind("readout.", 0) == 0))
+            return true;
+    return false;
+}
+
+const std::vector<PanelGroup>& panel_groups() {
+    static const std::vector<PanelGroup> list = [] {
+        std::vector<PanelGroup> about;
+        for (const auto& [group, body] : groups()) about.push_back(group);
+        return about;
+    }();
+    return list;
+}
+
 void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, const UiFonts& fonts) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
     ImGui::Begin("ShadeLab", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());
     if (!info.mesh_error.empty()) warning_box(info.mesh_error.c_str());
     PanelState& panel = ui.panel;
-    const bool highlight_changed = ui.highlight != panel.highlight;
-    if (highlight_changed) {  // a new step: open its groups, bring its first control into view
+    const bool highlight_changed = ui.highlight != panel.highlight || ui.task_keys != panel.task_keys;
+    if (highlight_changed) {  // a new step: open its groups, bring the first control its task names into view
         panel.highlight = ui.highlight;
-        panel.scroll_to_highlight = true;
+        panel.task_keys = ui.task_keys;
+        for (const std::string& key : ui.task_keys)
+            if (std::find(panel.highlight.begin(), panel.highlight.end(), key) == panel.highlight.end())
+                panel.highlight.push_back(key);  // what a task checks is framed too
+        panel.scroll_to = panel.task_keys.empty() ? panel.highlight : panel.task_keys;
     }
-    const auto group = [&](const char* title, std::initializer_list<const char*> keys, bool open_at_first) {
-        const bool wanted = std::any_of(keys.begin(), keys.end(),
-                                        [&](const char* k) { return is_highlighted(panel, k); });
-        if (highlight_changed && wanted) ImGui::SetNextItemOpen(true);  // once: the student may close it again
-        if (wanted) ImGui::PushStyleColor(ImGuiCol_Text, palette().highlight);
-        const bool open = ImGui::CollapsingHeader(title, open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
-        if (wanted) ImGui::PopStyleColor();
-        return open;
-    };
-    if (group("Readout at the pick", {"pick.active", "pick.position"}, true)) draw_readout(s, info, fonts);
-    if (group("Shading and lighting",
-              {"shading", "lighting", "exponent", "blinn_exponent", "blinn_match", "show.lobe_plot"}, true))
-        shading_group(s, panel, info);
-    if (group("Viewer and space", {"viewer", "space"}, true)) space_group(s, panel);
-    if (group("Model", {"scale", "rotate", "translate"}, true)) model_group(s, panel);
-    if (group("Normal transform", {"normal_transform"}, true)) draw_normal_transform(s, panel, fonts);
-    if (group("Light and material",
-              {"light.attach", "light.position", "light.color", "material.color", "material.ka", "material.kd",
-               "material.ks"},
-              false))
-        light_group(s, panel);
-    if (group("Mesh", {"mesh", "tessellation"}, false)) mesh_group(s, ui, info);
-    if (group("Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false))
-        camera_group(s, panel);
-    if (group("Overlays",
-              {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
-               "show.split_position"},
-              false))
-        overlays_group(s, panel);
-    if (group("Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false))
-        mistakes_group(s, panel);
+    const auto& all = groups();
+    // The readout, pinned, stays at the top (at most about half the panel, scrolling on its own),
+    // and the other groups scroll below it.
+    if (panel.readout_pinned) {
+        const float most = 0.5f * ImGui::GetContentRegionAvail().y;
+        const float height = std::clamp(panel.readout_height, ImGui::GetFrameHeightWithSpacing(), most);
+        ImGui::BeginChild("##readout", ImVec2(0.0f, height));
+        ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
+        draw_group(all.front().first, all.front().second, highlight_changed, s, ui, info, fonts);
+        ImGui::PopItemWidth();
+        panel.readout_height = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y;
+        ImGui::EndChild();
+    }
+    ImGui::BeginChild("##controls");
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
+    for (std::size_t i = panel.readout_pinned ? 1 : 0; i < all.size(); ++i)
+        draw_group(all[i].first, all[i].second, highlight_changed, s, ui, info, fonts);
     ImGui::PopItemWidth();
+    ImGui::EndChild();
     ImGui::End();
+    panel.scroll_to.clear();  // a control not drawn (its group closed) is not scrolled to later
 }
 
 }  // namespace shadelab

@@ -6,7 +6,23 @@
 #include "ui/side_pane.h"
 #include "ui/ui_state.h"
 
+#include <string>
+#include <vector>
+
 namespace shadelab {
+
+// The panel's groups, top to bottom: the title of its header, the parameters it holds (a lesson
+// step that highlights one opens it), and whether it is open at first.
+struct PanelGroup {
+    const char* title;
+    std::vector<std::string> keys;
+    bool open_at_first;
+};
+inline constexpr const char* kReadoutGroup = "Readout at the pick";  // the first; it can be pinned
+const std::vector<PanelGroup>& panel_groups();
+// Whether a step with this highlight (its highlight and what its task checks) points at the group,
+// which then opens: one of the group's parameters, or for the readout a readout value.
+bool points_at(const PanelGroup& group, const std::vector<std::string>& highlight);
 
 // The widths in ImGui points of the panel (right) and the side pane (left), 0 when hidden: their
 // design widths grown with the font (UI scale), both narrowed in a window too small for them.

@@ -1,6 +1,7 @@
 #include "ui/param_widgets.h"
 
 #include "core/overloaded.h"
+#include "ui/fitted_widgets.h"
 #include "ui/theme.h"
 
 #include <algorithm>
@@ -34,7 +35,7 @@ bool param_widget(LabState& state, PanelState& panel, const char* name, const ch
             ImGui::TextUnformatted(shown);
             tooltip(*p);
             for (std::size_t i = 0; i < p->words.size(); ++i) {
-                if (i > 0) ImGui::SameLine();
+                if (i > 0) same_line_if_fits(radio_button_width(p->words[i].c_str()));
                 if (ImGui::RadioButton(p->words[i].c_str(), &value, int(i))) any = true;
                 tooltip(*p);
             }
@@ -42,19 +43,19 @@ bool param_widget(LabState& state, PanelState& panel, const char* name, const ch
             return any;
         },
         [&](const BoolAccess& a) {
-            const bool c = ImGui::Checkbox(shown, &a(state));
+            const bool c = fitted_checkbox(shown, &a(state));
             tooltip(*p);
             return c;
         },
         [&](const FloatAccess& a) {
             const ImGuiSliderFlags flags = is_logarithmic(*p) ? ImGuiSliderFlags_Logarithmic : 0;
-            const bool c = ImGui::SliderFloat(shown, &a(state), p->min, p->max, "%.3g",
+            const bool c = ImGui::SliderFloat(fitted_label(shown).c_str(), &a(state), p->min, p->max, "%.3g",
                                               flags | ImGuiSliderFlags_AlwaysClamp);
             tooltip(*p);
             return c;
         },
         [&](const IntAccess& a) {
-            const bool c = ImGui::SliderInt(shown, &a(state), int(p->min), int(p->max), "%d",
+            const bool c = ImGui::SliderInt(fitted_label(shown).c_str(), &a(state), int(p->min), int(p->max), "%d",
                                             ImGuiSliderFlags_AlwaysClamp);
             tooltip(*p);
             return c;
@@ -62,9 +63,10 @@ bool param_widget(LabState& state, PanelState& panel, const char* name, const ch
         [&](const Vec3Access& a) {
             glm::vec3& v = a(state);
             bool c = false;
-            if (p->type == ParamType::Color) c = ImGui::ColorEdit3(shown, &v.x, ImGuiColorEditFlags_Float);
+            const std::string fitted = fitted_label(shown);
+            if (p->type == ParamType::Color) c = ImGui::ColorEdit3(fitted.c_str(), &v.x, ImGuiColorEditFlags_Float);
             else
-                c = ImGui::DragFloat3(shown, &v.x, (p->max - p->min) / 1000.0f, p->min, p->max, "%.2f",
+                c = ImGui::DragFloat3(fitted.c_str(), &v.x, (p->max - p->min) / 1000.0f, p->min, p->max, "%.2f",
                                       ImGuiSliderFlags_AlwaysClamp);
             tooltip(*p);
             return c;
@@ -88,9 +90,12 @@ bool is_highlighted(const PanelState& panel, std::string_view name) {
 
 void frame_if_highlighted(PanelState& panel, std::string_view name) {
     if (!is_highlighted(panel, name)) return;
-    if (panel.scroll_to_highlight) {
-        if (!ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.25f);
-        panel.scroll_to_highlight = false;
+    if (std::find(panel.scroll_to.begin(), panel.scroll_to.end(), name) != panel.scroll_to.end()) {
+        const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+        const bool whole = ImGui::IsRectVisible(min, ImVec2(min.x + 1, min.y + 1)) &&
+                           ImGui::IsRectVisible(ImVec2(max.x - 1, max.y - 1), max);
+        if (!whole) ImGui::SetScrollHereY(0.25f);
+        panel.scroll_to.clear();  // the first one met, once
     }
     const float pad = ImGui::GetStyle().ItemSpacing.y * 0.5f + 1.0f;
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();

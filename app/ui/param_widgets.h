@@ -17,7 +17,7 @@ bool param_widget(LabState& state, PanelState& panel, const char* name, const ch
 
 bool is_highlighted(const PanelState& panel, std::string_view name);
 // Frames the last item (or group) when name is highlighted, for widgets drawn without param_widget;
-// the first one framed after a change of highlight is scrolled into view.
+// the first one of panel.scroll_to met after a change of highlight is scrolled into view.
 void frame_if_highlighted(PanelState& panel, std::string_view name);
 
 }  // namespace shadelab

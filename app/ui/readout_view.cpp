@@ -4,6 +4,7 @@
 
 #include "core/lighting.h"
 #include "ui/gizmos.h"
+#include "ui/fitted_widgets.h"
 #include "ui/imgui_color.h"
 #include "ui/text_style.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -133,9 +135,12 @@ void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
     const LightingTerms& t = r.sample.terms;
     const bool phong = state.lighting == Lighting::Phong;
     ImGui::PushFont(fonts.mono);
-    ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'",
-                fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(), double(lighting_inputs(state).exponent),
-                fixed(t.specular_factor).c_str());
+    ImGui::TextUnformatted(phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'");
+    char numbers[96];  // on the same line when they fit, else under the formula
+    std::snprintf(numbers, sizeof numbers, "= %s^%g = %s", fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(),
+                  double(lighting_inputs(state).exponent), fixed(t.specular_factor).c_str());
+    same_line_if_fits(ImGui::CalcTextSize(numbers).x);
+    ImGui::TextUnformatted(numbers);
     ImGui::PopFont();
 
     note_text("colour = ka·C·Lc + kd·max(0, n·l)·C·Lc");
@@ -213,7 +218,7 @@ void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts
                       "the terms above are lit at this point, as per-pixel shading would light it.");
             if (!begin_table("gouraud", 5)) break;
             const std::pair<const char*, glm::vec3> rows[2] = {{"drawn", r.sample.color},
-                                                               {"per-pixel would be", r.sample.terms.color}};
+                                                               {"per pixel", r.sample.terms.color}};
             for (const auto& [name, color] : rows) {
                 ImGui::TableNextRow();
                 ImGui::TableSetColumnIndex(0);

@@ -23,8 +23,11 @@ enum class Drag { None, Orbit, Pan, MovePick, SplitDivider };
 // What the panel remembers between frames.
 struct PanelState {
     bool uniform_scale = false;          // the Model section's lock: moving one scale slider sets all three
-    std::vector<std::string> highlight;  // UiState::highlight as the panel draws it; when that changes,
-    bool scroll_to_highlight = false;    // its groups open and its first control scrolls into view, once
+    std::vector<std::string> highlight;  // UiState::highlight and task_keys as the panel draws them; when
+    std::vector<std::string> task_keys;  // they change, their groups open and
+    std::vector<std::string> scroll_to;  // the first of these controls met scrolls into view, once
+    bool readout_pinned = true;          // the readout stays at the top while the rest scrolls
+    float readout_height = 0.0f;         // the pinned readout's height in the last frame
 };
 
 // How the view is framed (ui/view_framing.h).
@@ -51,6 +54,7 @@ struct UiState {
     std::vector<KeyPress> keys_pressed;  // filled by the platform, used and cleared by each frame
     int step_request = 0;                // lesson steps to move by (arrows, page up/down); the pane clears it
     std::vector<std::string> highlight;  // parameter names the panel draws attention to (a lesson step's)
+    std::vector<std::string> task_keys;  // what the step's task checks: framed too, and scrolled into view
     PanelState panel;
     Theme theme = Theme::Dark;  // the window may switch it
     bool antialiasing = true;   // multisampled view (render/multisample_target.h)

@@ -2,6 +2,7 @@
 // state a student saves must not depend on what the panel happened to show.
 #include "core/params.h"
 #include "platform/headless_lab.h"
+#include "ui/panel.h"
 
 #include <gtest/gtest.h>
 #include <imgui_internal.h>
@@ -9,18 +10,6 @@
 using namespace shadelab;
 
 namespace {
-
-// The titles of the panel's collapsing headers (ui/panel.cpp).
-const std::vector<std::string> kGroups{"Readout at the pick",
-                                       "Shading and lighting",
-                                       "Viewer and space",
-                                       "Model",
-                                       "Normal transform",
-                                       "Light and material",
-                                       "Mesh",
-                                       "Camera",
-                                       "Overlays",
-                                       "Classic mistakes"};
 
 // A state that gives every group something to draw, and one that the panel could be tempted to
 // tidy: α' is matched to α, while the state's own α' is something else.
@@ -56,16 +45,29 @@ TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
     ImGuiWindow* panel = ImGui::FindWindowByName("ShadeLab");
     ASSERT_TRUE(panel) << "no panel window";
 
-    // Draws two frames with exactly the groups for which open(title) holds; returns the content's height.
+    // The groups' headers live in the panel's child windows (the pinned readout, the controls),
+    // which keep their open state.
+    const auto children = [&] {
+        std::vector<ImGuiWindow*> list;
+        for (ImGuiWindow* window : GImGui->Windows)
+            if (window->ParentWindow == panel) list.push_back(window);
+        return list;
+    };
+    ASSERT_FALSE(children().empty()) << "the panel has no child windows";
+    // Draws two frames with exactly the groups for which open(title) holds; returns the contents' height.
     const auto draw_with = [&](const auto& open) {
-        for (const std::string& title : kGroups)
-            panel->StateStorage.SetInt(ImHashStr(title.c_str(), 0, panel->ID), open(title));
+        for (ImGuiWindow* child : children())
+            for (const PanelGroup& group : panel_groups())
+                child->StateStorage.SetInt(ImHashStr(group.title, 0, child->ID), open(group.title));
         draw();
         draw();
-        return panel->DC.CursorMaxPos.y - panel->DC.CursorStartPos.y;
+        float height = 0.0f;
+        for (ImGuiWindow* child : children()) height += child->DC.CursorMaxPos.y - child->DC.CursorStartPos.y;
+        return height;
     };
     const float all_closed = draw_with([](const std::string&) { return false; });
-    for (const std::string& group : kGroups) {
+    for (const PanelGroup& panel_group : panel_groups()) {
+        const std::string group = panel_group.title;
         SCOPED_TRACE("only \"" + group + "\" open");
         EXPECT_GT(draw_with([&](const std::string& title) { return title == group; }), all_closed)
             << "the group did not open: is \"" << group << "\" still a title of the panel?";
