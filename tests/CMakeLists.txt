@@ -50,6 +50,7 @@ shadelab_test_binary(render_tests render
     test_shader_errors.cpp
     test_text_fits.cpp
     test_uniforms.cpp
+    test_view_layout.cpp
   LINKS shadelab_platform)
 shadelab_test_binary(cli_tests cli
   SOURCES
