@@ -87,6 +87,8 @@ void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
 }
 
 // The split view's captions: where each goes (ImGui points), or nothing when it does not fit.
+constexpr float kGripHalfWidth = 5.0f;  // design points: the divider's grip, the widest part of it
+
 struct SplitCaption {
     const char* text;
     ImVec2 at;
@@ -149,10 +151,14 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
     }
 }
 
-std::vector<Rect> split_caption_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+std::vector<Rect> split_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     std::vector<Rect> rects;
     if (!state.show.split) return rects;
     const float ui = design_scale(fonts.text->FontSize);
+    const ViewRect view = view_rect(info);
+    const float x = split_divider_x(state, info.view) / info.pixels_per_point;
+    rects.push_back(
+        to_pixels(ImVec2(x - kGripHalfWidth * ui, view.top), ImVec2(x + kGripHalfWidth * ui, view.bottom), info));
     for (const SplitCaption& c : split_captions(state, info, fonts)) {
         const ImVec2 size = fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, c.text);
         rects.push_back(to_pixels(ImVec2(c.at.x - 5 * ui, c.at.y - 3 * ui),
@@ -170,8 +176,8 @@ void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFo
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);
     const float middle = (view.top + view.bottom) * 0.5f;
-    list->AddRectFilled(ImVec2(x - 5.0f * ui, middle - 18.0f * ui), ImVec2(x + 5.0f * ui, middle + 18.0f * ui), line,
-                        3.0f * ui);  // the grip: drag it
+    list->AddRectFilled(ImVec2(x - kGripHalfWidth * ui, middle - 18.0f * ui),
+                        ImVec2(x + kGripHalfWidth * ui, middle + 18.0f * ui), line, 3.0f * ui);  // the grip: drag it
     for (const SplitCaption& c : split_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text);
 }
 

@@ -12,8 +12,9 @@ namespace shadelab {
 std::optional<Rect> heatmap_legend_rect(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
-// Where the split view's captions are (framebuffer pixels); none without the split view.
-std::vector<Rect> split_caption_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
+// Where the split view's divider (its line and grip) and its captions are, for the labels to keep
+// off (framebuffer pixels); none without the split view.
+std::vector<Rect> split_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
 }  // namespace shadelab

@@ -130,7 +130,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     draw_view(state, gizmos, destination);
 
     std::vector<Rect> obstacles = legends;
-    for (const Rect& r : split_caption_rects(state, info_, fonts)) obstacles.push_back(r);
+    for (const Rect& r : split_divider_rects(state, info_, fonts)) obstacles.push_back(r);
     const std::vector<ViewLabel> labels = place_view_labels(state, info_, gizmos, fonts, obstacles);
     info_.layout = view_layout(labels, info_, gizmos);
     draw_view_labels(labels, info_, fonts);
