@@ -44,6 +44,7 @@ shadelab_test_binary(render_tests render
     test_lab_view.cpp
     test_markdown_blocks.cpp
     test_markdown_view.cpp
+    test_mode_caption.cpp
     test_overlays.cpp
     test_panel.cpp
     test_shader_contract.cpp
