@@ -15,17 +15,16 @@
 #include "lessons/lesson_parser.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
+#include "render/shipped_lessons.h"
 #include "ui/panel.h"
 
 #include <gtest/gtest.h>
 #include <imgui_internal.h>
 
-#include <filesystem>
 #include <map>
 #include <sstream>
 
 using namespace shadelab;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -38,14 +37,6 @@ const Setting kSettings[] = {{1024, 1.0f, "1024_wide_UI_1"}, {1920, 2.0f, "1920_
 
 // Tall enough for the panel with every group open, at these UI scales.
 int tall_height(float ui_scale) { return int(4200.0f * ui_scale); }
-
-std::vector<std::string> lesson_files() {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(fs::path(SHADELAB_SOURCE_DIR) / "lessons"))
-        if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 // Every group of the panel open: the open state of a header lives in the window it is drawn in,
 // keyed by its title (the readout's child window, or the controls' one).
@@ -190,11 +181,9 @@ TEST(TextFitsCheck, FindsALabelPastTheWindowsEdge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, TextFits,
-                         ::testing::Combine(::testing::ValuesIn(lesson_files()), ::testing::ValuesIn(kSettings)),
+                         ::testing::Combine(::testing::ValuesIn(test::shipped_lesson_files()),
+                                            ::testing::ValuesIn(kSettings)),
                          [](const ::testing::TestParamInfo<TextFits::ParamType>& param) {
-                             std::string name = fs::path(std::get<0>(param.param)).stem().string() + "_" +
-                                                std::get<1>(param.param).name;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
+                             return test::lesson_test_name(std::get<0>(param.param)) + "_" +
+                                    std::get<1>(param.param).name;
                          });

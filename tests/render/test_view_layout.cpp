@@ -4,6 +4,7 @@
 // overlap. The frames are drawn without antialiasing: it changes no layout, and it is faster.
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
+#include "render/shipped_lessons.h"
 
 #include <gtest/gtest.h>
 
@@ -17,14 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const glm::ivec2 kSizes[] = {{1024, 768}, {1280, 720}, {1440, 900}, {1920, 1080}};
-
-std::vector<std::string> lesson_files() {
-    std::vector<std::string> files;
-    for (const auto& entry : fs::directory_iterator(fs::path(SHADELAB_SOURCE_DIR) / "lessons"))
-        if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 std::string describe(const Rect& r) {
     std::ostringstream text;
@@ -98,11 +91,10 @@ TEST(ViewLayoutCheck, FindsATipOutsideAndLabelsThatOverlap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, ViewLayoutOfEveryStep,
-                         ::testing::Combine(::testing::ValuesIn(lesson_files()), ::testing::ValuesIn(kSizes)),
+                         ::testing::Combine(::testing::ValuesIn(test::shipped_lesson_files()),
+                                            ::testing::ValuesIn(kSizes)),
                          [](const ::testing::TestParamInfo<ViewLayoutOfEveryStep::ParamType>& param) {
-                             std::string name = fs::path(std::get<0>(param.param)).stem().string();
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              const glm::ivec2 size = std::get<1>(param.param);
-                             return name + "_" + std::to_string(size.x) + "x" + std::to_string(size.y);
+                             return test::lesson_test_name(std::get<0>(param.param)) + "_" + std::to_string(size.x) +
+                                    "x" + std::to_string(size.y);
                          });
