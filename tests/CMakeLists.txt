@@ -40,6 +40,7 @@ shadelab_test_binary(core_tests core
 shadelab_test_binary(render_tests render
   SOURCES
     test_agreement.cpp
+    test_axis_ticks.cpp
     test_heatmap.cpp
     test_lab_view.cpp
     test_markdown_blocks.cpp
