@@ -10,7 +10,8 @@ namespace shadelab::test {
 
 inline std::vector<std::string> shipped_lesson_files() {
     std::vector<std::string> files;
-    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons"))
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(SHADELAB_SOURCE_DIR) / "lessons"))
         if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     return files;
