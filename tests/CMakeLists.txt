@@ -43,6 +43,7 @@ shadelab_test_binary(render_tests render
     test_axis_ticks.cpp
     test_heatmap.cpp
     test_lab_view.cpp
+    test_label_layout.cpp
     test_markdown_blocks.cpp
     test_markdown_view.cpp
     test_mode_caption.cpp
