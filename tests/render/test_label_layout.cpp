@@ -22,10 +22,10 @@ std::string text(const LabelRequest& label) {
 
 TEST(LabelLayout, ArrowsAlongEachOtherShareOneLabelWithAnEqualsSign) {
     const glm::vec3 up(0.0f, 1.0f, 0.0f), right(1.0f, 0.0f, 0.0f);
-    const std::vector<LabelRequest> merged =
-        merge_coincident({arrow_label("n", {100, 100}, up), arrow_label("h", {101, 100}, up),
-                          arrow_label("l", {200, 100}, right), arrow_label("v", {200, 101}, glm::vec3(0, 0, 1))},
-                         5.0f);
+    const std::vector<LabelRequest> merged = merge_coincident(
+        {arrow_label("n", {100, 100}, up), arrow_label("h", {101, 100}, up), arrow_label("l", {200, 100}, right),
+         arrow_label("v", {200, 101}, glm::vec3(0, 0, 1))},
+        5.0f);
     ASSERT_EQ(merged.size(), 2u);
     EXPECT_EQ(text(merged[0]), "n = h");  // the same way
     EXPECT_EQ(text(merged[1]), "l, v");   // only meeting on screen
