@@ -40,16 +40,22 @@ shadelab_test_binary(core_tests core
 shadelab_test_binary(render_tests render
   SOURCES
     test_agreement.cpp
+    test_axis_ticks.cpp
     test_gizmos.cpp
     test_heatmap.cpp
     test_lab_view.cpp
+    test_label_layout.cpp
     test_markdown_blocks.cpp
     test_markdown_view.cpp
+    test_mode_caption.cpp
     test_overlays.cpp
     test_panel.cpp
     test_shader_contract.cpp
     test_shader_errors.cpp
+    test_step_texts.cpp
+    test_text_fits.cpp
     test_uniforms.cpp
+    test_view_layout.cpp
   LINKS shadelab_platform)
 shadelab_test_binary(cli_tests cli
   SOURCES

@@ -16,6 +16,7 @@ const std::vector<ShaderConstant>& shader_constants() {
         {"OVERLAY_MODE_EMISSIVE", int(OverlayMode::Emissive)},
         {"OVERLAY_MODE_HALO", int(OverlayMode::Halo)},
         {"MAX_LIGHTS", kMaxLights},
+        {"OVERLAY_MODE_OUTLINE", int(OverlayMode::Outline)},
     };
     return constants;
 }

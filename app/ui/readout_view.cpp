@@ -6,6 +6,7 @@
 
 #include "core/lighting.h"
 #include "ui/gizmos.h"
+#include "ui/fitted_widgets.h"
 #include "ui/imgui_color.h"
 #include "ui/text_style.h"
 
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -170,9 +172,12 @@ void terms(const LabState& state, const Readout& r, const UiFonts& fonts) {
     const bool several = r.sample.lights.size() > 1;
     const bool phong = state.lighting == Lighting::Phong;
     ImGui::PushFont(fonts.mono);
-    ImGui::Text("%s = %s^%g = %s", phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α′",
-                fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(), double(lighting_inputs(state).exponent),
-                fixed(t.specular_factor).c_str());
+    ImGui::TextUnformatted(phong ? "S = max(0, r·v)^α" : "S = max(0, n·h)^α'");
+    char numbers[96];  // on the same line when they fit, else under the formula
+    std::snprintf(numbers, sizeof numbers, "= %s^%g = %s", fixed(std::max(0.0f, phong ? t.r_dot_v : t.n_dot_h)).c_str(),
+                  double(lighting_inputs(state).exponent), fixed(t.specular_factor).c_str());
+    same_line_if_fits(ImGui::CalcTextSize(numbers).x);
+    ImGui::TextUnformatted(numbers);
     ImGui::PopFont();
 
     if (several) {
@@ -214,7 +219,7 @@ void swatch(const char* id, glm::vec3 color) {
 std::optional<std::string> gpu_caveat(const LabState& state, const FrameInfo& info) {
     if (state.show.heatmap) return "The view shows the heatmap, so the GPU pixel is its colour, not the lit one.";
     if (!state.show.split || state.normal_transform == NormalTransform::InverseTranspose) return std::nullopt;
-    const auto pixel = project_to_pixel(state, info, info.readout.at.world_position);
+    const auto pixel = project_to_pixel(info, info.readout.at.world_position);
     if (pixel && pixel->x < split_divider_x(state, info.view))
         return "The pick is in the left half of the split view, where the GPU uses M⁻ᵀ, not the chosen transform.";
     return std::nullopt;
@@ -258,7 +263,7 @@ void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts
                       "the terms above are lit at this point, as per-pixel shading would light it.");
             if (!begin_table("gouraud", 5)) break;
             const std::pair<const char*, glm::vec3> rows[2] = {{"drawn", r.sample.color},
-                                                               {"per-pixel would be", r.sample.lit_color}};
+                                                               {"per pixel", r.sample.lit_color}};
             for (const auto& [name, color] : rows) {
                 ImGui::TableNextRow();
                 ImGui::TableSetColumnIndex(0);

@@ -31,6 +31,13 @@ Built gizmos_for(const LabState& state) {
     return {build_gizmos(s, lab->view().info(), mesh), lab->view().info().world_readout};
 }
 
+// The label drawn beside the marker at position, or "" if none.
+std::string marker_label(const Gizmos& g, glm::vec3 position) {
+    for (const Label& label : g.labels)
+        if (label.from == label.world && glm::distance(label.world, position) < 1e-4f) return label.text;
+    return "";
+}
+
 LabState three_lights() {
     LabState s;
     s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
@@ -47,27 +54,27 @@ TEST(Gizmos, OneLightIsMarkedWhereItIsAndLabelledLight) {
     LabState s;
     s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
     const Built b = gizmos_for(s);
-    ASSERT_EQ(b.gizmos.lights.size(), 1u);
-    EXPECT_EQ(b.gizmos.lights[0].label, "light");
-    expect_near(b.gizmos.lights[0].world, s.lights[0].position);
+    ASSERT_EQ(b.gizmos.markers.size(), 1u);
+    expect_near(b.gizmos.markers[0].position, s.lights[0].position);
+    EXPECT_EQ(marker_label(b.gizmos, s.lights[0].position), "light");
     EXPECT_EQ(b.gizmos.arrows.size(), 5u);  // n, l, v, r, h
 }
 
 TEST(Gizmos, EveryLightIsMarkedAndADirectionalOneIsASunWithAnArrow) {
     const LabState s = three_lights();
     const Built b = gizmos_for(s);
-    ASSERT_EQ(b.gizmos.lights.size(), 3u);
-    EXPECT_EQ(b.gizmos.lights[0].label, "light 1");
-    EXPECT_EQ(b.gizmos.lights[1].label, "light 2, directional");
-    EXPECT_EQ(b.gizmos.lights[2].label, "light 3");
-    expect_near(b.gizmos.lights[2].world, s.lights[2].position);
-    EXPECT_EQ(b.gizmos.lights[1].color, s.lights[1].color);
+    ASSERT_EQ(b.gizmos.markers.size(), 3u);
     const glm::vec3 towards = glm::normalize(s.lights[1].position);
     const glm::vec3 sun = s.translate + kSunDistance * towards;  // out from the model's origin
-    expect_near(b.gizmos.lights[1].world, sun);
-    ASSERT_EQ(b.gizmos.arrows.size(), 6u);  // the sun's arrow, then n, l, v, r, h
-    expect_near(b.gizmos.arrows[0].origin, sun);
-    expect_near(glm::normalize(b.gizmos.arrows[0].direction), -towards);
+    EXPECT_EQ(marker_label(b.gizmos, s.lights[0].position), "light 1");
+    EXPECT_EQ(marker_label(b.gizmos, sun), "light 2, directional");
+    EXPECT_EQ(marker_label(b.gizmos, s.lights[2].position), "light 3");
+    expect_near(b.gizmos.markers[1].position, sun);
+    expect_near(b.gizmos.markers[2].position, s.lights[2].position);
+    EXPECT_EQ(b.gizmos.markers[1].color, s.lights[1].color);
+    ASSERT_EQ(b.gizmos.arrows.size(), 6u);  // n, l, v, r, h, then the sun's arrow
+    expect_near(b.gizmos.arrows.back().origin, sun);
+    expect_near(glm::normalize(b.gizmos.arrows.back().direction), -towards);
 }
 
 TEST(Gizmos, LRAndHAreTheSelectedLights) {
@@ -77,7 +84,7 @@ TEST(Gizmos, LRAndHAreTheSelectedLights) {
         const Built b = gizmos_for(s);
         ASSERT_TRUE(b.world_readout.hit);
         const LightSample& light = b.world_readout.sample.lights.at(std::size_t(selected - 1));
-        const std::size_t l = b.gizmos.arrows.size() - 4;  // n, l, v, r, h come last
+        const std::size_t l = 1;  // n, l, v, r, h come first
         expect_near(glm::normalize(b.gizmos.arrows[l].direction), light.l);
         expect_near(glm::normalize(b.gizmos.arrows[l + 2].direction), glm::normalize(light.terms.r));
         expect_near(glm::normalize(b.gizmos.arrows[l + 3].direction), glm::normalize(light.terms.h));
@@ -87,8 +94,8 @@ TEST(Gizmos, LRAndHAreTheSelectedLights) {
 TEST(Gizmos, NoMarkersWithoutTheArrowsOrAPick) {
     LabState s = three_lights();
     s.show.gizmos = false;
-    EXPECT_TRUE(gizmos_for(s).gizmos.lights.empty());
+    EXPECT_TRUE(gizmos_for(s).gizmos.markers.empty());
     s.show.gizmos = true;
     s.pick.active = false;
-    EXPECT_TRUE(gizmos_for(s).gizmos.lights.empty());
+    EXPECT_TRUE(gizmos_for(s).gizmos.markers.empty());
 }
