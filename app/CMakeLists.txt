@@ -11,7 +11,9 @@ set(CORE_SOURCES
   core/lighting.cpp
   core/mesh.cpp
   core/mesh_loading.cpp
+  core/message_text.cpp
   core/obj_loader.cpp
+  core/output_files.cpp
   core/params.cpp
   core/picking.cpp
   core/png_io.cpp

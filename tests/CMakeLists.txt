@@ -26,13 +26,17 @@ target_compile_options(shadelab_test_support PRIVATE ${SHADELAB_WARNINGS})
 
 shadelab_test_binary(core_tests core
   SOURCES
+    test_atomic_file.cpp
     test_camera_control.cpp
     test_lighting.cpp
     test_lobe.cpp
     test_mesh.cpp
+    test_message_text.cpp
     test_obj_loader.cpp
+    test_output_files.cpp
     test_params.cpp
     test_picking.cpp
+    test_read_file.cpp
     test_space_costs.cpp
     test_spaces.cpp
     test_transforms.cpp

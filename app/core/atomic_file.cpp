@@ -1,5 +1,8 @@
 #include "core/atomic_file.h"
 
+#include "core/message_text.h"
+#include "core/read_file.h"
+
 #include <cerrno>
 #include <charconv>
 #include <csignal>
@@ -13,8 +16,12 @@ namespace shadelab {
 
 namespace {
 
-std::string failure(const std::filesystem::path& file, const char* what, int error) {
-    return file.string() + ": cannot write (" + what + "): " + std::strerror(error);
+namespace fs = std::filesystem;
+
+std::string name_of(const fs::path& file) { return escape_controls(file.string()); }
+
+std::string failure(const fs::path& file, const char* what, int error) {
+    return name_of(file) + ": cannot write (" + what + "): " + std::strerror(error);
 }
 
 bool write_all(int fd, std::string_view contents) {
@@ -46,6 +53,8 @@ bool sync_folder(const std::filesystem::path& folder) {
 // six random characters.
 std::string temporary_name_start(const std::filesystem::path& file) { return file.filename().string() + ".tmp-"; }
 constexpr std::string_view kRandomEnd = "-XXXXXX";
+constexpr std::size_t kNameMax = 255;                // bytes in one part of a path (NAME_MAX on Linux)
+constexpr std::size_t kTemporaryExtra = 5 + 10 + 7;  // ".tmp-", a process id, "-XXXXXX"
 
 // The writer's process id in the name of one of file's temporary files, else 0.
 pid_t temporary_writer(std::string_view name, const std::filesystem::path& file) {
@@ -59,6 +68,23 @@ pid_t temporary_writer(std::string_view name, const std::filesystem::path& file)
 }
 
 bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }  // EPERM: another user's
+
+// What stands in the way of replacing file by a rename, if anything: a target that is not a
+// regular file, or a folder that is not there.
+std::optional<std::string> obstacle(const fs::path& file) {
+    if (const auto special = special_file_type(file))
+        return name_of(file) + ": cannot write: it is " + *special +
+               ", not a regular file (ShadeLab only writes regular files, replacing them whole)";
+    const fs::path folder = folder_of(file);
+    std::error_code error;
+    const fs::file_status status = fs::status(folder, error);
+    if (status.type() == fs::file_type::not_found)
+        return name_of(file) + ": cannot write: the folder " + name_of(folder) + " does not exist";
+    if (error) return name_of(file) + ": cannot write: " + name_of(folder) + ": " + error.message();
+    if (status.type() != fs::file_type::directory)
+        return name_of(file) + ": cannot write: " + name_of(folder) + " is not a folder";
+    return std::nullopt;
+}
 
 }  // namespace
 
@@ -74,11 +100,29 @@ void remove_stale_temporaries(const std::filesystem::path& file) {
     }
 }
 
-std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents) {
-    const std::filesystem::path folder = folder_of(file);
-    std::error_code ignored;
-    if (!std::filesystem::is_directory(folder, ignored))
-        return file.string() + ": cannot write: the folder " + folder.string() + " does not exist";
+std::optional<std::string> unwritable_name(const fs::path& file) {
+    for (const fs::path& part : file)
+        if (part.string().size() > kNameMax)
+            return "the name " + in_quotes(part.string()) + " has " + std::to_string(part.string().size()) +
+                   " bytes, more than the " + std::to_string(kNameMax) + " a file system allows";
+    const std::size_t name = file.filename().string().size();
+    if (name + kTemporaryExtra > kNameMax)
+        return "the file name " + in_quotes(file.filename().string()) + " has " + std::to_string(name) +
+               " bytes; at most " + std::to_string(kNameMax - kTemporaryExtra) +
+               " are accepted (it is written through a temporary file of a longer name)";
+    return std::nullopt;
+}
+
+std::optional<std::string> write_file_atomically(const fs::path& requested, std::string_view contents) {
+    // A symbolic link is written through, as a shell would: its target is replaced, the link stays.
+    fs::path file = requested;
+    std::error_code error_code;
+    if (fs::is_symlink(requested, error_code)) {
+        file = fs::weakly_canonical(fs::absolute(requested), error_code);
+        if (error_code) return name_of(requested) + ": cannot write: " + error_code.message();
+    }
+    if (auto blocked = obstacle(file)) return blocked;
+    const fs::path folder = folder_of(file);
     remove_stale_temporaries(file);
     std::string temp = (folder / (temporary_name_start(file) + std::to_string(::getpid()))).string() +
                        std::string(kRandomEnd);

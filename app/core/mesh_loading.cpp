@@ -1,5 +1,7 @@
 #include "core/mesh_loading.h"
 
+#include "core/message_text.h"
+
 namespace shadelab {
 
 ObjLoadResult load_state_mesh(const LabState& state, const std::filesystem::path& base_directory) {
@@ -7,8 +9,8 @@ ObjLoadResult load_state_mesh(const LabState& state, const std::filesystem::path
     const std::filesystem::path path(state.mesh);
     if (path.extension() != ".obj")
         return {std::nullopt,
-                {"mesh: '" + state.mesh +
-                 "' is not accepted: expected sphere, torus, cube, plane, teapot or a path to an .obj file"}};
+                {"mesh: " + in_quotes(state.mesh) +
+                 " is not accepted: expected sphere, torus, cube, plane, teapot or a path to an .obj file"}};
     return load_obj(path.is_absolute() || base_directory.empty() ? path : base_directory / path);
 }
 

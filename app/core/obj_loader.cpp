@@ -3,6 +3,7 @@
 // and a fit into the unit sphere.
 #include "core/obj_loader.h"
 
+#include "core/message_text.h"
 #include "core/read_file.h"
 
 #include <algorithm>
@@ -40,12 +41,6 @@ void split_words(std::string_view s, std::vector<std::string_view>& words) {
     }
 }
 
-// Text from the file, quoted for a message and cut short if long (a binary file is one long line).
-std::string quote(std::string_view s) {
-    constexpr std::size_t kMax = 40;
-    return "'" + std::string(s.substr(0, kMax)) + (s.size() > kMax ? "...'" : "'");
-}
-
 // A decimal number as std::from_chars reads it, with an optional leading '+'. A magnitude too
 // large for a double gives +-infinity (rejected later as not finite), one too small gives 0.
 std::optional<double> parse_number(std::string_view s) {
@@ -78,7 +73,7 @@ struct Corner {
 
 class ObjParser {
 public:
-    explicit ObjParser(const std::string& file) : file_(file) {}
+    explicit ObjParser(const std::string& file) : file_(escape_controls(file)) {}
     void parse_line(std::string_view line, std::size_t number);
     ObjLoadResult finish();
 
@@ -134,7 +129,7 @@ void ObjParser::parse_line(std::string_view line, std::size_t number) {
         ++texcoord_count_;
     } else if (keyword != "o" && keyword != "g" && keyword != "s" && keyword != "usemtl" && keyword != "mtllib" &&
                keyword != "l" && keyword != "p") {
-        error("unknown keyword " + quote(keyword) + " (" + std::string(kKeywords) + ")");
+        error("unknown keyword " + in_quotes(keyword) + " (" + std::string(kKeywords) + ")");
     }
 }
 
@@ -163,9 +158,9 @@ void ObjParser::parse_position() {
     glm::vec3& p = positions_.emplace_back(0.0f);
     // x y z, then optionally w or a vertex colour r g b, which are not used.
     if (!parse_numbers() || numbers_.size() < 3 || numbers_.size() > 7) {
-        error("'v' needs 3 numbers, got " + quote(arguments_) + " (x y z, optionally followed by w or r g b)");
+        error("'v' needs 3 numbers, got " + in_quotes(arguments_) + " (x y z, optionally followed by w or r g b)");
     } else if (!all_finite(3)) {
-        error("'v' coordinates must be finite, got " + quote(arguments_) + " (x y z)");
+        error("'v' coordinates must be finite, got " + in_quotes(arguments_) + " (x y z)");
     } else {
         p = glm::vec3(numbers_[0], numbers_[1], numbers_[2]);
     }
@@ -174,16 +169,16 @@ void ObjParser::parse_position() {
 void ObjParser::parse_normal() {
     glm::vec3& n = normals_.emplace_back(0.0f, 0.0f, 1.0f);
     if (!parse_numbers() || numbers_.size() != 3) {
-        error("'vn' needs 3 numbers, got " + quote(arguments_) + " (x y z)");
+        error("'vn' needs 3 numbers, got " + in_quotes(arguments_) + " (x y z)");
     } else if (!all_finite(3)) {
-        error("'vn' components must be finite, got " + quote(arguments_) + " (x y z)");
+        error("'vn' components must be finite, got " + in_quotes(arguments_) + " (x y z)");
     } else {
         const glm::dvec3 given(numbers_[0], numbers_[1], numbers_[2]);  // double: no overflow
         const double length = glm::length(given);
         if (length > 0.0) {
             n = glm::vec3(given / length);
         } else {
-            error("'vn' " + quote(arguments_) + " has no direction (a normal needs x y z, not all zero)");
+            error("'vn' " + in_quotes(arguments_) + " has no direction (a normal needs x y z, not all zero)");
         }
     }
 }
@@ -225,7 +220,7 @@ std::optional<Corner> ObjParser::parse_corner(std::string_view text) {
     }
     if (position_field.empty() || slashes > 2 || (slashes == 1 && texcoord_field.empty()) ||
         (slashes == 2 && normal_field.empty())) {
-        error("face corner " + quote(text) + " is malformed (" + std::string(kCornerForms) + ")");
+        error("face corner " + in_quotes(text) + " is malformed (" + std::string(kCornerForms) + ")");
         return std::nullopt;
     }
     const std::optional<std::size_t> position = resolve(position_field, positions_.size(), "v");
@@ -246,7 +241,7 @@ std::optional<Corner> ObjParser::parse_corner(std::string_view text) {
 std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t count, const char* kind) {
     const std::optional<long long> index = parse_index(text);
     if (!index) {
-        error(std::string("'") + kind + "' index " + quote(text) + " is not a whole number (" +
+        error(std::string("'") + kind + "' index " + in_quotes(text) + " is not a whole number (" +
               std::string(kCornerForms) + ")");
         return std::nullopt;
     }
@@ -318,7 +313,7 @@ ObjLoadResult parse_obj(std::string_view text, const std::string& file_name_for_
 
 ObjLoadResult load_obj(const std::filesystem::path& path) {
     std::string error;
-    const auto text = read_whole_file(path, "an OBJ file", error);
+    const auto text = read_input_file(path, kObjFile, error);
     if (!text) return {std::nullopt, {error}};
     return parse_obj(*text, path.string());
 }

@@ -2,6 +2,7 @@
 #include "core/params.h"
 
 #include "core/mesh.h"
+#include "core/message_text.h"
 #include "core/overloaded.h"
 
 #include <charconv>
@@ -126,7 +127,7 @@ std::string Param::accepted() const {
 
 std::optional<std::string> Param::parse(LabState& state, std::string_view text) const {
     text = trim(text);
-    const std::string rejected = "'" + std::string(text) + "' is not accepted: expected " + accepted();
+    const std::string rejected = in_quotes(text) + " is not accepted: expected " + accepted();
     const auto in_range = [&](float v) { return v >= min && v <= max; };
     const Overloaded parse_value{
         [&](const EnumAccess& a) -> std::optional<std::string> {
@@ -306,10 +307,10 @@ std::vector<std::string> param_names() {
 std::optional<std::string> apply_assignment(LabState& state, std::string_view assignment) {
     const auto equals = assignment.find('=');
     if (equals == std::string_view::npos)
-        return "'" + std::string(assignment) + "' is not KEY=VALUE (see `shadelab params` for the keys)";
+        return in_quotes(assignment) + " is not KEY=VALUE (see `shadelab params` for the keys)";
     const std::string key(trim(assignment.substr(0, equals)));
     const Param* param = find_param(key);
-    if (!param) return "unknown key '" + key + "' (see `shadelab params` for the accepted keys)";
+    if (!param) return "unknown key " + in_quotes(key) + " (see `shadelab params` for the accepted keys)";
     if (auto error = param->parse(state, assignment.substr(equals + 1))) return key + ": " + *error;
     return std::nullopt;
 }

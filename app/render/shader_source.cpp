@@ -16,7 +16,7 @@ namespace {
 
 std::string read_shader_file(const fs::path& path) {
     std::string error;
-    const auto text = read_whole_file(path, "a shader file", error);
+    const auto text = read_input_file(path, kShaderFile, error);
     if (!text) throw ShaderError(error + " (shader file)");
     return *text;
 }

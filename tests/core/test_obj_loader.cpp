@@ -192,8 +192,8 @@ TEST(ObjLoaderTest, UnreadableFilesSayWhy) {
 TEST(ObjLoaderTest, LongQuotedTextIsCut) {
     const std::vector<std::string> errors = parse_errors(std::string(1000, 'x') + "\nf 1 2 3\n");
     ASSERT_FALSE(errors.empty());
-    EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(40, 'x') +
-                             "...' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
+    EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(80, 'x') +
+                             "…' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
 }
 
 TEST(ObjLoaderTest, LargeGridLoadsInOnePass) {

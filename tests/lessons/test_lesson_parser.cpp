@@ -2,7 +2,7 @@
 // tests/data/lessons/bad/ with its exact errors (file, line, column and message).
 #include "lessons/lesson_parser.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 #include "lessons/lesson_parser.h"
 #include "lessons/lesson_paths.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // are not valid lessons are left out.
 #include "lessons/lesson_shelf.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 

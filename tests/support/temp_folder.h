@@ -13,7 +13,7 @@
 class TempFolder {
 public:
     TempFolder() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "shadelab-lessons-XXXXXX").string();
+        std::string pattern = (std::filesystem::temp_directory_path() / "shadelab-test-XXXXXX").string();
         if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
         path_ = pattern;
     }
