@@ -61,7 +61,8 @@ set(LESSONS_SOURCES
   lessons/step_parser.cpp
   lessons/step_state_parser.cpp
   lessons/suggest.cpp
-  lessons/toml_fields.cpp)
+  lessons/toml_fields.cpp
+  lessons/toml_input.cpp)
 add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
 target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})

@@ -107,6 +107,7 @@ shadelab_test_binary(lessons_tests lessons
     test_progress.cpp
     test_progress_killed.cpp
     test_shipped_lessons.cpp
+    test_untrusted_toml.cpp
   LINKS shadelab_lessons)
 
 # --- Test scripts (tests/scripts/*.script, see tests/scripts/README.md) ------------------------

@@ -1,5 +1,6 @@
 #include "lessons/check_parser.h"
 
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/check_keys.h"
 #include "lessons/suggest.h"
@@ -45,23 +46,24 @@ void fit_to_key(const CheckKey& key, const toml::table& table, const std::string
                 ErrorList& errors) {
     const toml::node& key_node = *table.get("key");
     if ((table.contains("min") || table.contains("max")) && !key.is_number())
-        errors.add(key_node.source(), name + ": '" + r.key + "' is not a number, so min/max do not apply (use equals)");
+        errors.add(key_node.source(),
+                   name + ": " + in_quotes(r.key) + " is not a number, so min/max do not apply (use equals)");
     else if ((r.min && *r.min > key.max()) || (r.max && *r.max < key.min()))
-        errors.add(key_node.source(), name + " can never hold: '" + r.key + "' lies in [" + format_float(key.min()) +
-                                          ", " + format_float(key.max()) + "]");
+        errors.add(key_node.source(), name + " can never hold: " + in_quotes(r.key) + " lies in [" +
+                                          format_float(key.min()) + ", " + format_float(key.max()) + "]");
 
     const toml::node* equals = table.get("equals");
     const auto text = equals ? scalar_text(*equals) : std::nullopt;
     if (!text) return;
     if (!key.allows_equals()) {
         errors.add(equals->source(),
-                   name + ": '" + r.key + "' is a number, so compare it with min and/or max, not equals");
+                   name + ": " + in_quotes(r.key) + " is a number, so compare it with min and/or max, not equals");
         return;
     }
     r.equals = key.text_form(*text);
     if (!r.equals)
-        errors.add(equals->source(), name + ": equals '" + *text + "' is not accepted for '" + r.key + "' (expected " +
-                                         key.accepted() + ")");
+        errors.add(equals->source(), name + ": equals " + in_quotes(*text) + " is not accepted for " +
+                                         in_quotes(r.key) + " (expected " + key.accepted() + ")");
 }
 
 std::optional<Requirement> parse_requirement(const toml::table& table, const std::string& name, ErrorList& errors) {
@@ -87,7 +89,7 @@ std::optional<Requirement> parse_requirement(const toml::table& table, const std
         r.key = *key_name;
         if (const auto key = CheckKey::find(r.key)) fit_to_key(*key, table, name, r, errors);
         else
-            errors.add(table.get("key")->source(), name + ": unknown key '" + r.key + "' (" +
+            errors.add(table.get("key")->source(), name + ": unknown key " + in_quotes(r.key) + " (" +
                                                        did_you_mean(r.key, check_key_names()) +
                                                        "accepted: " + check_keys_accepted() + ")");
     }
@@ -163,7 +165,7 @@ std::optional<Check> parse_check(const toml::table& table, std::size_t step_numb
     if (type == "choice") return parse_question(table, step, errors);
     if (type)
         errors.add(table.get("type")->source(),
-                   "unknown check type '" + *type + "' " + where + " (accepted: task, choice)");
+                   "unknown check type " + in_quotes(*type) + " " + where + " (accepted: task, choice)");
     return std::nullopt;
 }
 

@@ -4,12 +4,13 @@
 
 #include "lessons/step_parser.h"
 #include "lessons/toml_fields.h"
+#include "lessons/toml_input.h"
 
 namespace shadelab {
 
 LessonLoadResult load_lesson(const std::filesystem::path& file) {
     std::string error;
-    const auto text = read_whole_file(file, "a lesson file", error);
+    const auto text = read_input_file(file, kLessonFile, error);
     if (!text) return {std::nullopt, {error}};
     return parse_lesson(*text, file);
 }
@@ -17,13 +18,12 @@ LessonLoadResult load_lesson(const std::filesystem::path& file) {
 LessonLoadResult parse_lesson(std::string_view text, const std::filesystem::path& file) {
     const std::string name = file.string();
     ErrorList errors(name);
-    toml::table root;
-    try {
-        root = toml::parse(text, std::string_view(name));
-    } catch (const toml::parse_error& error) {
-        errors.add(error.source(), "TOML syntax error: " + std::string(error.description()));
+    TomlParse parsed = parse_toml(text, name, kLessonFile);
+    if (!parsed.table) {
+        errors.add(toml::source_region{parsed.at, parsed.at, nullptr}, parsed.error);
         return {std::nullopt, errors.sorted()};
     }
+    const toml::table& root = *parsed.table;
 
     const std::string where = "at the top of the lesson";
     check_fields(root, {"title", "summary", "step"}, where, errors);

@@ -1,6 +1,7 @@
 #include "lessons/lesson_paths.h"
 
 #include "core/mesh.h"
+#include "core/message_text.h"
 #include "core/params.h"
 
 #include <algorithm>
@@ -20,21 +21,26 @@ static bool is_inside(const fs::path& folder, const fs::path& inner) {
     return std::mismatch(folder.begin(), folder.end(), inner.begin(), inner.end()).first == folder.end();
 }
 
-std::optional<std::string> check_lesson_mesh(const fs::path& lesson_file, const std::string& mesh) {
-    if (is_builtin_mesh(mesh)) return std::nullopt;
-    const std::string quoted = "mesh '" + mesh + "'";
-    const fs::path path(mesh);
-    if (path.extension() != ".obj")
-        return quoted + " is not accepted (expected " + find_param("mesh")->accepted() + ")";
-    if (path.has_root_path()) return quoted + " is an absolute path (OBJ paths are relative to the lesson's folder)";
+std::optional<std::string> lesson_file_problem(const fs::path& lesson_file, const fs::path& path,
+                                               const std::string& kind, const std::string& expected) {
+    if (path.has_root_path()) return "is an absolute path (" + kind + " paths are relative to the lesson's folder)";
     std::error_code error;
     const fs::path folder = fs::weakly_canonical(lesson_folder(lesson_file), error);
     const fs::path target = error ? fs::path() : fs::weakly_canonical(folder / path, error);
-    if (error) return quoted + " cannot be resolved: " + error.message();
+    if (error) return "cannot be resolved: " + error.message();
     if (!is_inside(folder, target))
-        return quoted + " leaves the lesson's folder (OBJ paths must stay inside the folder of the lesson file)";
-    if (!fs::exists(target, error)) return quoted + " does not exist (OBJ paths are relative to the lesson's folder)";
-    if (!fs::is_regular_file(target, error)) return quoted + " is not a file (expected an .obj file)";
+        return "leaves the lesson's folder (" + kind + " paths must stay inside the folder of the lesson file)";
+    if (!fs::exists(target, error)) return "does not exist (" + kind + " paths are relative to the lesson's folder)";
+    if (!fs::is_regular_file(target, error)) return "is not a file (expected " + expected + ")";
+    return std::nullopt;
+}
+
+std::optional<std::string> check_lesson_mesh(const fs::path& lesson_file, const std::string& mesh) {
+    if (is_builtin_mesh(mesh)) return std::nullopt;
+    const std::string named = "mesh " + in_quotes(mesh);
+    if (fs::path(mesh).extension() != ".obj")
+        return named + " is not accepted (expected " + find_param("mesh")->accepted() + ")";
+    if (auto problem = lesson_file_problem(lesson_file, mesh, "OBJ", "an .obj file")) return named + " " + *problem;
     return std::nullopt;
 }
 

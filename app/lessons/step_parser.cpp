@@ -1,5 +1,6 @@
 #include "lessons/step_parser.h"
 
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/check_parser.h"
 #include "lessons/step_state_parser.h"
@@ -22,7 +23,7 @@ std::vector<std::string> parse_highlight(const toml::node& node, const std::stri
             errors.add(element.source(),
                        step + " highlight: expected a parameter name (got " + type_phrase(element) + ")");
         else if (!find_param(name->get()))
-            errors.add(element.source(), step + " highlight: unknown parameter '" + name->get() + "' (" +
+            errors.add(element.source(), step + " highlight: unknown parameter " + in_quotes(name->get()) + " (" +
                                              did_you_mean(name->get(), param_names()) +
                                              "see `shadelab params` for the accepted names)");
         else names.push_back(name->get());

@@ -1,5 +1,6 @@
 #include "lessons/step_state_parser.h"
 
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/lesson_paths.h"
 #include "lessons/suggest.h"
@@ -17,7 +18,8 @@ struct Leaf {
     const toml::node* value;
 };
 
-// Every non-table value under table, with its full dotted name. path: the keys above table.
+// Every non-table value under table, with its full dotted name. path: the keys above table. The
+// recursion is as deep as the tables, which parse_toml (toml_input.h) bounds before they exist.
 void collect_leaves(const toml::table& table, std::vector<const toml::key*>& path, std::vector<Leaf>& leaves) {
     for (auto&& [key, node] : table) {
         path.push_back(&key);
@@ -72,18 +74,19 @@ std::vector<Assignment> parse_step_state(const toml::table& table, const std::st
     for (const Leaf& leaf : leaves) {
         const auto [earlier, is_new] = first_line.emplace(leaf.key, leaf.value->source().begin.line);
         if (!is_new) {
-            errors.add(leaf.name, where + "'" + leaf.key + "' is set twice (first on line " +
+            errors.add(leaf.name, where + in_quotes(leaf.key) + " is set twice (first on line " +
                                       std::to_string(earlier->second) + ")");
             continue;
         }
         if (!find_param(leaf.key)) {
-            errors.add(leaf.name, where + "unknown key '" + leaf.key + "' (" + did_you_mean(leaf.key, param_names()) +
+            errors.add(leaf.name, where + "unknown key " + in_quotes(leaf.key) + " (" +
+                                      did_you_mean(leaf.key, param_names()) +
                                       "see `shadelab params` for the accepted keys)");
             continue;
         }
         const auto text = value_text(*leaf.value);
         if (!text) {
-            errors.add(leaf.value->source(), where + "'" + leaf.key + "' is " + type_phrase(*leaf.value) +
+            errors.add(leaf.value->source(), where + in_quotes(leaf.key) + " is " + type_phrase(*leaf.value) +
                                                  " (accepted: a string, number, boolean or list of numbers)");
             continue;
         }

@@ -1,5 +1,6 @@
 #include "lessons/toml_fields.h"
 
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/suggest.h"
 
@@ -8,6 +9,8 @@
 #include <cmath>
 
 namespace shadelab {
+
+ErrorList::ErrorList(const std::string& file) : file_(escape_controls(file)) {}
 
 void ErrorList::add(const toml::source_region& at, std::string message) {
     entries_.push_back({std::max<toml::source_index>(at.begin.line, 1),
@@ -49,7 +52,7 @@ void check_fields(const toml::table& table, std::initializer_list<std::string_vi
     const std::string list = comma_list(names);
     for (auto&& [key, node] : table)
         if (std::find(names.begin(), names.end(), key.str()) == names.end())
-            errors.add(key.source(), "unknown field '" + std::string(key.str()) + "' " + where + " (" +
+            errors.add(key.source(), "unknown field " + in_quotes(key.str()) + " " + where + " (" +
                                          did_you_mean(key.str(), names) + "accepted: " + list + ")");
 }
 

@@ -15,7 +15,7 @@ namespace shadelab {
 
 class ErrorList {
 public:
-    explicit ErrorList(std::string file) : file_(std::move(file)) {}
+    explicit ErrorList(const std::string& file);  // the file's name, its control bytes escaped
     void add(const toml::source_region& at, std::string message);
     void add_at_start(std::string message);  // for the file as a whole: line 1, column 1
     bool empty() const { return entries_.empty(); }
