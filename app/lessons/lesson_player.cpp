@@ -10,7 +10,9 @@ LessonPlayer::LessonPlayer(Lesson lesson, std::optional<std::filesystem::path> p
     if (!progress_file_) return;
     ProgressLoadResult loaded = load_progress(*progress_file_);
     progress_ = std::move(loaded.progress);
-    progress_problem_ = std::move(loaded.problem);
+    progress_notice_ = std::move(loaded.notice);
+    if (!loaded.may_save) progress_file_.reset();
+    else if (!loaded.problems.empty()) save();  // the file now holds what was kept, its copy the rest
 }
 
 std::size_t LessonPlayer::resume_step() const {
@@ -76,8 +78,8 @@ void LessonPlayer::mark_passed() {
 
 void LessonPlayer::save() {
     if (!progress_file_) return;
-    progress_problem_ = save_progress(progress_, *progress_file_);
-    if (progress_problem_) progress_problem_ = "Progress not saved: " + *progress_problem_;
+    save_problem_ = save_progress(progress_, *progress_file_);
+    if (save_problem_) save_problem_ = "Progress not saved: " + *save_problem_;
 }
 
 }  // namespace shadelab

@@ -17,7 +17,8 @@ namespace shadelab {
 class LessonPlayer {
 public:
     // progress_file: where progress is loaded from and saved to; nullopt saves nothing (scripts,
-    // screenshots). A problem reading it is kept in progress_problem(), never fatal.
+    // screenshots). A problem reading it is never fatal: progress_notice() says what was kept, and
+    // the file is rewritten with the valid entries at once (its old self kept aside, progress.h).
     LessonPlayer(Lesson lesson, std::optional<std::filesystem::path> progress_file);
 
     const Lesson& lesson() const { return lesson_; }
@@ -49,8 +50,10 @@ public:
     std::size_t passed_count() const;
     std::size_t check_count() const;  // steps that have a check
 
-    // The last problem loading or saving progress (one line), if any.
-    const std::optional<std::string>& progress_problem() const { return progress_problem_; }
+    // What was wrong with the saved progress when it was loaded, for the student; nullopt if nothing.
+    const std::optional<std::string>& progress_notice() const { return progress_notice_; }
+    // The last problem saving progress (one line), if the last save failed.
+    const std::optional<std::string>& save_problem() const { return save_problem_; }
 
 private:
     void mark_passed();
@@ -63,7 +66,8 @@ private:
     std::size_t step_ = 0;
     std::optional<CheckResult> task_result_;
     std::optional<std::size_t> chosen_answer_;
-    std::optional<std::string> progress_problem_;
+    std::optional<std::string> progress_notice_;
+    std::optional<std::string> save_problem_;
 };
 
 }  // namespace shadelab

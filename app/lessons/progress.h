@@ -3,7 +3,9 @@
 // $XDG_DATA_HOME/shadelab/progress.toml. The file and its format: lessons/FORMAT.md, "Progress".
 // Every save replaces it atomically (atomic_file.h), so a crash or a full disk never loses or
 // corrupts it; load and save first remove the temporary files of killed saves. A missing file is
-// empty progress; a corrupt or unreadable one is reported in one line and treated as empty.
+// empty progress. A file with a problem is never silently lost: every valid [[lesson]] entry is
+// kept and only a bad one dropped (a file that is not progress at all keeps nothing), the file as
+// it was is kept beside it as progress.toml.bad-DATE, and a notice says so.
 #pragma once
 #include <cstddef>
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace shadelab {
 
@@ -37,11 +40,25 @@ std::optional<std::filesystem::path> progress_file(std::string_view xdg_data_hom
 std::optional<std::filesystem::path> default_progress_file();
 
 struct ProgressLoadResult {
-    Progress progress;                   // empty when the file is missing or has a problem
-    std::optional<std::string> problem;  // one line, "FILE[:LINE:COLUMN]: ... (ignoring it)"
+    Progress progress;                            // every valid entry of the file
+    std::vector<std::string> problems;            // "FILE[:LINE:COLUMN]: ..." for each entry dropped, or for the file
+    bool file_unusable = false;                   // the problem is the file as a whole: nothing in it was kept
+    std::optional<std::filesystem::path> backup;  // where the file as it was is kept, after a problem
+    // false after a problem when no copy could be kept: a save would then lose what was dropped.
+    bool may_save = true;
+    std::optional<std::string> notice;  // for the student: what was dropped, what kept, where the copy is
 };
 
+// The entries and problems of a progress file's text (no backup, no notice); never throws.
+ProgressLoadResult read_progress_text(std::string_view text, const std::string& file_name);
+
+// The progress in file. After a problem the file is copied to file.bad-YYYYMMDD-HHMMSS (local
+// time; one that cannot be read at all is renamed there instead), so the next save, which writes
+// only the valid entries, loses nothing.
 ProgressLoadResult load_progress(const std::filesystem::path& file);
+
+// The file's text for progress (read_progress_text reads it back exactly).
+std::string progress_text(const Progress& progress);
 
 // Creates the folder if needed; nullopt on success, else one line saying what failed (the old
 // file is then intact).

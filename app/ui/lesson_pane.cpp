@@ -173,7 +173,8 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
         open(next->file, state);
         return;  // the next frame draws the new lesson
     }
-    if (player_->progress_problem()) warning_box(player_->progress_problem()->c_str());
+    if (player_->progress_notice()) warning_box(player_->progress_notice()->c_str());
+    if (player_->save_problem()) warning_box(player_->save_problem()->c_str());
     ImGui::Separator();
 
     const Step& step = player_->current();

@@ -3,7 +3,7 @@
 #include "lessons/lesson_parser.h"
 #include "lessons/lesson_player.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -135,7 +135,8 @@ TEST(LessonPlayer, ProgressIsSavedAndTheNextSessionResumesThere) {
         LabState state;
         player.go_to(2, state);
         player.answer(1);
-        EXPECT_FALSE(player.progress_problem()) << *player.progress_problem();
+        EXPECT_FALSE(player.save_problem()) << *player.save_problem();
+        EXPECT_FALSE(player.progress_notice()) << *player.progress_notice();
     }
     LessonPlayer again(lesson_in(folder), progress);
     EXPECT_EQ(again.resume_step(), 2u);
@@ -159,8 +160,31 @@ TEST(LessonPlayer, AnUnwritableProgressFileIsReportedNotFatal) {
     LessonPlayer player(lesson_in(folder), blocker / "progress.toml");
     LabState state;
     player.go_to(1, state);
-    ASSERT_TRUE(player.progress_problem());
-    EXPECT_EQ(player.progress_problem()->rfind("Progress not saved: " + blocker.string(), 0), 0u)
-        << *player.progress_problem();
+    ASSERT_TRUE(player.save_problem());
+    EXPECT_EQ(player.save_problem()->rfind("Progress not saved: ", 0), 0u) << *player.save_problem();
+    EXPECT_NE(player.save_problem()->find(blocker.string()), std::string::npos) << *player.save_problem();
     EXPECT_EQ(player.step(), 1u);
+}
+
+TEST(LessonPlayer, ABadProgressEntryIsDroppedTheOthersKeptAndTheStudentTold) {
+    TempFolder folder;
+    const auto progress = folder.write("progress.toml", "version = 1\n"
+                                                        "[[lesson]]\npath = \"/other.toml\"\nstep_reached = 2\n"
+                                                        "[[lesson]]\npath = \"/bad.toml\"\nstep_reached = -1\n");
+    LessonPlayer player(lesson_in(folder), progress);
+    ASSERT_TRUE(player.progress_notice());
+    EXPECT_EQ(player.progress_notice()->rfind("1 of the lessons in your saved progress was dropped (", 0), 0u)
+        << *player.progress_notice();
+    EXPECT_NE(player.progress_notice()->find("; the other 1 are kept. The file as it was is kept as " +
+                                             progress.string() + ".bad-"),
+              std::string::npos)
+        << *player.progress_notice();
+    // The file now holds what was kept (and this lesson, started), at once.
+    const ProgressLoadResult now = load_progress(progress);
+    EXPECT_EQ(now.problems, std::vector<std::string>{});
+    EXPECT_EQ(now.progress.lessons.count("/other.toml"), 1u);
+    EXPECT_EQ(now.progress.lessons.at("/other.toml").step_reached, 2u);
+    EXPECT_EQ(now.progress.lessons.count("/bad.toml"), 0u);
+    LessonPlayer again(lesson_in(folder), progress);
+    EXPECT_FALSE(again.progress_notice()) << "told once: the file is sound again";
 }

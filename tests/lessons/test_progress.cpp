@@ -4,7 +4,7 @@
 #include "core/atomic_file.h"
 #include "lessons/progress.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,6 @@ using namespace shadelab;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kIgnoring = " (ignoring it: progress starts afresh)";
 
 Progress sample_progress() {
     Progress p;
@@ -83,7 +81,7 @@ TEST(Progress, RoundTrips) {
     const Progress progress = sample_progress();
     ASSERT_EQ(save_progress(progress, file), std::nullopt);
     const ProgressLoadResult loaded = load_progress(file);
-    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.problems, std::vector<std::string>{});
     EXPECT_EQ(loaded.progress, progress);
     EXPECT_EQ(file_names_in(file.parent_path()), std::vector<std::string>{"progress.toml"});  // no temporary left
 
@@ -94,7 +92,7 @@ TEST(Progress, RoundTrips) {
 TEST(Progress, MissingFileIsEmptyProgressWithoutAProblem) {
     TempFolder folder;
     const ProgressLoadResult loaded = load_progress(folder.path() / "progress.toml");
-    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.problems, std::vector<std::string>{});
     EXPECT_EQ(loaded.progress, Progress{});
 }
 
@@ -106,7 +104,7 @@ TEST(Progress, ALeftoverTemporaryFromACrashLeavesTheOldProgressAndTheNextLoadRem
     // A save killed half-way: its temporary file holds half of the new contents.
     folder.write(temporary_of(ended_process()), kHalfSaved);
     const ProgressLoadResult loaded = load_progress(file);
-    EXPECT_EQ(loaded.problem, std::nullopt);
+    EXPECT_EQ(loaded.problems, std::vector<std::string>{});
     EXPECT_EQ(loaded.progress, old);
     EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"progress.toml"});
     // The next save goes through.
@@ -137,7 +135,7 @@ TEST(Progress, ALiveWritersTemporaryAndOtherFilesAreLeftAlone) {
         "other.toml.tmp-" + std::to_string(ended) + "-Ab12Cd",  // another file's
     };
     for (const std::string& name : kept) folder.write(name, kHalfSaved);
-    ASSERT_EQ(load_progress(file).problem, std::nullopt);
+    ASSERT_EQ(load_progress(file).problems, std::vector<std::string>{});
     ASSERT_EQ(save_progress(sample_progress(), file), std::nullopt);
     ASSERT_EQ(load_progress(file).progress, sample_progress());
     kept.push_back("progress.toml");
@@ -161,49 +159,112 @@ TEST(Progress, SavingReplacesTheFileInsteadOfRewritingIt) {
 TEST(Progress, AFailedSaveReportsAndLeavesNoTemporary) {
     TempFolder folder;
     const fs::path file = folder.path() / "progress.toml";
-    fs::create_directories(file / "in_the_way");  // a non-empty folder where the file should go
+    fs::create_directories(file / "in_the_way");  // a folder where the file should go
     const auto problem = save_progress(sample_progress(), file);
     ASSERT_TRUE(problem);
-    EXPECT_EQ(*problem, file.string() + ": cannot write (replace): Is a directory");
+    EXPECT_EQ(*problem,
+              file.string() +
+                  ": cannot write: it is a directory, not a regular file (ShadeLab only writes regular files, "
+                  "replacing them whole)");
     EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"progress.toml"});
-    EXPECT_EQ(write_file_atomically(folder.path() / "no_folder" / "f", "x"),
-              (folder.path() / "no_folder" / "f").string() + ": cannot write: the folder " +
-                  (folder.path() / "no_folder").string() + " does not exist");
 }
 
-TEST(Progress, ACorruptFileIsReportedInOneLineAndIgnored) {
+// The names in folder that start with "progress.toml.bad-" (the copies kept of files with a problem).
+std::vector<std::string> backups_in(const fs::path& folder) {
+    std::vector<std::string> names;
+    for (const std::string& name : file_names_in(folder))
+        if (name.rfind("progress.toml.bad-", 0) == 0) names.push_back(name);
+    return names;
+}
+
+TEST(Progress, OneBadEntryIsDroppedAndEveryOtherKept) {
+    // One bad [[lesson]] (step_reached = -1) used to make the next window discard the whole file.
     TempFolder folder;
+    const std::string text = "version = 1\n"
+                             "[[lesson]]\npath = \"/a.toml\"\nstep_reached = -1\n"
+                             "[[lesson]]\npath = \"/b.toml\"\nstep_reached = 3\npassed_checks = [0, 2]\n"
+                             "[[lesson]]\npath = \"/c.toml\"\nstep_reached = 1\npassed_checks = [1, \"x\"]\n"
+                             "[[lesson]]\npath = \"/b.toml\"\nstep_reached = 4\n";
+    const fs::path file = folder.write("progress.toml", text);
+    const ProgressLoadResult loaded = load_progress(file);
+    Progress kept;
+    kept.lessons["/b.toml"] = {3, {0, 2}};
+    EXPECT_EQ(loaded.progress, kept);
+    const std::string name = file.string();
+    EXPECT_EQ(loaded.problems, (std::vector<std::string>{
+                                   name + ":2:1: step_reached is not an index (an integer >= 0) (entry dropped)",
+                                   name + ":12:21: passed_checks holds something other than an index (entry dropped)",
+                                   name + ":13:1: a second [[lesson]] for '/b.toml' (entry dropped)"}));
+    EXPECT_FALSE(loaded.file_unusable);
+    ASSERT_TRUE(loaded.backup);
+    EXPECT_EQ(backups_in(folder.path()), std::vector<std::string>{loaded.backup->filename().string()});
+    EXPECT_EQ(read(*loaded.backup), text) << "the file as it was";
+    EXPECT_TRUE(loaded.may_save);
+    EXPECT_EQ(loaded.notice, "3 of the lessons in your saved progress were dropped (" + loaded.problems[0] +
+                                 "; ...); the other 1 are kept. The file as it was is kept as " +
+                                 loaded.backup->string() + ".");
+}
+
+TEST(Progress, AFileThatIsNotProgressIsKeptAsideAndProgressStartsAfresh) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "progress.toml";
+    const std::string name = file.string();
     const auto problem_with = [&](std::string_view text) {
-        const fs::path file = folder.write("progress.toml", text);
+        fs::remove_all(folder.path());
+        fs::create_directories(folder.path());
+        folder.write("progress.toml", text);
         const ProgressLoadResult loaded = load_progress(file);
         EXPECT_EQ(loaded.progress, Progress{}) << text;
-        return loaded.problem.value_or("no problem reported");
+        EXPECT_TRUE(loaded.file_unusable) << text;
+        EXPECT_EQ(backups_in(folder.path()).size(), 1u) << text;
+        EXPECT_EQ(loaded.problems.size(), 1u) << text;
+        EXPECT_NE(loaded.notice.value_or("").find("Your saved progress could not be used ("), std::string::npos);
+        return loaded.problems.empty() ? "no problem reported" : loaded.problems[0];
     };
-    const std::string name = (folder.path() / "progress.toml").string();
-    EXPECT_EQ(problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = -1\n"),
-              name + ":2:1: progress file is corrupt: step_reached is not an index (an integer >= 0)" + kIgnoring);
-    EXPECT_EQ(
-        problem_with("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_reached = 1\npassed_checks = [1, \"x\"]\n"),
-        name + ":5:21: progress file is corrupt: passed_checks holds something other than an index" + kIgnoring);
-    EXPECT_EQ(problem_with("version = 7\n"),
-              name + ":1:11: progress file is corrupt: expected version = 1" + kIgnoring);
-    EXPECT_EQ(problem_with("[[lesson]]\n"), name + ":1:1: progress file is corrupt: expected version = 1" + kIgnoring);
-    EXPECT_EQ(problem_with("version = 1\nlesson = 3\n"),
-              name + ":2:10: progress file is corrupt: lesson is not a list of [[lesson]] tables" + kIgnoring);
+    EXPECT_EQ(problem_with("version = 7\n"), name + ":1:11: expected version = 1");
+    EXPECT_EQ(problem_with("[[lesson]]\n"), name + ":1:1: expected version = 1");
+    EXPECT_EQ(problem_with("version = 1\nlesson = 3\n"), name + ":2:10: lesson is not a list of [[lesson]] tables");
     for (std::string_view garbage : {std::string_view("version = = 1\n"), std::string_view("\xff\xfe\x00\x01", 4),
                                      std::string_view("version = 1\n[[lesson]]\npath = \"/a.toml\"\nstep_rea")}) {
         const std::string problem = problem_with(garbage);
         EXPECT_EQ(problem.rfind(name + ":", 0), 0u) << problem;
-        EXPECT_NE(problem.find(": progress file is corrupt: "), std::string::npos) << problem;
+        EXPECT_NE(problem.find(": not a progress file: TOML syntax error: "), std::string::npos) << problem;
         EXPECT_EQ(problem.find('\n'), std::string::npos) << problem;
     }
 }
 
-TEST(Progress, AnUnreadableFileIsReportedAndIgnored) {
+TEST(Progress, AFileThatCannotBeReadIsMovedAside) {
+    TempFolder folder;
+    const fs::path file = folder.write("progress.toml", "");
+    ASSERT_EQ(::truncate(file.c_str(), off_t(2 * 1024 * 1024)), 0);  // more than a progress file may have
+    const ProgressLoadResult loaded = load_progress(file);
+    EXPECT_EQ(loaded.progress, Progress{});
+    EXPECT_EQ(loaded.problems,
+              std::vector<std::string>{file.string() +
+                                       ": cannot read: it has more than 1 MiB, the most a progress file may have"});
+    ASSERT_TRUE(loaded.backup);
+    EXPECT_FALSE(fs::exists(file));
+    EXPECT_EQ(fs::file_size(*loaded.backup), 2u * 1024 * 1024);
+    EXPECT_TRUE(loaded.may_save);
+}
+
+TEST(Progress, WithoutACopyNothingIsSaved) {
     TempFolder folder;
     const fs::path file = folder.path() / "progress.toml";
     fs::create_directory(file);
     const ProgressLoadResult loaded = load_progress(file);
     EXPECT_EQ(loaded.progress, Progress{});
-    EXPECT_EQ(loaded.problem, file.string() + ": cannot read progress: not a file" + kIgnoring);
+    EXPECT_EQ(loaded.problems,
+              std::vector<std::string>{file.string() + ": cannot open: it is a directory, not a progress file"});
+    EXPECT_FALSE(loaded.backup);
+    EXPECT_FALSE(loaded.may_save);
+    EXPECT_EQ(loaded.notice, "Your saved progress could not be used (" + loaded.problems[0] +
+                                 "), so it starts afresh. No copy of the file could be kept (it is not a regular "
+                                 "file), so nothing is saved in this session, to lose nothing more.");
+}
+
+TEST(Progress, ItsTextReadsBackExactly) {
+    const ProgressLoadResult read = read_progress_text(progress_text(sample_progress()), "p.toml");
+    EXPECT_EQ(read.problems, std::vector<std::string>{});
+    EXPECT_EQ(read.progress, sample_progress());
 }

@@ -5,7 +5,7 @@
 // file of the dead writer behind.
 #include "lessons/progress.h"
 
-#include "temp_folder.h"
+#include "support/temp_folder.h"
 
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ TEST(ProgressKilled, AKilledSaveLeavesCompleteProgressAndTheNextStartNoTemporary
         // What the kill left, read from a copy so that reading it cleans up nothing here.
         fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
         const ProgressLoadResult left = load_progress(copy);
-        ASSERT_EQ(left.problem, std::nullopt);
+        ASSERT_EQ(left.problems, std::vector<std::string>{});
         ASSERT_FALSE(left.progress.lessons.empty());
         const std::size_t generation = left.progress.lessons.begin()->second.step_reached;
         ASSERT_EQ(left.progress, snapshot(generation)) << "not one complete snapshot";
@@ -99,7 +99,7 @@ TEST(ProgressKilled, AKilledSaveLeavesCompleteProgressAndTheNextStartNoTemporary
         // The next start: a load in even rounds, a save in odd ones.
         if (round % 2 == 0) {
             const ProgressLoadResult loaded = load_progress(file);
-            ASSERT_EQ(loaded.problem, std::nullopt);
+            ASSERT_EQ(loaded.problems, std::vector<std::string>{});
             ASSERT_EQ(loaded.progress, left.progress);
         } else {
             ASSERT_EQ(save_progress(snapshot(generation), file), std::nullopt);
