@@ -113,6 +113,7 @@ set(CLI_SOURCES
   cli/handout_html.cpp
   cli/html_text.cpp
   cli/lab_options.cpp
+  cli/output_paths.cpp
   cli/params_command.cpp
   cli/render_command.cpp
   cli/report_json.cpp

@@ -69,6 +69,7 @@ shadelab_test_binary(cli_tests cli
     test_set_errors.cpp
     test_shots.cpp
     test_state_files.cpp
+    test_untrusted_files.cpp
     test_window_options.cpp
   LINKS shadelab_cli shadelab_test_support)
 shadelab_test_binary(golden_tests golden

@@ -1,5 +1,6 @@
 #include "cli/lab_options.h"
 
+#include "core/mesh.h"
 #include "core/params.h"
 #include "core/read_file.h"
 #include "lessons/lesson_parser.h"
@@ -38,7 +39,7 @@ void apply_state_file(LabState& state, const fs::path& path, int step, std::vect
         return;
     }
     std::string error;
-    const auto text = read_whole_file(path, "a state file", error);
+    const auto text = read_input_file(path, kStateFile, error);
     if (!text) {
         errors.push_back("--state " + error);
         return;
@@ -111,9 +112,9 @@ LabSetup LabOptions::read(const LabState& base, std::vector<std::string>& errors
     setup.state = base;
     int step = 1;
     if (const auto text = step_.value(errors)) {
-        if (const auto n = parse_int(*text)) step = *n;
+        if (const auto n = parse_int(*text)) step = *n;  // a lesson says which steps it has
         else errors.push_back(step_.not_accepted(*text));
-        setup.step = std::size_t(std::max(step - 1, 0));
+        setup.step = step >= 1 ? std::size_t(step - 1) : 0;  // step - 1 alone overflows for INT_MIN
     }
     read_look(setup, errors);
     if (const auto shaders = shaders_.value(errors)) setup.shaders = *shaders;
@@ -136,11 +137,15 @@ void LabOptions::read_look(LabSetup& setup, std::vector<std::string>& errors) co
 void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>& errors) const {
     const auto lesson_file = lesson_.value(errors);
     if (lesson_file) {
+        setup.inputs.push_back({"--lesson", *lesson_file});
         setup.lesson = load_lesson_at(*lesson_file, step, "--lesson", errors);
         if (setup.lesson) setup.state = apply_step(LabState{}, *setup.lesson, std::size_t(step - 1));  // the step alone
     }
     const std::vector<std::string> state_files = state_.values(errors);
-    for (const auto& file : state_files) apply_state_file(setup.state, file, step, errors);
+    for (const auto& file : state_files) {
+        setup.inputs.push_back({"--state", file});
+        apply_state_file(setup.state, file, step, errors);
+    }
     const bool lesson_state = std::any_of(state_files.begin(), state_files.end(),
                                           [](const std::string& f) { return fs::path(f).extension() == ".toml"; });
     if (setup.step && !lesson_file && !lesson_state)
@@ -149,6 +154,7 @@ void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>&
     for (const auto& assignment : setup.assignments)
         if (auto error = apply_assignment(setup.state, assignment)) errors.push_back("--set " + *error);
     for (auto& e : validate(setup.state)) errors.push_back(std::move(e));
+    if (!is_builtin_mesh(setup.state.mesh)) setup.inputs.push_back({"the mesh", setup.state.mesh});
 }
 
 }  // namespace shadelab

@@ -5,6 +5,7 @@
 // and --shaders, for the window and `render`; the size (--size) for every command that draws.
 #pragma once
 #include "cli/command_line.h"
+#include "cli/output_paths.h"
 #include "core/lab_state.h"
 #include "lessons/lesson.h"
 #include "ui/theme.h"
@@ -49,6 +50,7 @@ struct LabSetup {
     bool present = false;                  // --present: the presenter look, fullscreen in the window
     bool teacher_notes = false;            // --teacher-notes: the lesson pane shows each step's notes
     std::filesystem::path shaders;         // --shaders DIR; empty: find_shader_directory()
+    std::vector<NamedPath> inputs;         // the files read: --lesson, each --state, an OBJ mesh
 };
 
 class LabOptions {

@@ -2,11 +2,11 @@
 
 #include "cli/exit_codes.h"
 #include "cli/report_json.h"
-#include "core/atomic_file.h"
 #include "core/mesh_loading.h"
+#include "core/message_text.h"
+#include "core/output_files.h"
 #include "core/params.h"
 #include "core/picking.h"
-#include "core/png_io.h"
 #include "platform/headless_context.h"
 #include "platform/headless_lab.h"
 #include "render/renderer.h"
@@ -76,7 +76,7 @@ void RenderArguments::read_pick(RenderOptions& o, std::vector<std::string>& erro
     if (!text) return;
     const auto pixel = parse_pixel(*text);
     if (!pixel || pixel->x < 0 || pixel->y < 0 || pixel->x >= o.size.x || pixel->y >= o.size.y)
-        errors.push_back("--pick '" + *text + "' is not accepted: expected X,Y with 0 <= X < " +
+        errors.push_back("--pick " + in_quotes(*text) + " is not accepted: expected X,Y with 0 <= X < " +
                          std::to_string(o.size.x) + " and 0 <= Y < " + std::to_string(o.size.y) +
                          " (column, row from the top-left)");
     else o.pick = pixel;
@@ -87,8 +87,13 @@ void RenderArguments::read_files(RenderOptions& o, std::vector<std::string>& err
     if (report_.given() && !pick_.given()) errors.push_back("--report needs --pick X,Y (the pixel to report on)");
     const auto out = out_.value(errors);
     if (!out_.given()) errors.push_back("render needs --out FILE.png");
-    else if (out && fs::path(*out).extension() != ".png") errors.push_back("--out '" + *out + "' must end in .png");
+    else if (out && fs::path(*out).extension() != ".png")
+        errors.push_back("--out " + in_quotes(*out) + " must end in .png");
     if (out) o.out = *out;
+    std::vector<NamedPath> outputs;
+    if (out) outputs.push_back({"--out", o.out});
+    if (!o.report.empty()) outputs.push_back({"--report", o.report});
+    check_output_paths(outputs, o.lab.inputs, errors);
 }
 
 }  // namespace
@@ -175,7 +180,7 @@ Rendered render_lab(const RenderOptions& o, const Mesh& mesh, std::string& error
 int render_to_files(const RenderOptions& o) {
     const ObjLoadResult mesh = load_state_mesh(o.lab.state);
     if (!mesh.mesh) {
-        for (const auto& e : mesh.errors) std::cerr << "shadelab: " << e << "\n";
+        for (const auto& e : mesh.errors) std::cerr << "shadelab: " << escape_controls(e) << "\n";
         return kExitBadInput;
     }
     const LightingFrame frame = make_lighting_frame(o.lab.state, float(o.size.x) / float(o.size.y));
@@ -186,7 +191,7 @@ int render_to_files(const RenderOptions& o) {
     try {
         rendered = needs_lab_frame(o) ? render_lab(o, *mesh.mesh, error) : render_surface(o, *mesh.mesh, error);
     } catch (const ShaderError& e) {
-        std::cerr << "shadelab: " << e.what() << "\n";
+        std::cerr << "shadelab: " << escape_controls(e.what()) << "\n";
         return kExitFailure;
     }
     if (!error.empty()) {
@@ -194,18 +199,15 @@ int render_to_files(const RenderOptions& o) {
         return kExitFailure;
     }
     // The PNG first; if the report then fails, the PNG goes too: a failed command leaves nothing.
-    if (auto e = write_png(o.out, rendered.image)) {
-        std::cerr << "shadelab: " << *e << "\n";
+    OutputFiles outputs;
+    std::optional<std::string> failed = outputs.write_png(o.out, rendered.image);
+    if (!failed && o.pick && !o.report.empty())
+        failed = outputs.write(o.report,
+                               report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings));
+    if (failed) {
+        outputs.remove_all();
+        std::cerr << "shadelab: " << escape_controls(*failed) << "\n";
         return kExitBadInput;
-    }
-    if (o.pick && !o.report.empty()) {
-        if (auto e = write_file_atomically(
-                o.report, report_json(o.lab.state, rendered.readout, rendered.pixel_color, frame.warnings))) {
-            std::error_code ignored;
-            fs::remove(o.out, ignored);
-            std::cerr << "shadelab: " << *e << "\n";
-            return kExitBadInput;
-        }
     }
     return kExitOk;
 }

@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "cli/lab_options.h"
 #include "cli/render_command.h"
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/progress.h"
 #include "platform/window.h"
@@ -31,9 +32,9 @@ std::string unknown_command(const CLI::App& shadelab, const std::string& word) {
     for (const CLI::App* subcommand : shadelab.get_subcommands([](const CLI::App*) { return true; }))
         commands += subcommand->get_name() + ", ";
     const std::string lesson_hint = fs::path(word).extension() == ".toml"
-                                        ? "a lesson opens with --lesson " + word + "; "
+                                        ? "a lesson opens with --lesson " + shown(word) + "; "
                                         : "";
-    return "unknown command '" + word + "' (" + lesson_hint + "accepted: " + commands + "--help, --version)";
+    return "unknown command " + in_quotes(word) + " (" + lesson_hint + "accepted: " + commands + "--help, --version)";
 }
 
 // What CLI11 fills for the window, and how it becomes a WindowLaunch.
@@ -84,6 +85,10 @@ WindowLaunch WindowArguments::read(const CLI::App& app, std::vector<std::string>
     launch.window.lesson = lab.lesson;
     launch.window.lesson_options = LessonOptions{default_progress_file(), lab.step, lab.teacher_notes};
     launch.window.assignments = lab.assignments;
+    std::vector<NamedPath> outputs;
+    if (!launch.window.screenshot.empty()) outputs.push_back({"--screenshot", launch.window.screenshot});
+    if (!launch.window.save_state.empty()) outputs.push_back({"--save-state", launch.window.save_state});
+    check_output_paths(outputs, lab.inputs, errors);
     return launch;
 }
 
@@ -98,7 +103,7 @@ void WindowArguments::read_window(WindowOptions& window, std::vector<std::string
     if (const auto screenshot = screenshot_.value(errors)) {
         window.screenshot = *screenshot;
         if (window.screenshot.extension() != ".png")
-            errors.push_back("--screenshot '" + *screenshot + "' must end in .png");
+            errors.push_back("--screenshot " + in_quotes(*screenshot) + " must end in .png");
     }
     if (const auto save_state = save_state_.value(errors)) window.save_state = *save_state;
 }

@@ -38,10 +38,15 @@ fs::path CliTest::make_input_folder(const std::string& name) {
     return folder;
 }
 
+fs::path CliTest::add_input(const std::string& name) {
+    inputs_.insert(name);
+    return dir_ / name;
+}
+
 std::set<std::string> CliTest::outputs() const {
     std::set<std::string> names;
     for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
-        const std::string name = fs::relative(entry.path(), dir_).string();
+        const std::string name = entry.path().lexically_relative(dir_).string();  // a link names itself
         if (!inputs_.count(name)) names.insert(name);
     }
     return names;

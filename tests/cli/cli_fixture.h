@@ -23,6 +23,8 @@ protected:
     std::filesystem::path write_input(const std::string& name, const std::string& text);
     // Creates an (empty) folder in the temporary directory and remembers it as an input.
     std::filesystem::path make_input_folder(const std::string& name);
+    // Remembers name (made by the test some other way: a FIFO, a link) as an input; returns its path.
+    std::filesystem::path add_input(const std::string& name);
 
     // Names of everything in the temporary directory (recursively, relative) that is not an input.
     std::set<std::string> outputs() const;
