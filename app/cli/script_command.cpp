@@ -1,6 +1,7 @@
 #include "cli/script_command.h"
 
 #include "cli/exit_codes.h"
+#include "cli/output_paths.h"
 #include "cli/script_parser.h"
 #include "cli/script_runner.h"
 #include "render/shader_program.h"
@@ -47,9 +48,28 @@ std::string summary(const ScriptOutcome& outcome, const ScriptOptions& o) {
     return text;
 }
 
+// A capture may land neither on the script nor on a lesson or state file it reads.
+std::vector<std::string> clashing_captures(const Script& script, const ScriptOptions& o) {
+    std::vector<NamedPath> captures, inputs{{"the script", o.script}};
+    for (const ScriptLine& line : script.lines) {
+        const std::string on_line = " on line " + std::to_string(line.line);
+        if (const auto* capture = std::get_if<Capture>(&line.action))
+            captures.push_back({"the capture" + on_line, o.out_dir / capture->file});
+        if (const auto* lesson = std::get_if<OpenLesson>(&line.action))
+            inputs.push_back({"lesson" + on_line, lesson->file});
+        if (const auto* state = std::get_if<LoadState>(&line.action))
+            inputs.push_back({"state" + on_line, state->file});
+    }
+    std::vector<std::string> errors;
+    check_output_paths(captures, inputs, errors);
+    return errors;
+}
+
 int run_script_file(const ScriptOptions& o) {
     const ScriptParseResult parsed = load_script(o.script);
     if (!parsed.script) return report_bad_input("", parsed.errors);  // each one "FILE:LINE: ..."
+    if (const auto clashes = clashing_captures(*parsed.script, o); !clashes.empty())
+        return report_bad_input("shadelab script: ", clashes);
 
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(parsed.script->size, find_shader_directory(), error);
@@ -57,8 +77,6 @@ int run_script_file(const ScriptOptions& o) {
         std::cerr << "shadelab script: " << error << "\n";
         return kExitFailure;
     }
-    std::error_code ignored;
-    fs::create_directories(o.out_dir, ignored);
     const ScriptOutcome outcome = run_script(*parsed.script, *lab, o.out_dir, std::cerr);
     if (outcome.exit_code == kExitBadInput) return outcome.exit_code;
     (outcome.failed > 0 ? std::cerr : std::cout) << summary(outcome, o) << "\n";

@@ -1,5 +1,6 @@
 #include "cli/script_expect.h"
 
+#include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/check.h"
 #include "lessons/check_keys.h"
@@ -34,7 +35,7 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
         at = text.find(' ');
         value = at == std::string::npos ? "" : std::string(trim(text.substr(at)));
         if (value.find("..") == std::string::npos) {
-            error = "expect '" + text + "' is not accepted (accepted: " + kExpectations + ")";
+            error = "expect " + in_quotes(text) + " is not accepted (accepted: " + kExpectations + ")";
             return std::nullopt;
         }
         op = "..";
@@ -44,7 +45,7 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
     r.key = std::string(trim(text.substr(0, at)));
     const auto key = CheckKey::find(r.key);
     if (!key) {
-        error = "expect: unknown key '" + r.key + "' (accepted: " + check_keys_accepted() + ")";
+        error = "expect: unknown key " + in_quotes(r.key) + " (accepted: " + check_keys_accepted() + ")";
         return std::nullopt;
     }
     if (op == "=" || op == "!=") {
@@ -54,7 +55,8 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
             return std::nullopt;
         }
         r.equals = key->text_form(value);
-        if (!r.equals) error = "expect: " + r.key + " '" + value + "' is not accepted (" + key->accepted() + ")";
+        if (!r.equals)
+            error = "expect: " + r.key + " " + in_quotes(value) + " is not accepted (" + key->accepted() + ")";
         expect.differs = op == "!=";
         return r.equals ? std::optional<ScriptAction>(expect) : std::nullopt;
     }
@@ -70,8 +72,8 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
     if (op == "..") r.min = low, r.max = high;
     const bool valid = op == ">=" ? r.min.has_value() : op == "<=" ? r.max.has_value() : low && high && *low <= *high;
     if (!valid) {
-        const std::string shown = op == ".." ? r.key + " " + value : r.key + " " + op + " " + value;
-        error = "expect: '" + shown + "' is not accepted (expected " +
+        const std::string written = op == ".." ? r.key + " " + value : r.key + " " + op + " " + value;
+        error = "expect: " + in_quotes(written) + " is not accepted (expected " +
                 (op == ".." ? "MIN..MAX, two numbers with MIN <= MAX" : "a number") + ")";
         return std::nullopt;
     }

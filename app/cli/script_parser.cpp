@@ -2,7 +2,9 @@
 
 #include "cli/lab_options.h"
 #include "cli/script_expect.h"
+#include "core/atomic_file.h"
 #include "core/mesh.h"
+#include "core/message_text.h"
 #include "core/params.h"
 #include "core/read_file.h"
 #include "lessons/lesson_parser.h"
@@ -10,6 +12,7 @@
 #include "ui/keys.h"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 namespace shadelab {
@@ -18,7 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kMaxFrames = 1000;  // per frame or drag line, so a script always ends
+// The most frames one line may run (frame N, drag ... steps N, one a key): at about 16 ms a frame
+// at the default size, a line takes under two seconds, so a one-line script ends soon.
+constexpr int kMaxFrames = 100;
 
 constexpr const char* kActions =
     "size, lesson, set, state, panel, click, drag, scroll, key, step, answer, frame, capture, expect";
@@ -121,13 +126,13 @@ std::optional<ScriptAction> LineParser::parse(std::string& error) {
     } else if (action == "answer") {
         if (n != 2) fail("answer needs one answer number (answer N, from 1)");
         else if (const auto a = parse_count(words_[1], 1000)) result = ChooseAnswer{std::size_t(*a - 1)};
-        else fail("answer '" + words_[1] + "' is not accepted: expected an answer number from 1");
+        else fail("answer " + in_quotes(words_[1]) + " is not accepted: expected an answer number from 1");
     } else if (action == "frame") {
         if (n > 2) fail("frame takes at most one number (frame [N])");
         else if (n == 1) result = RunFrames{1};
         else if (const auto f = parse_count(words_[1], kMaxFrames)) result = RunFrames{*f};
         else
-            fail("frame '" + words_[1] + "' is not accepted: expected a number of frames from 1 to " +
+            fail("frame " + in_quotes(words_[1]) + " is not accepted: expected a number of frames from 1 to " +
                  std::to_string(kMaxFrames));
     } else if (action == "expect") {
         const std::vector<std::string> rest(words_.begin() + 1, words_.end());
@@ -135,7 +140,7 @@ std::optional<ScriptAction> LineParser::parse(std::string& error) {
     } else if (action == "size") {
         fail("size must come before every other action (it sets the window before the first frame)");
     } else {
-        fail("unknown action '" + action + "' (accepted: " + kActions + ")");
+        fail("unknown action " + in_quotes(action) + " (accepted: " + kActions + ")");
     }
     error = error_;
     return result;
@@ -156,17 +161,19 @@ std::optional<ScriptAction> LineParser::lesson() {
     if (n != 2 && !(n == 4 && words_[2] == "step"))
         return fail("lesson needs a file and optionally a step: lesson FILE [step N]");
     const auto step = n == 4 ? parse_count(words_[3], 100000) : std::optional<int>(1);
-    if (!step) return fail("lesson step '" + words_[3] + "' is not accepted: expected a step number (1 is the first)");
+    if (!step)
+        return fail("lesson step " + in_quotes(words_[3]) +
+                    " is not accepted: expected a step number (1 is the first)");
     OpenLesson open{relative(words_[1]), std::size_t(*step - 1), {}};
     LessonLoadResult loaded = load_lesson(open.file);
     if (!loaded.lesson) {
-        error_ = "lesson " + words_[1] + " cannot be used: ";
+        error_ = "lesson " + shown(words_[1]) + " cannot be used: ";
         for (std::size_t i = 0; i < loaded.errors.size(); ++i) error_ += (i ? "; " : "") + loaded.errors[i];
         return std::nullopt;
     }
     const std::size_t steps = loaded.lesson->steps.size();
     if (open.step >= steps)
-        return fail("lesson step " + words_[3] + " is not accepted: " + words_[1] + " has steps 1 to " +
+        return fail("lesson step " + words_[3] + " is not accepted: " + shown(words_[1]) + " has steps 1 to " +
                     std::to_string(steps));
     open.lesson = std::move(*loaded.lesson);
     return open;
@@ -184,7 +191,8 @@ std::optional<ScriptAction> LineParser::set() {
             scratch.mesh = resolve_lesson_mesh(script_, scratch.mesh);  // an OBJ path starts at the script's folder
             std::error_code ignored;
             if (!fs::is_regular_file(scratch.mesh, ignored))
-                return fail("mesh '" + scratch.mesh + "' is not a file (relative paths start at the script's folder)");
+                return fail("mesh " + in_quotes(scratch.mesh) +
+                            " is not a file (relative paths start at the script's folder)");
             assignment = "mesh=" + scratch.mesh;
         }
         values.assignments.push_back(assignment);
@@ -196,7 +204,7 @@ std::optional<ScriptAction> LineParser::state() {
     if (words_.size() != 2) return fail("state needs one file of KEY=VALUE lines (state FILE)");
     LoadState load{relative(words_[1]), {}};
     std::string error;
-    const auto text = read_whole_file(load.file, "a state file", error);
+    const auto text = read_input_file(load.file, kStateFile, error);
     if (!text) return fail(error);
     LabState scratch;
     const auto errors = apply_state_text(scratch, *text, load.file.string());
@@ -229,11 +237,11 @@ std::optional<ScriptAction> LineParser::drag() {
         } else if (words_[i] == "steps" && i + 1 < words_.size()) {
             const auto steps = parse_count(words_[++i], kMaxFrames);
             if (!steps)
-                return fail("drag steps '" + words_[i] + "' is not accepted: expected 1 to " +
+                return fail("drag steps " + in_quotes(words_[i]) + " is not accepted: expected 1 to " +
                             std::to_string(kMaxFrames));
             d.steps = *steps;
         } else {
-            return fail("drag: '" + words_[i] + "' is not accepted (" + usage + ")");
+            return fail("drag: " + in_quotes(words_[i]) + " is not accepted (" + usage + ")");
         }
     }
     if (d.shift && d.button == MouseButton::Right) return fail("drag: right and shift exclude each other (both pan)");
@@ -245,8 +253,8 @@ std::optional<ScriptAction> LineParser::scroll() {
     if (n != 2 && !(n == 5 && words_[2] == "at")) return fail("scroll needs a number of notches: scroll N [at X Y]");
     const auto wheel = parse_float(words_[1]);
     if (!wheel || *wheel == 0.0f || std::abs(*wheel) > 100.0f)
-        return fail("scroll '" + words_[1] +
-                    "' is not accepted: expected a number of notches, not 0, from -100 to 100");
+        return fail("scroll " + in_quotes(words_[1]) +
+                    " is not accepted: expected a number of notches, not 0, from -100 to 100");
     Scroll s{*wheel, std::nullopt};
     if (n == 5) {
         s.at = pixel(3);
@@ -257,12 +265,15 @@ std::optional<ScriptAction> LineParser::scroll() {
 
 std::optional<ScriptAction> LineParser::key() {
     if (words_.size() < 2) return fail("key needs at least one key name");
+    if (words_.size() - 1 > std::size_t(kMaxFrames))
+        return fail("key: " + std::to_string(words_.size() - 1) + " keys on one line; at most " +
+                    std::to_string(kMaxFrames) + " are accepted (each runs a frame)");
     PressKeys presses;
     for (std::size_t i = 1; i < words_.size(); ++i) {
         const auto press = parse_key(words_[i]);
         if (!press)
-            return fail("key '" + words_[i] +
-                        "' is not accepted (accepted: a..z, 0..9, tab, escape, space, left, right, "
+            return fail("key " + in_quotes(words_[i]) +
+                        " is not accepted (accepted: a..z, 0..9, tab, escape, space, left, right, "
                         "pageup, pagedown, f1, slash, with shift+ or ctrl+ before them)");
         presses.keys.push_back(*press);
     }
@@ -276,16 +287,19 @@ std::optional<ScriptAction> LineParser::step() {
     if (to == "previous") return StepTo{StepTo::Previous, 0};
     if (to == "reset") return StepTo{StepTo::Reset, 0};
     if (const auto n = parse_count(to, 100000)) return StepTo{StepTo::Number, std::size_t(*n - 1)};
-    return fail("step '" + to + "' is not accepted (accepted: next, previous, reset, or a step number from 1)");
+    return fail("step " + in_quotes(to) +
+                " is not accepted (accepted: next, previous, reset, or a step number from 1)");
 }
 
 std::optional<ScriptAction> LineParser::capture() {
     if (words_.size() != 2) return fail("capture needs one file name (capture FILE.png)");
     const fs::path file = words_[1];
-    if (file.extension() != ".png") return fail("capture '" + words_[1] + "' must end in .png");
+    if (file.extension() != ".png") return fail("capture " + in_quotes(words_[1]) + " must end in .png");
     const bool climbs = std::any_of(file.begin(), file.end(), [](const fs::path& part) { return part == ".."; });
     if (file.is_absolute() || climbs)
-        return fail("capture '" + words_[1] + "' must be a path inside the output folder (--out-dir), without ..");
+        return fail("capture " + in_quotes(words_[1]) +
+                    " must be a path inside the output folder (--out-dir), without ..");
+    if (auto unwritable = unwritable_name(file)) return fail("capture: " + *unwritable);
     return Capture{file};
 }
 
@@ -297,6 +311,7 @@ ScriptParseResult parse_script(std::string_view text, const fs::path& file) {
     std::istringstream lines{std::string(text)};
     int line_number = 0;
     bool size_allowed = true;
+    std::map<fs::path, int> captures;  // each capture's name, and its line
     for (std::string line; std::getline(lines, line);) {
         ++line_number;
         const std::string content(trim(std::string_view(line).substr(0, line.find('#'))));
@@ -308,14 +323,22 @@ ScriptParseResult parse_script(std::string_view text, const fs::path& file) {
             const auto size = words.size() == 2 ? parse_size(words[1]) : std::nullopt;
             if (size) script.size = *size;
             else
-                result.errors.push_back(where + "size '" + (words.size() > 1 ? words[1] : "") +
-                                        "' is not accepted: expected WxH, each side from 1 to " +
+                result.errors.push_back(where + "size " + in_quotes(words.size() > 1 ? words[1] : "") +
+                                        " is not accepted: expected WxH, each side from 1 to " +
                                         std::to_string(kMaxImageSide) + " (for example 1280x800)");
             continue;
         }
         size_allowed = false;
         std::string error;
         auto action = LineParser(file, script.size, std::move(words)).parse(error);
+        if (const auto* capture = action ? std::get_if<Capture>(&*action) : nullptr) {
+            const auto [first, is_new] = captures.emplace(capture->file.lexically_normal(), line_number);
+            if (!is_new) {
+                error = "capture " + in_quotes(capture->file.string()) + " is already written on line " +
+                        std::to_string(first->second) + " (each capture needs a name of its own)";
+                action.reset();
+            }
+        }
         if (action) script.lines.push_back({line_number, content, std::move(*action)});
         else result.errors.push_back(where + error);
     }
@@ -325,7 +348,7 @@ ScriptParseResult parse_script(std::string_view text, const fs::path& file) {
 
 ScriptParseResult load_script(const fs::path& file) {
     std::string error;
-    const auto text = read_whole_file(file, "a script", error);
+    const auto text = read_input_file(file, kScriptFile, error);
     if (!text) return {std::nullopt, {error}};
     return parse_script(*text, file);
 }

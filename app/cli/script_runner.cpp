@@ -4,8 +4,9 @@
 #include "cli/script_expect.h"
 #include "cli/script_input.h"
 #include "core/overloaded.h"
+#include "core/message_text.h"
+#include "core/output_files.h"
 #include "core/params.h"
-#include "core/png_io.h"
 
 namespace shadelab {
 
@@ -36,6 +37,7 @@ private:
     std::ostream& err_;
     LabState state_;
     ScriptOutcome outcome_;
+    OutputFiles outputs_;  // the captures of this run, taken back if it stops
 };
 
 ScriptOutcome Runner::run() {
@@ -45,7 +47,11 @@ ScriptOutcome Runner::run() {
             if (is_expectation(line.action)) expect(line);
             else perform(line.action);
         } catch (const ScriptError& e) {
-            err_ << script_.file.string() << ":" << line.line << ": " << e.what() << "\n";
+            // Found only now, so the script was bad input all along: it leaves nothing behind.
+            outputs_.remove_all();
+            outcome_.captures = 0;
+            err_ << escape_controls(script_.file.string()) << ":" << line.line << ": " << escape_controls(e.what())
+                 << "\n";
             outcome_.exit_code = kExitBadInput;
             return outcome_;
         }
@@ -59,7 +65,8 @@ void Runner::expect(const ScriptLine& line) {
     const ExpectContext context{state_, lab_.view().info().readout, lab_.lesson()};
     if (const auto differed = check_expectation(line.action, context)) {
         ++outcome_.failed;
-        err_ << script_.file.string() << ":" << line.line << ": " << line.text << ": " << *differed << "\n";
+        err_ << escape_controls(script_.file.string()) << ":" << line.line << ": " << escape_controls(line.text) << ": "
+             << escape_controls(*differed) << "\n";
     }
 }
 
@@ -138,9 +145,9 @@ void Runner::answer(const ChooseAnswer& choose) {
 
 void Runner::capture(const Capture& c) {
     const fs::path file = out_dir_ / c.file;
-    std::error_code ignored;
-    fs::create_directories(file.parent_path(), ignored);
-    if (auto e = write_png(file, lab_.settled_frame(state_))) throw ScriptError("capture: " + *e);
+    std::optional<std::string> failed = outputs_.create_folder(file.parent_path());
+    if (!failed) failed = outputs_.write_png(file, lab_.settled_frame(state_));
+    if (failed) throw ScriptError("capture: " + *failed);
     ++outcome_.captures;
 }
 

@@ -1,7 +1,8 @@
 // Running a parsed script (script_parser.h) on a headless lab: its actions in order, the frames
 // they need, captures to the output folder, and every expectation judged and counted. A failed
 // expectation is reported and the script goes on; a script that cannot go on (script_expect.h's
-// ScriptError) or a capture that cannot be written stops it.
+// ScriptError) or a capture that cannot be written stops it, and the captures it wrote (and the
+// folders made for them) are removed: a script that stops with status 2 leaves nothing behind.
 #pragma once
 #include "cli/script_actions.h"
 #include "platform/headless_lab.h"

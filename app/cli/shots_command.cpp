@@ -2,7 +2,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/lab_options.h"
-#include "core/png_io.h"
+#include "cli/output_paths.h"
+#include "core/message_text.h"
+#include "core/output_files.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
 
@@ -53,8 +55,25 @@ std::string shot_name(const fs::path& lesson, std::size_t step) {
     return lesson.stem().string() + "-step" + (number.size() < 2 ? "0" : "") + number + ".png";
 }
 
+// The shots are named after the lesson's file name, so two lessons of one name (from two folders,
+// or one lesson given twice) would write the same files: one line for each that would.
+void check_shot_names(const std::vector<fs::path>& lessons, std::vector<std::string>& errors) {
+    for (std::size_t i = 0; i < lessons.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            if (lessons[i].stem() != lessons[j].stem()) continue;
+            const std::string both = in_quotes(lessons[j].string()) + " and " + in_quotes(lessons[i].string());
+            errors.push_back(same_file(lessons[i], lessons[j])
+                                 ? in_quotes(lessons[i].string()) + " is given twice"
+                                 : both + " would both write " + shown(shot_name(lessons[i], 0)) +
+                                       " and the shots after it (give lessons of different file names, or "
+                                       "run shots once for each folder)");
+            break;
+        }
+}
+
 int run_shots(const ShotsOptions& o) {
     std::vector<std::string> errors;
+    check_shot_names(o.lessons, errors);
     // Every lesson is read and checked before the first shot, so bad input writes nothing.
     std::vector<Lesson> lessons;
     for (const fs::path& file : o.lessons) {
@@ -63,8 +82,6 @@ int run_shots(const ShotsOptions& o) {
         if (result.lesson) lessons.push_back(std::move(*result.lesson));
     }
     if (!errors.empty()) return report_bad_input("shadelab shots: ", errors);
-    std::error_code ignored;
-    fs::create_directories(o.out_dir, ignored);
 
     std::string error;
     const std::unique_ptr<HeadlessLab> lab = HeadlessLab::create(o.size, find_shader_directory(), error);
@@ -75,22 +92,27 @@ int run_shots(const ShotsOptions& o) {
     lab->view().ui.show_panel = o.ui;
 
     const auto start = std::chrono::steady_clock::now();
+    OutputFiles outputs;  // the folder is made only now, and everything goes if a shot fails
+    if (auto e = outputs.create_folder(o.out_dir)) {
+        outputs.remove_all();
+        return report_bad_input("shadelab shots: ", {*e});
+    }
     int shots = 0;
     for (std::size_t l = 0; l < lessons.size(); ++l)
         for (std::size_t step = 0; step < lessons[l].steps.size(); ++step) {
             LabState state = apply_step(LabState{}, lessons[l], step);
             if (o.ui) lab->open_lesson(lessons[l], LessonOptions{std::nullopt, step, false}, state);  // its pane too
             const fs::path out = o.out_dir / shot_name(o.lessons[l], step);
-            if (auto e = write_png(out, o.ui ? lab->settled_frame(state) : lab->frame(state))) {
-                std::cerr << "shadelab shots: " << *e << "\n";
-                return kExitBadInput;
+            if (auto e = outputs.write_png(out, o.ui ? lab->settled_frame(state) : lab->frame(state))) {
+                outputs.remove_all();
+                return report_bad_input("shadelab shots: ", {*e});
             }
             ++shots;
         }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << shots << " shots of " << lessons.size() << " lessons in " << o.out_dir.string() << ": " << seconds
-              << " s, " << 1000.0 * seconds / std::max(shots, 1) << " ms a shot at " << o.size.x << "x" << o.size.y
-              << "\n";
+    std::cout << shots << " shots of " << lessons.size() << " lessons in " << escape_controls(o.out_dir.string())
+              << ": " << seconds << " s, " << 1000.0 * seconds / std::max(shots, 1) << " ms a shot at " << o.size.x
+              << "x" << o.size.y << "\n";
     return kExitOk;
 }
 

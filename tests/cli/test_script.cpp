@@ -117,6 +117,53 @@ TEST_F(CliTest, ScriptLessonActionsNeedALessonAndTheRightKindOfStep) {
     EXPECT_EQ(r.err, "past.script:2: answer 4 is not accepted: the question of step 1 has answers 1 to 3\n");
 }
 
+TEST_F(CliTest, ScriptLinesThatWouldRunLongAreRefused) {
+    // `frame 1000` or `drag ... steps 1000` alone took about 16 s.
+    std::string keys = "key";
+    for (int i = 0; i < 101; ++i) keys += " a";
+    write_input("long.script",
+                "frame 1000\ndrag 1 1 9 9 steps 1000\n" + keys + "\nframe 100\ndrag 1 1 9 9 steps 100\n");
+    EXPECT_BAD_INPUT(shadelab({"script", "long.script"}),
+                     "long.script:1: frame '1000' is not accepted: expected a number of frames from 1 to 100",
+                     "long.script:2: drag steps '1000' is not accepted: expected 1 to 100",
+                     "long.script:3: key: 101 keys on one line; at most 100 are accepted (each runs a frame)");
+}
+
+TEST_F(CliTest, ScriptCaptureNamesThatCannotBeWrittenAreFoundBeforeRunning) {
+    write_input("names.script", "capture " + std::string(300, 'c') + ".png\ncapture a.png\ncapture ./a.png\n");
+    EXPECT_BAD_INPUT(
+        shadelab({"script", "names.script", "--out-dir", "out"}),
+        "names.script:1: capture: the name '" + std::string(80, 'c') + "…' has 304 bytes, more than the 255",
+        "names.script:3: capture './a.png' is already written on line 2 (each capture needs a name of its own)");
+}
+
+TEST_F(CliTest, ScriptCapturesMayNotReplaceWhatTheScriptReads) {
+    write_input("in.png", "shading=flat\n");
+    write_input("reads.script", "state in.png\ncapture in.png\n");
+    EXPECT_BAD_INPUT(shadelab({"script", "reads.script"}),
+                     "shadelab script: the capture on line 2 './in.png' is the same file as the input state on line 1");
+}
+
+// A script that stops at a line only the run finds wrong (status 2) leaves none of its captures.
+TEST_F(CliTest, ScriptThatStopsTakesBackItsCaptures) {
+    const std::string start = "size 64x48\ncapture first.png\ncapture sub/second.png\n";
+    const std::vector<std::string> stops{
+        "set camera.eye=0,0,0 camera.target=0,0,0\n",
+        "set camera.near=50 camera.far=10\n",
+        "lesson " + kLessons + "01-welcome.toml step 5\nanswer 9\n",
+        "lesson " + kLessons + "01-welcome.toml step 5\nexpect check passed\n",
+    };
+    make_input_folder("kept");
+    for (const std::string& stop : stops) {
+        write_input("stop.script", start + stop + "capture never.png\n");
+        const auto r = shadelab({"script", "stop.script", "--out-dir", "out"});
+        EXPECT_EQ(r.exit_code, 2) << stop << r.err;
+        EXPECT_EQ(outputs(), std::set<std::string>{}) << stop;
+        EXPECT_EQ(shadelab({"script", "stop.script", "--out-dir", "kept"}).exit_code, 2);
+        EXPECT_EQ(outputs(), std::set<std::string>{}) << "a folder that was there stays, empty: " << stop;
+    }
+}
+
 TEST_F(CliTest, ScriptNeedsOneScriptFile) {
     EXPECT_BAD_INPUT(shadelab({"script"}), "shadelab script: script needs a script file");
     EXPECT_BAD_INPUT(shadelab({"script", "missing.script"}), "missing.script: cannot open");

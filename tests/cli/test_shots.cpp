@@ -28,6 +28,32 @@ TEST_F(CliTest, ShotsOfABadLessonWriteNothing) {
     EXPECT_EQ(outputs(), std::set<std::string>{});
 }
 
+TEST_F(CliTest, ShotsOfTwoLessonsOfOneNameAreRefused) {
+    // Two lessons named alike in two folders wrote the same PNGs: "14 shots", and 8 files left.
+    const std::string lesson = std::string(SHADELAB_SOURCE_DIR) + "/lessons/08-clip-space.toml";
+    make_input_folder("copy");
+    write_input("copy/08-clip-space.toml", read_file(lesson));
+    EXPECT_BAD_INPUT(
+        shadelab({"shots", lesson, "copy/08-clip-space.toml", "--out-dir", "out"}),
+        "shadelab shots: '" + lesson +
+            "' and 'copy/08-clip-space.toml' would both write "
+            "08-clip-space-step01.png and the shots after it (give lessons of different file names, or run "
+            "shots once for each folder)");
+    EXPECT_BAD_INPUT(shadelab({"shots", lesson, lesson, "--out-dir", "out"}),
+                     "shadelab shots: '" + lesson + "' is given twice");
+}
+
+TEST_F(CliTest, ShotsWithoutAGlContextLeaveNoFolder) {
+    // Mesa then offers at most OpenGL 2.1, so the 3.3 core context cannot be made.
+    ASSERT_EQ(setenv("MESA_GL_VERSION_OVERRIDE", "2.1", 1), 0);
+    const auto r = shadelab(
+        {"shots", std::string(SHADELAB_SOURCE_DIR) + "/lessons/08-clip-space.toml", "--out-dir", "out/deeper"});
+    unsetenv("MESA_GL_VERSION_OVERRIDE");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot create an OpenGL 3.3 core context"), std::string::npos) << r.err;
+    EXPECT_EQ(outputs(), std::set<std::string>{});
+}
+
 TEST_F(CliTest, ShotsNeedLessonsAndAFolder) {
     EXPECT_BAD_INPUT(shadelab({"shots"}), "shots needs at least one lesson file", "shots needs --out-dir DIR");
 }
