@@ -61,6 +61,7 @@ shadelab_test_binary(cli_tests cli
     test_command_line.cpp
     test_handout.cpp
     test_lesson_options.cpp
+    test_messages.cpp
     test_obj_errors.cpp
     test_options.cpp
     test_render_output.cpp

@@ -1,6 +1,7 @@
 #include "cli/check_lesson_command.h"
 
 #include "cli/exit_codes.h"
+#include "core/message_text.h"
 #include "lessons/lesson_parser.h"
 
 #include <CLI/CLI.hpp>
@@ -31,11 +32,12 @@ int check_lessons(const std::vector<std::string>& files) {
     for (const std::string& file : files) {
         const LessonLoadResult result = load_lesson(file);
         if (result.lesson) {
-            std::cout << file << ": ok, " << result.lesson->steps.size() << " steps (" << result.lesson->title << ")\n";
+            std::cout << escape_controls(file) << ": ok, " << result.lesson->steps.size() << " steps ("
+                      << shown(result.lesson->title) << ")\n";
             continue;
         }
         all_good = false;
-        for (const std::string& error : result.errors) std::cerr << error << "\n";
+        for (const std::string& error : result.errors) std::cerr << escape_controls(error) << "\n";
     }
     return all_good ? kExitOk : kExitBadInput;
 }

@@ -1,6 +1,7 @@
 #include "cli/command_line.h"
 
 #include "cli/exit_codes.h"
+#include "core/message_text.h"
 #include "lessons/suggest.h"
 
 #include <CLI/CLI.hpp>
@@ -41,7 +42,7 @@ std::vector<std::string> TextOption::values(std::vector<std::string>& errors) co
 }
 
 std::string TextOption::not_accepted(const std::string& text) const {
-    return name_ + " '" + text + "' is not accepted: expected " + accepted_;
+    return name_ + " " + in_quotes(text) + " is not accepted: expected " + accepted_;
 }
 
 namespace {
@@ -78,7 +79,9 @@ std::string unknown_option(const CLI::App& app, const std::string& word) {
     std::vector<std::string> names;
     for (const CLI::Option* listed : listed_options(app)) names.push_back(long_name(listed));
     const std::string command = app.get_name() == kProgramName ? "" : " for " + app.get_name();
-    return "unknown option '" + option + "'" + command + " (" + did_you_mean(option, names) +
+    if (names.empty())
+        return "unknown option " + in_quotes(option) + command + " (" + app.get_name() + " takes no options)";
+    return "unknown option " + in_quotes(option) + command + " (" + did_you_mean(option, names) +
            "accepted: " + accepted_options(app) + ")";
 }
 
@@ -96,7 +99,7 @@ std::vector<LeftOver> left_over(const CLI::App& app) {
 void report_left_over(const CLI::App& app, std::string_view stray, std::vector<std::string>& errors) {
     for (const LeftOver& left : left_over(app))
         errors.push_back(left.option ? unknown_option(app, left.word)
-                                     : "'" + left.word + "' is not accepted: " + std::string(stray));
+                                     : in_quotes(left.word) + " is not accepted: " + std::string(stray));
 }
 
 CLI::App* add_command_app(CLI::App& shadelab, const std::string& name, const std::string& description) {
@@ -108,7 +111,9 @@ CLI::App* add_command_app(CLI::App& shadelab, const std::string& name, const std
 }
 
 int report_bad_input(std::string_view prefix, const std::vector<std::string>& errors) {
-    for (const std::string& error : errors) std::cerr << prefix << error << "\n";
+    // Every value a message echoes is already shown escaped; this also covers the file names and
+    // library messages inside them, so no line can act on the terminal.
+    for (const std::string& error : errors) std::cerr << prefix << escape_controls(error) << "\n";
     return kExitBadInput;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/script_command.h"
 #include "cli/shots_command.h"
 #include "cli/window_command.h"
+#include "core/message_text.h"
 #include "shadelab/version.h"
 
 #include <CLI/CLI.hpp>
@@ -39,7 +40,7 @@ std::vector<std::string> misplaced_words(const CLI::App& shadelab, const CLI::Ap
     for (const std::string& word : shadelab.remaining(false)) words.push_back(word);
     std::vector<std::string> errors;
     for (const std::string& word : words)
-        errors.push_back("'" + word + "' comes before '" + subcommand.get_name() + "': the options of " +
+        errors.push_back(shadelab::in_quotes(word) + " comes before '" + subcommand.get_name() + "': the options of " +
                          subcommand.get_name() + " come after its name (see shadelab " + subcommand.get_name() +
                          " --help)");
     return errors;
@@ -64,7 +65,8 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // help, version
         const auto chosen = app.get_subcommands();
         const std::string command = chosen.empty() ? "" : " " + chosen.front()->get_name();
-        std::cerr << "shadelab" << command << ": " << e.what() << " (see shadelab" << command << " --help)\n";
+        std::cerr << "shadelab" << command << ": " << shadelab::escape_controls(e.what()) << " (see shadelab" << command
+                  << " --help)\n";
         return shadelab::kExitBadInput;
     }
     for (const shadelab::Subcommand& subcommand : subcommands) {
