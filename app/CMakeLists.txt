@@ -111,7 +111,9 @@ set(CLI_SOURCES
   cli/command_line.cpp
   cli/handout_command.cpp
   cli/handout_html.cpp
+  cli/handout_images.cpp
   cli/html_text.cpp
+  cli/html_urls.cpp
   cli/lab_options.cpp
   cli/output_paths.cpp
   cli/params_command.cpp

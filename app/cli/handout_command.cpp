@@ -2,8 +2,10 @@
 
 #include "cli/exit_codes.h"
 #include "cli/handout_html.h"
+#include "cli/handout_images.h"
 #include "cli/lab_options.h"
-#include "core/atomic_file.h"
+#include "core/message_text.h"
+#include "core/output_files.h"
 #include "core/png_io.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
@@ -50,7 +52,7 @@ private:
 };
 
 int report(const std::vector<std::string>& errors, int status) {
-    for (const auto& e : errors) std::cerr << "shadelab handout: " << e << "\n";
+    for (const auto& e : errors) std::cerr << "shadelab handout: " << escape_controls(e) << "\n";
     return status;
 }
 
@@ -65,7 +67,9 @@ int run_handout(const HandoutOptions& o) {
     if (!lab) return report({error}, kExitFailure);
     lab->view().ui.show_panel = false;  // the 3D view alone, as `shots` without --ui
 
-    HandoutContent content{lesson, {}, o.size, o.teacher_notes};
+    HandoutContent content{lesson, {}, o.size, o.teacher_notes, [&](const std::string& url, std::string& problem) {
+                               return embed_lesson_image(o.lesson, url, problem);
+                           }};
     for (std::size_t step = 0; step < lesson.steps.size(); ++step) {
         LabState state = apply_step(LabState{}, lesson, step);
         std::string png = encode_png(lab->frame(state));
@@ -73,13 +77,21 @@ int run_handout(const HandoutOptions& o) {
         content.step_pngs.push_back(std::move(png));
     }
 
-    std::error_code ignored;
-    fs::create_directories(o.out_dir, ignored);  // a failure shows in the write's message
+    std::vector<std::string> notes;
+    const std::string html = handout_html(content, notes);
+    for (const std::string& note : notes)
+        std::cerr << "shadelab handout: warning: " << escape_controls(o.lesson.string()) << ": "
+                  << escape_controls(note) << "\n";
     const fs::path out = o.out_dir / (o.lesson.stem().string() + ".html");
-    const std::string html = handout_html(content);
-    if (auto e = write_file_atomically(out, html)) return report({*e}, kExitBadInput);
-    std::cout << "wrote " << out.string() << ": " << lesson.steps.size() << " steps, " << html.size() / 1024 << " KiB"
-              << (o.teacher_notes ? ", with teacher notes" : "") << "\n";
+    OutputFiles outputs;  // a failed write takes back the folder made for it too
+    std::optional<std::string> failed = outputs.create_folder(o.out_dir);
+    if (!failed) failed = outputs.write(out, html);
+    if (auto e = failed) {
+        outputs.remove_all();
+        return report({*e}, kExitBadInput);
+    }
+    std::cout << "wrote " << escape_controls(out.string()) << ": " << lesson.steps.size() << " steps, "
+              << html.size() / 1024 << " KiB" << (o.teacher_notes ? ", with teacher notes" : "") << "\n";
     return kExitOk;
 }
 

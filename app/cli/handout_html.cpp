@@ -100,13 +100,15 @@ void append_check(std::string& html, const Check& check) {
     html += "</ol></div>\n";
 }
 
-void append_step(std::string& html, const HandoutContent& content, std::size_t index) {
+void append_step(std::string& html, const HandoutContent& content, std::size_t index, std::vector<std::string>& notes) {
     const Step& step = content.lesson.steps[index];
     const std::string number = std::to_string(index + 1);
     html += "<section class=\"step\" id=\"step-" + number + "\">\n<h2><span class=\"number\">" + number +
             "</span><span>" + html_escape(step.title) +
             "</span></h2>\n<div class=\"step-body\">\n<div class=\"text\">\n";
-    html += markdown_to_html(step.text);
+    std::vector<std::string> taken_out;
+    html += filter_urls(markdown_to_html(step.text), content.embed_image, taken_out);
+    for (const std::string& note : taken_out) notes.push_back("step " + number + ": " + note);
     if (step.check) append_check(html, *step.check);
     if (content.teacher_notes && !step.teacher_notes.empty())
         html += "<aside class=\"teacher-notes\"><p class=\"label\">Teacher notes</p>\n<p>" +
@@ -166,7 +168,7 @@ std::string answer_letter(std::size_t index) {
     return letters;
 }
 
-std::string handout_html(const HandoutContent& content) {
+std::string handout_html(const HandoutContent& content, std::vector<std::string>& notes) {
     const Lesson& lesson = content.lesson;
     std::string html;
     html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -181,7 +183,7 @@ std::string handout_html(const HandoutContent& content) {
             html_escape(lesson.title) + "</h1>\n";
     if (!lesson.summary.empty()) html += "<p class=\"summary\">" + html_escape(lesson.summary) + "</p>\n";
     html += "</header>\n";
-    for (std::size_t i = 0; i < lesson.steps.size(); ++i) append_step(html, content, i);
+    for (std::size_t i = 0; i < lesson.steps.size(); ++i) append_step(html, content, i, notes);
     append_answer_key(html, lesson);
     html += "<footer>Made with <code>shadelab handout</code>";
     if (content.teacher_notes) html += " (with teacher notes)";

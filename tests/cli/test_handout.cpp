@@ -181,4 +181,69 @@ TEST_F(HandoutTest, EveryErrorOfABadLessonIsPrinted) {
     EXPECT_EQ(outputs(), std::set<std::string>{});
 }
 
+// Links and images reached the HTML unfiltered; the CSP meta tag was the only guard.
+TEST_F(HandoutTest, OnlySafeLinksAndLocalImagesReachTheHandout) {
+    make_input_folder("figures");
+    write_input("figures/n.png", read_file(std::string(SHADELAB_SOURCE_DIR) + "/tests/golden/cube_flat.png"));
+    write_input("figures/fake.png", "not an image");
+    write_input("links.toml", R"toml(title = "Links"
+[[step]]
+title = "Where to go"
+text = """
+[web](https://example.org/a?b=1&c=2) [plain](http://example.org) [mail](mailto:ann@example.org) [up](#step-1)
+[js](javascript:alert(1)) [JS](JaVaScRiPt:alert(2)) [vb](vbscript:msgbox) [html](data:text/html,<b>x</b>)
+[entity](&#106;avascript:alert(3)) <javascript:alert(4)> [relative](other.html)
+
+![local](figures/n.png) ![far](https://example.org/x.png) ![near](//cdn.example.org/x.png)
+![fake](figures/fake.png) ![out](../x.png) ![gone](figures/gone.png)
+"""
+)toml");
+    const auto r = shadelab({"handout", "links.toml", "--out", "out", "--size", "32x24"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string html = read_file(path("out/links.html"));
+    for (const char* kept : {"href=\"https://example.org/a?b=1&amp;c=2\"", "href=\"http://example.org\"",
+                             "href=\"mailto:ann@example.org\"", "href=\"#step-1\""})
+        EXPECT_NE(html.find(kept), std::string::npos) << kept;
+    for (const char* gone : {"\"javascript", "\"JaVaScRiPt", "\"vbscript", "\"data:text", "\"other.html",
+                             "example.org/x.png", "cdn.example.org"})
+        EXPECT_EQ(html.find(gone), std::string::npos) << gone;
+    EXPECT_NE(html.find("<a>js</a>"), std::string::npos) << "a dropped link keeps its text";
+    EXPECT_NE(html.find("<a>javascript:alert(4)</a>"), std::string::npos) << "an autolink too, as inert text";
+    EXPECT_EQ(count(html, "data:image/png;base64,"), 2u) << "the step's picture and figures/n.png";
+    EXPECT_EQ(count(html, "<img"), 2u);
+    const std::string warning = "shadelab handout: warning: links.toml: step 1: ";
+    const std::string link_note = " is not kept (a handout keeps http, https, mailto and #fragment links)";
+    EXPECT_EQ(split_lines(r.err),
+              (std::vector<std::string>{
+                  warning + "the link 'javascript:alert(1)'" + link_note,
+                  warning + "the link 'JaVaScRiPt:alert(2)'" + link_note,
+                  warning + "the link 'vbscript:msgbox'" + link_note,
+                  warning + "the link 'data:text/html,<b>x</b>'" + link_note,
+                  warning + "the link 'javascript:alert(3)'" + link_note,
+                  warning + "the link 'javascript:alert(4)'" + link_note,
+                  warning + "the link 'other.html'" + link_note,
+                  warning + "the image 'https://example.org/x.png' is not in the handout: a handout embeds only "
+                            "image files from the lesson's folder, and fetches nothing",
+                  warning + "the image '//cdn.example.org/x.png' is not in the handout: a handout embeds only image "
+                            "files from the lesson's folder, and fetches nothing",
+                  warning + "the image 'figures/fake.png' is not in the handout: it is not a PNG, JPEG, GIF or WebP "
+                            "image",
+                  warning + "the image '../x.png' is not in the handout: it leaves the lesson's folder (image paths "
+                            "must stay inside the folder of the lesson file)",
+                  warning + "the image 'figures/gone.png' is not in the handout: it does not exist (image paths are "
+                            "relative to the lesson's folder)",
+              }));
+}
+
+TEST_F(HandoutTest, AFullDiskLeavesNoFolderBehind) {
+    // The write fails as on a full disk (EFBIG under a file size limit of 1 KiB; the signal it
+    // would raise is ignored, as a shell's trap leaves it for exec).
+    const auto r = run_process(
+        "/bin/bash",
+        {"-c", "trap '' XFSZ; ulimit -f 1; exec \"$0\" handout lesson.toml --out out/deeper", SHADELAB_EXE}, dir());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("out/deeper/lesson.html: cannot write (write): File too large"), std::string::npos) << r.err;
+    EXPECT_EQ(outputs(), std::set<std::string>{});
+}
+
 }  // namespace shadelab::test
