@@ -8,9 +8,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHADELAB_WERROR "Treat compiler warnings as errors" OFF)
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADELAB_FUZZ "Build the libFuzzer harnesses only (clang; ASan and UBSan)" OFF)
 
 if(SHADELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHADELAB_FUZZ)
+  # Every library is instrumented for coverage; only the harnesses link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -24,15 +31,22 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_subdirectory(third_party)
 
 # Warnings for our own code only.
-# -Wno-restrict: GCC 12 reports false positives for std::string concatenation at -O3 (GCC bug 105329).
-set(SHADELAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+set(SHADELAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false positives for std::string concatenation at -O3 (GCC bug 105329).
+  list(APPEND SHADELAB_WARNINGS -Wno-restrict)
+endif()
 if(SHADELAB_WERROR)
   list(APPEND SHADELAB_WARNINGS -Werror)
 endif()
 
 add_subdirectory(app)
 
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
+if(SHADELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
 endif()

@@ -112,6 +112,9 @@ shadelab_test_binary(lessons_tests lessons
     test_untrusted_toml.cpp
   LINKS shadelab_lessons)
 
+# The fuzz harnesses replayed over their seeds and regressions (tests/fuzz/README.md).
+add_subdirectory(fuzz)
+
 # --- Test scripts (tests/scripts/*.script, see tests/scripts/README.md) ------------------------
 # Each script walks lessons or the view through the real input path with `shadelab script`; its
 # captures go to script-output/ in the build folder, to look at.
