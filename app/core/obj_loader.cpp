@@ -278,10 +278,8 @@ unsigned ObjParser::vertex_for(const Corner& corner) {
 }
 
 ObjLoadResult ObjParser::finish() {
-    if (face_lines_ == 0) {
-        ++error_count_;
+    if (face_lines_ == 0 && ++error_count_ <= kMaxObjErrors)  // within the cap, as every other error
         errors_.push_back(file_ + ": no faces (an OBJ mesh needs 'f' lines, e.g. 'f 1 2 3')");
-    }
     if (error_count_ > errors_.size()) {
         errors_.push_back(file_ + ": ... and " + std::to_string(error_count_ - errors_.size()) + " more errors");
     }

@@ -180,6 +180,15 @@ TEST(ObjLoaderTest, MoreErrorsThanTheCapAreCounted) {
     EXPECT_EQ(errors[20], "test.obj: ... and 10 more errors");
 }
 
+TEST(ObjLoaderTest, NoFacesAfterTheCapIsCountedAmongTheMore) {
+    // Found by fuzz_obj: 25 bad lines and no face gave 20 errors, "no faces" and then the count.
+    std::string text;
+    for (int i = 0; i < 25; ++i) text += "v 1 2\n";
+    const std::vector<std::string> errors = parse_errors(text);
+    ASSERT_EQ(errors.size(), kMaxObjErrors + 1);
+    EXPECT_EQ(errors[20], "test.obj: ... and 6 more errors");
+}
+
 TEST(ObjLoaderTest, UnreadableFilesSayWhy) {
     EXPECT_EQ(load_obj(kData + "missing.obj").errors,
               std::vector<std::string>{kData + "missing.obj: cannot open: No such file or directory"});
