@@ -150,8 +150,8 @@ std::optional<glm::vec2> LineParser::pixel(std::size_t at) {
     const auto x = at + 1 < words_.size() ? parse_float(words_[at]) : std::nullopt;
     const auto y = at + 1 < words_.size() ? parse_float(words_[at + 1]) : std::nullopt;
     if (x && y && *x >= 0.0f && *y >= 0.0f && *x < float(size_.x) && *y < float(size_.y)) return glm::vec2(*x, *y);
-    const std::string shown = at + 1 < words_.size() ? words_[at] + " " + words_[at + 1] : "(missing)";
-    fail(words_[0] + ": pixel " + shown + " is not accepted: expected X Y with 0 <= X < " + std::to_string(size_.x) +
+    const std::string given = at + 1 < words_.size() ? in_quotes(words_[at] + " " + words_[at + 1]) : "(missing)";
+    fail(words_[0] + ": pixel " + given + " is not accepted: expected X Y with 0 <= X < " + std::to_string(size_.x) +
          " and 0 <= Y < " + std::to_string(size_.y) + " (from the top-left corner)");
     return std::nullopt;
 }

@@ -35,7 +35,7 @@ TEST_F(CliTest, ScriptSyntaxErrorsNameTheirLinesAndRunNothing) {
     EXPECT_BAD_INPUT(
         shadelab({"script", "bad.script", "--out-dir", "out"}),
         "bad.script:3: unknown action 'jump' (accepted: size, lesson, set,", "bad.script:4: unknown key 'shadng'",
-        "bad.script:6: click: pixel 2000 10 is not accepted: expected X Y with 0 <= X < 1280 and 0 <= Y < 800",
+        "bad.script:6: click: pixel '2000 10' is not accepted: expected X Y with 0 <= X < 1280 and 0 <= Y < 800",
         "bad.script:7: key 'hyper' is not accepted (accepted: a..z, 0..9, tab,",
         "bad.script:8: expect: unknown key 'colour' (accepted: ",
         "bad.script:9: expect: 'blinn_exponent 160..100' is not accepted (expected MIN..MAX, two numbers with MIN <= "
