@@ -76,6 +76,7 @@ std::string_view bullet_for_depth(std::size_t depth) {
 class BlockBuilder {
 public:
     std::vector<MarkdownBlock> blocks;
+    MD_SIZE document_size = 0;  // of the Markdown being parsed
 
     void enter_block(MD_BLOCKTYPE type, void* detail) {
         switch (type) {
@@ -270,12 +271,17 @@ std::vector<MarkdownBlock> parse_markdown_blocks(std::string_view markdown) {
         return 0;
     };
     parser.text = [](MD_TEXTTYPE type, const MD_CHAR* text, MD_SIZE size, void* user) {
-        static_cast<BlockBuilder*>(user)->text(type, std::string_view(text, size));
+        auto* parsing = static_cast<BlockBuilder*>(user);
+        // No text is longer than its document. md4c 0.4.8 once gave a size read from uninitialised
+        // memory (3.2 GB; seen once by fuzz_markdown, not reproducible alone): stop there.
+        if (size > parsing->document_size) return 1;
+        parsing->text(type, std::string_view(text, size));
         return 0;
     };
     // md4c takes an unsigned size; lesson texts are far below 4 GiB, longer input is cut.
     const auto size = MD_SIZE(std::min<std::size_t>(markdown.size(), UINT_MAX));
-    md_parse(markdown.data(), size, &parser, &builder);  // fails only when out of memory: keep what was built
+    builder.document_size = size;
+    md_parse(markdown.data(), size, &parser, &builder);  // fails when out of memory or stopped: keep what was built
     return std::move(builder.blocks);
 }
 
