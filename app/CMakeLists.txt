@@ -13,7 +13,9 @@ set(CORE_SOURCES
   core/lobe.cpp
   core/mesh.cpp
   core/mesh_loading.cpp
+  core/message_text.cpp
   core/obj_loader.cpp
+  core/output_files.cpp
   core/params.cpp
   core/picking.cpp
   core/png_io.cpp
@@ -63,7 +65,8 @@ set(LESSONS_SOURCES
   lessons/step_parser.cpp
   lessons/step_state_parser.cpp
   lessons/suggest.cpp
-  lessons/toml_fields.cpp)
+  lessons/toml_fields.cpp
+  lessons/toml_input.cpp)
 add_library(shadelab_lessons STATIC ${LESSONS_SOURCES})
 target_link_libraries(shadelab_lessons PUBLIC shadelab_core PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(shadelab_lessons PRIVATE ${SHADELAB_WARNINGS})
@@ -120,8 +123,11 @@ set(CLI_SOURCES
   cli/command_line.cpp
   cli/handout_command.cpp
   cli/handout_html.cpp
+  cli/handout_images.cpp
   cli/html_text.cpp
+  cli/html_urls.cpp
   cli/lab_options.cpp
+  cli/output_paths.cpp
   cli/params_command.cpp
   cli/render_command.cpp
   cli/report_json.cpp

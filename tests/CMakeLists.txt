@@ -26,13 +26,17 @@ target_compile_options(shadelab_test_support PRIVATE ${SHADELAB_WARNINGS})
 
 shadelab_test_binary(core_tests core
   SOURCES
+    test_atomic_file.cpp
     test_camera_control.cpp
     test_lighting.cpp
     test_lobe.cpp
     test_mesh.cpp
+    test_message_text.cpp
     test_obj_loader.cpp
+    test_output_files.cpp
     test_params.cpp
     test_picking.cpp
+    test_read_file.cpp
     test_space_costs.cpp
     test_spaces.cpp
     test_transforms.cpp
@@ -64,6 +68,7 @@ shadelab_test_binary(cli_tests cli
     test_command_line.cpp
     test_handout.cpp
     test_lesson_options.cpp
+    test_messages.cpp
     test_obj_errors.cpp
     test_options.cpp
     test_render_output.cpp
@@ -72,6 +77,7 @@ shadelab_test_binary(cli_tests cli
     test_set_errors.cpp
     test_shots.cpp
     test_state_files.cpp
+    test_untrusted_files.cpp
     test_window_options.cpp
   LINKS shadelab_cli shadelab_test_support)
 shadelab_test_binary(golden_tests golden
@@ -111,7 +117,11 @@ shadelab_test_binary(lessons_tests lessons
     test_progress.cpp
     test_progress_killed.cpp
     test_shipped_lessons.cpp
+    test_untrusted_toml.cpp
   LINKS shadelab_lessons)
+
+# The fuzz harnesses replayed over their seeds and regressions (tests/fuzz/README.md).
+add_subdirectory(fuzz)
 
 # --- Test scripts (tests/scripts/*.script, see tests/scripts/README.md) ------------------------
 # Each script walks lessons or the view through the real input path with `shadelab script`; its

@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "core/mesh_loading.h"
 #include "lessons/claims.h"
+#include "core/message_text.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
 #include "render/shader_program.h"
@@ -88,7 +89,7 @@ int check_lessons(const std::vector<std::string>& files) {
         const LessonLoadResult result = load_lesson(file);
         if (!result.lesson) {
             all_good = false;
-            for (const std::string& error : result.errors) std::cerr << error << "\n";
+            for (const std::string& error : result.errors) std::cerr << escape_controls(error) << "\n";
             continue;
         }
         const Lesson& lesson = *result.lesson;
@@ -96,7 +97,7 @@ int check_lessons(const std::vector<std::string>& files) {
         for (std::size_t step = 0; step < lesson.steps.size(); ++step) {
             claims += lesson.steps[step].claims.size();
             for (const std::string& line : judge.false_claims(lesson, step)) {
-                std::cerr << line << "\n";
+                std::cerr << escape_controls(line) << "\n";
                 ++false_claims;
             }
         }
@@ -104,8 +105,8 @@ int check_lessons(const std::vector<std::string>& files) {
             all_good = false;
             continue;
         }
-        std::cout << file << ": ok, " << lesson.steps.size() << " steps, " << claims << " claims (" << lesson.title
-                  << ")\n";
+        std::cout << escape_controls(file) << ": ok, " << lesson.steps.size() << " steps, " << claims << " claims ("
+                  << shown(lesson.title) << ")\n";
     }
     if (!all_good) return kExitBadInput;
     if (judge.unjudged() > 0) {

@@ -180,6 +180,15 @@ TEST(ObjLoaderTest, MoreErrorsThanTheCapAreCounted) {
     EXPECT_EQ(errors[20], "test.obj: ... and 10 more errors");
 }
 
+TEST(ObjLoaderTest, NoFacesAfterTheCapIsCountedAmongTheMore) {
+    // Found by fuzz_obj: 25 bad lines and no face gave 20 errors, "no faces" and then the count.
+    std::string text;
+    for (int i = 0; i < 25; ++i) text += "v 1 2\n";
+    const std::vector<std::string> errors = parse_errors(text);
+    ASSERT_EQ(errors.size(), kMaxObjErrors + 1);
+    EXPECT_EQ(errors[20], "test.obj: ... and 6 more errors");
+}
+
 TEST(ObjLoaderTest, UnreadableFilesSayWhy) {
     EXPECT_EQ(load_obj(kData + "missing.obj").errors,
               std::vector<std::string>{kData + "missing.obj: cannot open: No such file or directory"});
@@ -192,8 +201,8 @@ TEST(ObjLoaderTest, UnreadableFilesSayWhy) {
 TEST(ObjLoaderTest, LongQuotedTextIsCut) {
     const std::vector<std::string> errors = parse_errors(std::string(1000, 'x') + "\nf 1 2 3\n");
     ASSERT_FALSE(errors.empty());
-    EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(40, 'x') +
-                             "...' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
+    EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(80, 'x') +
+                             "…' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
 }
 
 TEST(ObjLoaderTest, LargeGridLoadsInOnePass) {
