@@ -1,6 +1,7 @@
 #include "lessons/check_keys.h"
 
 #include "core/lighting.h"
+#include "core/space_costs.h"
 
 #include <limits>
 
@@ -19,6 +20,13 @@ ReadoutKey number(std::string name, std::string meaning, ReadoutNumber get, floa
     return ReadoutKey{std::move(name),           std::move(meaning), std::move(get), min, max,
                       std::move(undefined_when), needs_gpu};
 }
+
+ReadoutKey state_number(std::string name, std::string meaning, StateNumber get) {
+    return ReadoutKey{std::move(name), std::move(meaning), std::move(get), 0.0f, kUnbounded, {}, false};
+}
+
+// Every readout value but readout.hit and the state's own numbers describes the picked point.
+bool needs_pick(const ReadoutKey& k) { return k.name != "readout.hit" && !std::holds_alternative<StateNumber>(k.get); }
 
 ReadoutKey flag(std::string name, std::string meaning, ReadoutFlag get) {
     return ReadoutKey{std::move(name), std::move(meaning), std::move(get), 0.0f, 0.0f, {}, false};
@@ -111,6 +119,9 @@ std::vector<ReadoutKey> make_readout_keys() {
         [](R r) { return glm::length(r.selected_light().l + r.sample.v); }, 0.0f, 2.0f));
 
     add_components(
+        keys, "p", "the picked point's position in the lighting space",
+        [](R r) { return std::optional<glm::vec3>(r.sample.position); }, false, kUnbounded);
+    add_components(
         keys, "light", "the selected light's position (a directional light: its direction) in the lighting space",
         [](R r) { return std::optional<glm::vec3>(r.light_position); }, false, kUnbounded);
     keys.push_back(number(
@@ -137,6 +148,12 @@ std::vector<ReadoutKey> make_readout_keys() {
     keys.push_back(number(
         "readout.normal_error", "degrees between the normal in use and the correct one by M⁻ᵀ (the heatmap's angle)",
         [](R r) { return r.normal_error; }, 0.0f, 180.0f, "the normal there is zero"));
+    keys.push_back(state_number("readout.products_per_vertex",
+                                "matrix-vector products per vertex for the state's space (the cost table's total)",
+                                [](const LabState& s) { return float(space_cost(s).vertex_total()); }));
+    keys.push_back(state_number("readout.products_per_frame",
+                                "matrix-vector products per frame for the state's space, lights and viewer",
+                                [](const LabState& s) { return float(space_cost(s).frame_total()); }));
     return keys;
 }
 
@@ -169,7 +186,7 @@ const std::string& CheckKey::name() const { return param_ ? param_->name : reado
 
 bool CheckKey::is_number() const {
     if (param_) return param_->type == ParamType::Float || param_->type == ParamType::Int;
-    return std::holds_alternative<ReadoutNumber>(readout_->get);
+    return !std::holds_alternative<ReadoutFlag>(readout_->get);
 }
 
 bool CheckKey::allows_equals() const {
@@ -199,13 +216,14 @@ std::string CheckKey::accepted() const {
 }
 
 std::string CheckKey::undefined_reason(const Readout& readout) const {
-    if (readout_ && readout_->name != "readout.hit" && !readout.hit) return "nothing picked";
+    if (readout_ && needs_pick(*readout_) && !readout.hit) return "nothing picked";
     return readout_ ? readout_->undefined_when : "";
 }
 
 std::optional<std::string> CheckKey::current_text(const LabState& state, const Readout& readout) const {
     if (param_) return param_->format(state);
-    if (readout_->name != "readout.hit" && !readout.hit) return std::nullopt;
+    if (needs_pick(*readout_) && !readout.hit) return std::nullopt;
+    if (const auto* number = std::get_if<StateNumber>(&readout_->get)) return format_float((*number)(state));
     if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) {
         const auto value = (*number)(readout);
         return value ? std::optional(format_float(*value)) : std::nullopt;
@@ -215,7 +233,8 @@ std::optional<std::string> CheckKey::current_text(const LabState& state, const R
 
 std::optional<float> CheckKey::current_number(const LabState& state, const Readout& readout) const {
     if (param_) return parse_float(param_->format(state));
-    if (readout_->name != "readout.hit" && !readout.hit) return std::nullopt;
+    if (needs_pick(*readout_) && !readout.hit) return std::nullopt;
+    if (const auto* number = std::get_if<StateNumber>(&readout_->get)) return (*number)(state);
     return std::get<ReadoutNumber>(readout_->get)(readout);
 }
 

@@ -18,11 +18,13 @@ namespace shadelab {
 // nullopt where the value does not exist at this pick (the eye in clip space, no GPU pixel).
 using ReadoutNumber = std::function<std::optional<float>(const Readout&)>;
 using ReadoutFlag = std::function<bool(const Readout&)>;
+// A number of the state alone, defined with or without a pick (the cost table's totals).
+using StateNumber = std::function<float(const LabState&)>;
 
 struct ReadoutKey {
     std::string name;     // "readout.n_dot_l"
     std::string meaning;  // one line
-    std::variant<ReadoutNumber, ReadoutFlag> get;
+    std::variant<ReadoutNumber, ReadoutFlag, StateNumber> get;
     float min = 0.0f;  // numbers: the range the value lies in
     float max = 0.0f;
     std::string undefined_when;  // numbers that can be missing at a pick: when (else empty)
@@ -30,7 +32,8 @@ struct ReadoutKey {
 };
 
 // readout.hit, the dot products and S, the two "faces away" flags, then the angles, each vector's
-// components, the lengths, the light and the eye, the terms, the colours and the normal's error.
+// components, the lengths, the point, the light and the eye, the terms, the colours, the normal's
+// error and the cost table's totals.
 const std::vector<ReadoutKey>& readout_keys();
 
 // "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, ..."

@@ -1,5 +1,5 @@
 // Sections, in the order shown: where (the space, and among several lights the selected one),
-// status in words, vectors (and the selected light and the eye), the light's clip-space w,
+// status in words, vectors (and the point, the selected light and the eye), the light's clip-space w,
 // lengths, dot products and angles, S and the terms (the selected light's), the colour of all the
 // lights, colours (CPU against GPU), what the shading model did.
 #include "ui/readout_view.h"
@@ -72,7 +72,8 @@ void vector_row(const char* label, const char* meaning, ImVec4 color, const std:
     }
 }
 
-// The five vectors, then the light's and the eye's positions, all in the lighting space.
+// The five vectors, then the picked point's, the light's and the eye's positions, all in the
+// lighting space.
 void vectors(const Readout& r, const UiFonts& fonts) {
     const SurfaceSample& s = r.sample;
     const LightSample& light = r.selected_light();
@@ -86,6 +87,7 @@ void vectors(const Readout& r, const UiFonts& fonts) {
         vector_row(style.label, style.meaning, to_imvec4(style.color), values[i], "");
     }
     const ImVec4 point_color = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
+    vector_row("p", "the picked point's position in this space", point_color, s.position, "");
     vector_row("L", "the selected light's position (a directional light: its direction) in this space", point_color,
                r.light_position, "");
     vector_row("e", "the eye's position in this space", point_color, r.eye, "at infinity");

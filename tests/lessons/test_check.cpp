@@ -171,6 +171,8 @@ TEST(CheckKeys, ReadoutKeysReadTheReadout) {
     EXPECT_NEAR(*number("readout.light_z"), -1.0f, 1e-4f);
     EXPECT_NEAR(*number("readout.light_clip_w"), 1.0f, 1e-4f);
     EXPECT_NEAR(*number("readout.eye_z"), 0.0f, 1e-6f);
+    EXPECT_NEAR(*number("readout.p_x"), 0.0f, 1e-4f);  // the front of the unit sphere, 2 in front of the eye
+    EXPECT_NEAR(*number("readout.p_z"), -2.0f, 1e-4f);
     EXPECT_NEAR(*number("readout.normal_error"), 0.0f, 0.01f);
     EXPECT_NEAR(*number("readout.diffuse_r"), 0.7f * 0.85f / root, 1e-4f);
     EXPECT_FALSE(number("readout.pixel_r")) << "no frame drew it";
@@ -185,6 +187,22 @@ TEST(CheckKeys, ReadoutKeysReadTheReadout) {
     EXPECT_EQ(CheckKey::find("readout.eye_x")->undefined_reason(clip), "the eye is at infinity in clip space");
     EXPECT_NEAR(*CheckKey::find("readout.light_clip_w")->current_number(state, clip), 1.0f, 1e-4f);
     EXPECT_EQ(CheckKey::find("readout.n_x")->undefined_reason(Readout{}), "nothing picked");
+}
+
+// The cost table's totals need no pick. Eye space with one world light: p_e = VM p_m,
+// gl_Position = P p_e and n_e per vertex, L_e = V L_w per frame; object space: PVM p_m per vertex,
+// L_m = M⁻¹ L_w and e_m per frame.
+TEST(CheckKeys, CostTotalsNeedNoPick) {
+    LabState state;
+    const Readout nothing;
+    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, nothing); };
+    EXPECT_EQ(number("readout.products_per_vertex"), 3.0f);
+    EXPECT_EQ(number("readout.products_per_frame"), 1.0f);
+    state.space = Space::Object;
+    EXPECT_EQ(number("readout.products_per_vertex"), 1.0f);
+    EXPECT_EQ(number("readout.products_per_frame"), 2.0f);
+    EXPECT_EQ(CheckKey::find("readout.products_per_frame")->current_text(state, nothing), "2");
+    EXPECT_TRUE(CheckKey::find("readout.products_per_frame")->is_number());
 }
 
 TEST(CheckKeys, TextFormsFollowTheParameter) {
