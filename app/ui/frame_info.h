@@ -21,8 +21,9 @@ struct PlacedLabel {
 // What the view shows where, in framebuffer pixels from the top-left: for the tests that check
 // that nothing is hidden or covered.
 struct ViewLayout {
-    std::vector<glm::vec2> tips;      // each arrow's tip
-    std::vector<PlacedLabel> labels;  // the arrows', the markers', and the numbers at the pick
+    std::vector<glm::vec2> tips;       // each arrow's tip
+    std::vector<PlacedLabel> labels;   // the arrows', the markers', and the numbers at the pick
+    std::vector<PlacedLabel> legends;  // the arrow legend and the heatmap's colour bar, as boxes
 };
 
 struct FrameInfo {

@@ -55,17 +55,24 @@ HeatmapLegend heatmap_legend(const LabState& state, const FrameInfo& info, const
     HeatmapLegend h{};
     h.line = line;
     h.pad = 8.0f * ui;
-    // Clear of the arrow legend at the bottom left, when it is shown.
-    const auto arrows = legend_rect(state, info, fonts);
-    const float free_left = arrows ? arrows->max.x / info.pixels_per_point + 12.0f * ui : view.left + 16.0f * ui;
-    const float free_right = view.right - 16.0f * ui;
     const float label_room = font->CalcTextSizeA(line, 1e9f, 0.0f, tick_text(90).c_str()).x * 0.5f + 4.0f * ui;
+    const float frame = 2.0f * (h.pad + label_room), shortest_bar = 120.0f * ui, margin = 16.0f * ui;
+    // Beside the arrow legend at the bottom left, when it is shown and leaves room; else above it.
+    const auto arrows = legend_rect(state, info, fonts);
+    float free_left = view.left + margin, bottom = view.bottom - 12.0f * ui;
+    const float free_right = view.right - margin;
+    if (arrows) {
+        const float beside = arrows->max.x / info.pixels_per_point + 12.0f * ui;
+        if (free_right - beside - frame >= shortest_bar) free_left = beside;
+        else bottom = arrows->min.y / info.pixels_per_point - 8.0f * ui;
+    }
     h.bar_height = 14.0f * ui;
-    h.bar_width = std::clamp(free_right - free_left - 2.0f * (h.pad + label_room), 120.0f * ui, 420.0f * ui);
-    const float box_width = h.bar_width + 2.0f * (h.pad + label_room);
+    // A view too narrow even for the shortest bar gets a shorter one, not a legend cut at its edge.
+    h.bar_width = std::clamp(free_right - free_left - frame, 0.0f, 420.0f * ui);
+    const float box_width = h.bar_width + frame;
     const float box_height = h.pad + line + 5.0f * ui + h.bar_height + 5.0f * ui + line + h.pad;
     const float box_left = std::max(view.left + 8.0f * ui, (free_left + free_right - box_width) * 0.5f);
-    const float box_top = view.bottom - 12.0f * ui - box_height;
+    const float box_top = bottom - box_height;
     h.box_min = ImVec2(box_left, box_top);
     h.box_max = ImVec2(box_left + box_width, box_top + box_height);
     h.bar_min = ImVec2(box_left + h.pad + label_room, box_top + h.pad + line + 5.0f * ui);

@@ -117,8 +117,15 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
 
     const Gizmos gizmos = build_gizmos(state, info_, mesh_);
     std::vector<Rect> legends;
-    for (const auto& rect : {legend_rect(state, info_, fonts), heatmap_legend_rect(state, info_, fonts)})
-        if (rect) legends.push_back(*rect);
+    std::vector<PlacedLabel> named_legends;
+    const std::pair<const char*, std::optional<Rect>> legend_boxes[] = {
+        {"the arrow legend", legend_rect(state, info_, fonts)},
+        {"the heatmap legend", heatmap_legend_rect(state, info_, fonts)}};
+    for (const auto& [name, rect] : legend_boxes)
+        if (rect) {
+            legends.push_back(*rect);
+            named_legends.push_back({name, *rect});
+        }
     const float lens = frame_view(state, ui, info_, gizmos, mesh_, fonts, legends);
     info_.viewer = with_lens(viewing_camera(state, info_.view.aspect()), lens);
     draw_view(state, gizmos, destination);
@@ -127,7 +134,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     std::vector<Rect> obstacles = legends;
     for (const Rect& r : split_divider_rects(state, info_, fonts)) obstacles.push_back(r);
     const std::vector<ViewLabel> labels = place_view_labels(state, info_, gizmos, fonts, obstacles);
-    info_.layout = view_layout(labels, info_, gizmos);
+    info_.layout = view_layout(labels, std::move(named_legends), info_, gizmos);
     draw_view_labels(labels, info_, fonts);
     draw_legend(state, info_, fonts);
     if (state.show.split) draw_split_divider(state, info_, fonts);

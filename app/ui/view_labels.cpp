@@ -122,8 +122,10 @@ void draw_view_labels(const std::vector<ViewLabel>& labels, const FrameInfo& inf
     }
 }
 
-ViewLayout view_layout(const std::vector<ViewLabel>& labels, const FrameInfo& info, const Gizmos& gizmos) {
+ViewLayout view_layout(const std::vector<ViewLabel>& labels, std::vector<PlacedLabel> legends, const FrameInfo& info,
+                       const Gizmos& gizmos) {
     ViewLayout layout;
+    layout.legends = std::move(legends);
     for (const Arrow& arrow : gizmos.arrows)
         if (const auto tip = project_to_pixel(info, arrow.origin + arrow.length * glm::normalize(arrow.direction)))
             layout.tips.push_back(*tip);

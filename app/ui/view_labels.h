@@ -25,6 +25,7 @@ std::vector<ViewLabel> place_view_labels(const LabState& state, const FrameInfo&
 void draw_view_labels(const std::vector<ViewLabel>& labels, const FrameInfo& info, const UiFonts& fonts);
 
 // What the layout records of them: their text and rectangles, and the arrows' tips.
-ViewLayout view_layout(const std::vector<ViewLabel>& labels, const FrameInfo& info, const Gizmos& gizmos);
+ViewLayout view_layout(const std::vector<ViewLabel>& labels, std::vector<PlacedLabel> legends, const FrameInfo& info,
+                       const Gizmos& gizmos);
 
 }  // namespace shadelab

@@ -42,6 +42,18 @@ std::vector<std::string> layout_problems(const FrameInfo& info) {
             if (labels[i].rect.overlaps(labels[j].rect))
                 problems.push_back("labels \"" + labels[i].text + "\" and \"" + labels[j].text + "\" overlap");
     }
+    const std::vector<PlacedLabel>& legends = info.layout.legends;
+    for (std::size_t i = 0; i < legends.size(); ++i) {
+        if (!view.contains(legends[i].rect))
+            problems.push_back(legends[i].text + " " + describe(legends[i].rect) + " is outside the view " +
+                               describe(view));
+        for (std::size_t j = i + 1; j < legends.size(); ++j)
+            if (legends[i].rect.overlaps(legends[j].rect))
+                problems.push_back(legends[i].text + " and " + legends[j].text + " overlap");
+        for (const PlacedLabel& label : labels)
+            if (label.rect.overlaps(legends[i].rect))
+                problems.push_back("label \"" + label.text + "\" and " + legends[i].text + " overlap");
+    }
     return problems;
 }
 
@@ -74,6 +86,25 @@ TEST_P(ViewLayoutOfEveryStep, KeepsTipsAndLabelsInSightAndApart) {
     }
 }
 
+// The handout's and the lesson goldens' small pictures: a 400x300 view with both legends (the
+// heatmap and a wrong normal transform) puts the colour bar above the arrow legend, both inside.
+TEST(ViewLayout, BothLegendsFitANarrowView) {
+    const LessonLoadResult loaded = load_lesson(std::string(SHADELAB_SOURCE_DIR) + "/lessons/06-normal-matrix.toml");
+    ASSERT_TRUE(loaded.lesson) << loaded.errors.front();
+    std::string error;
+    auto lab = HeadlessLab::create({400, 300}, find_shader_directory(), error, Look{std::nullopt, Theme::Dark, false});
+    ASSERT_TRUE(lab) << error;
+    LabState state;
+    lab->open_lesson(*loaded.lesson, LessonOptions{std::nullopt, 2, false}, state);  // step 3: the heatmap
+    lab->view().ui.show_panel = false;
+    lab->settled_frame(state);
+    const FrameInfo& info = lab->view().info();
+    ASSERT_TRUE(state.show.heatmap);
+    ASSERT_EQ(info.layout.legends.size(), 2u) << "the arrow legend and the heatmap's";
+    const std::vector<std::string> problems = layout_problems(info);
+    EXPECT_TRUE(problems.empty()) << problems.size() << " problems, the first: " << problems.front();
+}
+
 // The check must be able to fail: a layout with a tip outside the view and two labels on one spot.
 TEST(ViewLayoutCheck, FindsATipOutsideAndLabelsThatOverlap) {
     FrameInfo info;
@@ -88,6 +119,10 @@ TEST(ViewLayoutCheck, FindsATipOutsideAndLabelsThatOverlap) {
     EXPECT_EQ(layout_problems(info).size(), 2u);
     info.layout.labels.push_back({"h", Rect{{190, 90}, {210, 110}}});
     EXPECT_EQ(layout_problems(info).size(), 3u);
+    info.layout.legends = {{"a legend", Rect{{100, 60}, {150, 90}}}, {"another", Rect{{140, 80}, {180, 120}}}};
+    EXPECT_EQ(layout_problems(info).size(), 5u) << "the second legend leaves the view and overlaps the first";
+    info.layout.legends.push_back({"a third", Rect{{5, 5}, {15, 15}}});
+    EXPECT_EQ(layout_problems(info).size(), 6u) << "the third covers label n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, ViewLayoutOfEveryStep,
