@@ -8,6 +8,7 @@ set(CORE_SOURCES
   core/atomic_file.cpp
   core/camera_control.cpp
   core/colormap.cpp
+  core/culling.cpp
   core/framing.cpp
   core/lighting.cpp
   core/lobe.cpp

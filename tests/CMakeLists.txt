@@ -28,6 +28,7 @@ shadelab_test_binary(core_tests core
   SOURCES
     test_atomic_file.cpp
     test_camera_control.cpp
+    test_culling.cpp
     test_lighting.cpp
     test_lobe.cpp
     test_mesh.cpp

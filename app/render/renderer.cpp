@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/colormap.h"
+#include "core/culling.h"
 #include "core/lighting.h"
 #include "core/transforms.h"
 
@@ -28,7 +29,10 @@ ShaderProgram& Renderer::surface_program(const Variant& variant) {
     return *program;
 }
 
-void Renderer::set_mesh(const Mesh& mesh) { mesh_ = std::make_unique<GpuMesh>(mesh); }
+void Renderer::set_mesh(const Mesh& mesh) {
+    mesh_ = std::make_unique<GpuMesh>(mesh);
+    closed_mesh_radius_ = is_closed_outward(mesh) ? std::optional(mesh.bounding_radius()) : std::nullopt;
+}
 
 static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state, const LightingFrame& frame) {
     const LightingInputs in = lighting_inputs(state);
@@ -67,7 +71,13 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
+    // Culling only where it changes no pixel (core/culling.h); a mirroring model turns the winding.
+    const bool cull = closed_mesh_radius_ && back_faces_hidden(*closed_mesh_radius_, state, viewer, viewport.aspect());
+    if (cull) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(glm::determinant(glm::mat3(model)) > 0.0f ? GL_CCW : GL_CW);
+    }
     glDisable(GL_BLEND);
     const LightingFrame frame = make_lighting_frame(state, viewport.aspect());
     const int lights = coloring == Coloring::Lit ? int(frame.lights.size()) : 1;  // the heatmap lights nothing
@@ -82,6 +92,8 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     }
     set_lighting_uniforms(surface, state, frame);
     mesh_->draw(state.shading);
+    glDisable(GL_CULL_FACE);  // as the overlays expect
+    glFrontFace(GL_CCW);
 }
 
 void Renderer::draw_surface(const LabState& state, Viewport viewport, const Camera& viewer) {

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace shadelab {
 
@@ -65,6 +66,7 @@ private:
     std::filesystem::path shader_directory_;
     std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
+    std::optional<float> closed_mesh_radius_;  // the mesh's bounding radius when back faces may be culled
 };
 
 }  // namespace shadelab
