@@ -96,6 +96,22 @@ target_compile_options(shadelab_bench PRIVATE ${SHADELAB_WARNINGS})
 target_compile_definitions(shadelab_bench PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
 add_dependencies(shadelab_bench shadelab)
 
+# The bare floors (bench/floor_scene.h) and ShadeLab run next to them (bench/versus_floor.cpp).
+add_library(floor_scene STATIC bench/floor_scene.cpp)
+target_link_libraries(floor_scene PUBLIC shadelab_core glad)
+add_executable(floor_window bench/floor_window.cpp)
+target_link_libraries(floor_window PRIVATE floor_scene glfw)
+add_executable(floor_headless bench/floor_headless.cpp)
+target_link_libraries(floor_headless PRIVATE floor_scene PkgConfig::OSMESA PkgConfig::STB)
+add_executable(shadelab_versus_floor bench/versus_floor.cpp)
+target_compile_definitions(shadelab_versus_floor PRIVATE
+  SHADELAB_EXE="$<TARGET_FILE:shadelab>" SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLOOR_WINDOW_EXE="$<TARGET_FILE:floor_window>" FLOOR_HEADLESS_EXE="$<TARGET_FILE:floor_headless>")
+add_dependencies(shadelab_versus_floor shadelab floor_window floor_headless)
+foreach(target floor_scene floor_window floor_headless shadelab_versus_floor)
+  target_compile_options(${target} PRIVATE ${SHADELAB_WARNINGS})
+endforeach()
+
 # The real window under Xvfb (parity with headless, and mouse input through GLFW).
 add_executable(compare_images window/compare_images_main.cpp golden/image_compare.cpp)
 target_link_libraries(compare_images PRIVATE shadelab_core)

@@ -5,6 +5,8 @@
 //                                       Renderer::draw_lit_frame, then glFinish.
 //   frame/SHADING/WxH/tess:N/draw+read  the same, then Renderer::read_pixels instead of glFinish:
 //                                       the whole frame-to-image cost.
+//       The Phong series at 800x600 over tessellation 16..512 and at tessellation 64 over
+//       640x480..3840x2160 is the scale report (README, Performance).
 //   frame/SHADING/WxH/tess:N/lights:L/draw  the draw with L lights shining (lights 2.. at their
 //                                       defaults): how the frame time grows with the lights, per
 //                                       pixel (Phong shading) and per vertex (Gouraud).
@@ -165,10 +167,13 @@ void add_light_series(Shading shading, glm::ivec2 size, int tessellation) {
 
 int main(int argc, char** argv) {
     // In this order, so that each tessellation is uploaded once.
-    for (int tessellation : {32, 256}) {
+    for (int tessellation : {16, 32, 64, 128, 256, 512}) {  // the scale report: triangles
         add_frame(Shading::Phong, {800, 600}, tessellation);
-        add_frame(Shading::Phong, {1920, 1080}, tessellation);
+        if (tessellation == 32 || tessellation == 256) add_frame(Shading::Phong, {1920, 1080}, tessellation);
         if (tessellation == 32) add_light_series(Shading::Phong, {1920, 1080}, 32);  // bound by its pixels
+        if (tessellation == 64)                                                      // the scale report: pixels
+            for (glm::ivec2 size : {glm::ivec2(640, 480), glm::ivec2(1280, 720), glm::ivec2(3840, 2160)})
+                add_frame(Shading::Phong, size, 64);
     }
     add_frame(Shading::Flat, {1920, 1080}, 256);
     add_frame(Shading::Gouraud, {1920, 1080}, 256);

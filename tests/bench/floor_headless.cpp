@@ -1,0 +1,49 @@
+// The bare headless floor: an OSMesa OpenGL 3.3 core context, FloorScene drawn once, read back and
+// written as a PNG (stb, as ShadeLab writes its PNGs): what a cold `shadelab render` must do at least.
+#include "floor_scene.h"
+
+#include <GL/osmesa.h>
+#include <algorithm>
+#include <cstdio>
+#include <stb_image_write.h>
+#include <vector>
+
+int main(int argc, char** argv) {
+    floor_bench::FloorOptions options;
+    options.size = {800, 600};  // render's default size
+    if (!floor_bench::parse_floor_options(argc, argv, options)) return 2;
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+    const std::size_t row = std::size_t(options.size.x) * 4;
+    std::vector<unsigned char> buffer(row * std::size_t(options.size.y));
+    if (!context || !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, options.size.x, options.size.y) ||
+        !gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)))
+        return 1;
+    std::vector<unsigned char> pixels(buffer.size());
+    {
+        floor_bench::FloorScene scene(options);
+        scene.draw();
+        floor_bench::print_renderer();
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, options.size.x, options.size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    }
+    std::vector<unsigned char> top_down(pixels.size());  // GL rows run bottom-up
+    for (int y = 0; y < options.size.y; ++y)
+        std::copy_n(&pixels[std::size_t(options.size.y - 1 - y) * row], row, &top_down[std::size_t(y) * row]);
+    const bool written = stbi_write_png(options.out.c_str(), options.size.x, options.size.y, 4, top_down.data(),
+                                        int(row)) != 0;
+    OSMesaDestroyContext(context);
+    return written ? 0 : 1;
+}
