@@ -48,13 +48,19 @@ public:
     void toggle_fullscreen();
     // The presses since the last call, in order.
     std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
+    // Whether any input or window event (keys, mouse, focus, resize, exposure) came since the last call.
+    bool take_event() { return std::exchange(event_, false); }
 
 private:
     explicit LabWindow(GLFWwindow* window);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void note_event(GLFWwindow* window) {
+        static_cast<LabWindow*>(glfwGetWindowUserPointer(window))->event_ = true;
+    }
 
     GLFWwindow* window_;
     std::vector<KeyPress> key_presses_;
+    bool event_ = true;                                   // the first frames are drawn
     glm::ivec2 windowed_position_{0}, windowed_size_{0};  // kept on the way to fullscreen
 };
 
@@ -82,7 +88,16 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
 
 LabWindow::LabWindow(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, record_key);  // before ImGui's backend is installed, which chains to it
+    // Before ImGui's backend is installed, which chains to the callbacks it replaces.
+    glfwSetKeyCallback(window_, record_key);
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { note_event(w); });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { note_event(w); });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { note_event(w); });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { note_event(w); });
+    glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { note_event(w); });
+    glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { note_event(w); });
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { note_event(w); });
+    glfwSetWindowRefreshCallback(window_, note_event);
 }
 
 void LabWindow::toggle_fullscreen() {
@@ -102,6 +117,7 @@ void LabWindow::toggle_fullscreen() {
 // Every key press goes to the queue as it happens (ImGui's backend passes keys on to this), so
 // even a tap shorter than a frame counts. Ctrl+Q quits; F11 toggles fullscreen.
 void LabWindow::record_key(GLFWwindow* window, int key, int, int action, int mods) {
+    note_event(window);
     if (action != GLFW_PRESS) return;
     auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(window));
     if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -126,11 +142,18 @@ void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, g
 }
 
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
+// A frame is drawn for each event, for kSettleFrames after it (ImGui settles layout and hovering
+// over a few frames) and while a caption is on screen; otherwise the loop sleeps in glfwWaitEvents,
+// so a window where nothing changes draws nothing. The benchmark draws every frame.
 int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, const WindowOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     int frames = 0;
+    int frames_since_event = 0;
     while (!glfwWindowShouldClose(window.glfw())) {
-        glfwPollEvents();
+        const bool settling = frames_since_event < kSettleFrames || view.ui.caption.seconds_left > 0.0f;
+        if (options.benchmark_frames > 0 || settling) glfwPollEvents();
+        else glfwWaitEvents();
+        if (window.take_event()) frames_since_event = 0;
         glm::ivec2 framebuffer;
         glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
         if (framebuffer.x == 0 || framebuffer.y == 0) {  // minimised
@@ -139,14 +162,17 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
         }
         draw_frame(window, imgui, view, state, framebuffer);
         ++frames;
+        ++frames_since_event;
         if (!options.screenshot.empty() && frames == kSettleFrames) {
             const auto error = write_png(options.screenshot, Renderer::read_pixels(framebuffer));
             if (error) std::cerr << "shadelab: " << *error << "\n";
             return error ? 2 : 0;
         }
         glfwSwapBuffers(window.glfw());
-        if (options.benchmark_frames > 0 && frames == options.benchmark_frames) {
-            print_frame_rate(frames, start, framebuffer);
+        // The benchmark times the frames after the settling ones, which also compile the shaders.
+        if (frames == kSettleFrames) start = std::chrono::steady_clock::now();
+        if (options.benchmark_frames > 0 && frames == kSettleFrames + options.benchmark_frames) {
+            print_frame_rate(options.benchmark_frames, start, framebuffer);
             return 0;
         }
     }

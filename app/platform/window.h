@@ -15,7 +15,7 @@ namespace shadelab {
 
 struct WindowOptions {
     glm::ivec2 size{1440, 900};        // in screen coordinates; HiDPI scales the framebuffer
-    int benchmark_frames = 0;          // > 0: render this many frames without vsync, print fps, exit
+    int benchmark_frames = 0;          // > 0: render this many frames without vsync (after 3 untimed), print fps, exit
     std::filesystem::path shaders;     // empty: find_shader_directory()
     std::filesystem::path screenshot;  // set: after the layout settles, save the window as PNG and exit
     std::filesystem::path save_state;  // set: write the final lab state there (key=value) on exit
