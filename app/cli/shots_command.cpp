@@ -5,11 +5,13 @@
 #include "cli/output_paths.h"
 #include "core/message_text.h"
 #include "core/output_files.h"
+#include "core/png_io.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_lab.h"
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <future>
 #include <iostream>
 
 namespace shadelab {
@@ -96,22 +98,33 @@ int run_shots(const ShotsOptions& o) {
 
     const auto start = std::chrono::steady_clock::now();
     OutputFiles outputs;  // the folder is made only now, and everything goes if a shot fails
-    if (auto e = outputs.create_folder(o.out_dir)) {
+    const auto failed = [&](const std::string& e) {
         outputs.remove_all();
-        return report_bad_input("shadelab shots: ", {*e});
-    }
+        return report_bad_input("shadelab shots: ", {e});
+    };
+    if (auto e = outputs.create_folder(o.out_dir)) return failed(*e);
+    // Encoding a PNG takes longer than rendering the step, so each shot is encoded on a second
+    // thread while the next one renders, and written when that is done.
+    std::future<std::string> encoding;
+    fs::path encoding_out;
+    const auto write_encoded = [&]() -> std::optional<std::string> {
+        if (!encoding.valid()) return std::nullopt;
+        const std::string png = encoding.get();
+        if (png.empty()) return escape_controls(encoding_out.string()) + ": cannot encode the PNG";
+        return outputs.write(encoding_out, png);
+    };
     int shots = 0;
     for (std::size_t l = 0; l < lessons.size(); ++l)
         for (std::size_t step = 0; step < lessons[l].steps.size(); ++step) {
             LabState state = apply_step(LabState{}, lessons[l], step);
             if (o.ui) lab->open_lesson(lessons[l], LessonOptions{std::nullopt, step, false}, state);  // its pane too
-            const fs::path out = o.out_dir / shot_name(o.lessons[l], step);
-            if (auto e = outputs.write_png(out, o.ui ? lab->settled_frame(state) : lab->frame(state))) {
-                outputs.remove_all();
-                return report_bad_input("shadelab shots: ", {*e});
-            }
+            Image shot = o.ui ? lab->settled_frame(state) : lab->frame(state);
+            if (auto e = write_encoded()) return failed(*e);
+            encoding = std::async(std::launch::async, [image = std::move(shot)] { return encode_png(image); });
+            encoding_out = o.out_dir / shot_name(o.lessons[l], step);
             ++shots;
         }
+    if (auto e = write_encoded()) return failed(*e);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << shots << " shots of " << lessons.size() << " lessons in " << escape_controls(o.out_dir.string())
               << ": " << seconds << " s, " << 1000.0 * seconds / std::max(shots, 1) << " ms a shot at " << o.size.x
