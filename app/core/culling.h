@@ -1,9 +1,10 @@
-// Back-face culling that changes no pixel. Culling back faces halves the triangles a closed mesh
+// Back-face culling that shows nothing new. Culling back faces halves the triangles a closed mesh
 // sends to the rasteriser and spares the shading of back faces that the depth test would
 // overwrite (on llvmpipe most of a frame). It is only safe where no back face can be seen: the mesh
 // must be a closed surface wound counter-clockwise seen from outside, and the eye (with the whole
 // near-plane rectangle, which clipping would open) outside it. Then every ray from the eye first
 // meets the surface where it enters the solid, on a front face, and the back faces lie behind.
+// (A silhouette pixel that a back face won in a depth tie may go to the front face instead.)
 #pragma once
 #include "core/lab_state.h"
 #include "core/mesh.h"

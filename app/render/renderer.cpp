@@ -71,7 +71,8 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     glViewport(viewport.origin.x, viewport.origin.y, viewport.size.x, viewport.size.y);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    // Culling only where it changes no pixel (core/culling.h); a mirroring model turns the winding.
+    // Culling only where no back face can show (core/culling.h): it may change a silhouette pixel
+    // that a back face won in a depth tie, nothing more. A mirroring model turns the winding.
     const bool cull = closed_mesh_radius_ && back_faces_hidden(*closed_mesh_radius_, state, viewer, viewport.aspect());
     if (cull) {
         glEnable(GL_CULL_FACE);
