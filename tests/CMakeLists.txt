@@ -105,6 +105,12 @@ add_test(NAME window_under_xvfb
           $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
 set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
 
+# A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
+add_test(NAME handout_in_chromium
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print/handout_print_test.sh $<TARGET_FILE:shadelab>
+          ${PROJECT_SOURCE_DIR}/lessons/06-normal-matrix.toml ${CMAKE_CURRENT_BINARY_DIR}/print-output)
+set_tests_properties(handout_in_chromium PROPERTIES LABELS browser TIMEOUT 120)
+
 shadelab_test_binary(lessons_tests lessons
   SOURCES
     test_apply_step.cpp

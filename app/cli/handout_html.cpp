@@ -3,17 +3,23 @@
 #include "cli/handout_html.h"
 
 #include "cli/html_text.h"
+#include "cli/lab_options.h"
+#include "ui/imgui_session.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <variant>
 
 namespace shadelab {
 
 namespace {
 
-// A readable line length; a step is its text beside its screenshot on wide screens and on paper
-// (a narrower picture there, so that two or three steps share a page), one above the other on
-// narrow screens. On paper no step is split across pages if it fits on one, and the answer key
-// starts on a page of its own.
+// A readable line length; a step is its text beside its screenshot on wide screens, one below the
+// other on narrow screens; on paper the picture (kPrintedPictureWidthMm wide) floats at the right
+// and the text wraps around it and below it at the page's full width, so that two or three steps
+// share a page. On paper no step is split across pages if it fits on one, steps
+// follow each other without a forced break, and the answer key starts on a page of its own (to
+// hand out later). The page's size and margins follow (print_style).
 constexpr const char* kStyle = R"css(
 :root { --ink: #1d2430; --quiet: #5b6575; --rule: #d9dee6; --accent: #2b5fb4; --code-bg: #f2f4f7;
         --task: #eaf2ff; --task-edge: #2b5fb4; --question: #fff6e5; --question-edge: #d08a00;
@@ -32,6 +38,7 @@ h1 { margin: .2rem 0 .6rem; font-size: 2.1rem; line-height: 1.2; }
 .number { flex: none; display: inline-grid; place-items: center; min-width: 1.9rem; height: 1.9rem; padding: 0 .4rem;
           border-radius: 1rem; background: var(--accent); color: #fff; font-size: 1rem; }
 .step-body { display: grid; grid-template-columns: minmax(0, 38rem) minmax(0, 1fr); gap: 2rem; align-items: start; }
+.step-body > .text { grid-column: 1; grid-row: 1; } .step-body > figure { grid-column: 2; grid-row: 1; }
 .text > :first-child { margin-top: 0; }
 .text p, .text ul, .text ol, .text blockquote, .text pre { margin: 0 0 .85rem; }
 .text ul, .text ol { padding-left: 1.6rem; }
@@ -67,16 +74,20 @@ figcaption { margin-top: .4rem; color: var(--quiet); font-size: .85rem; }
 .answer-key .correct .mark { color: #2d7a2d; } .answer-key .wrong .mark { color: #a33; }
 .explanation { color: var(--quiet); font-weight: 400; }
 footer { margin-top: 3rem; color: var(--quiet); font-size: .8rem; }
-@media (max-width: 60rem) { .step-body { grid-template-columns: minmax(0, 1fr); } figure { max-width: 40rem; } }
+@media (max-width: 60rem) {
+  .step-body { grid-template-columns: minmax(0, 1fr); } .step-body > .text, .step-body > figure { grid-column: 1; grid-row: auto; }
+  figure { max-width: 40rem; } }
 @media print {
-  @page { margin: 16mm 15mm; }
-  body { font-size: 10.5pt; line-height: 1.45; }
+  body { font-size: 9pt; line-height: 1.35; }
   main { max-width: none; padding: 0; }
   header { margin-bottom: 1.2rem; }
-  .step { padding: 1rem 0; break-inside: avoid; page-break-inside: avoid; }
-  .step > h2 { break-after: avoid; page-break-after: avoid; }
-  .step-body { grid-template-columns: minmax(0, 1.5fr) minmax(0, 1fr); gap: 6mm; }
-  figure { break-inside: avoid; }
+  .step { padding: .6rem 0; break-inside: avoid; page-break-inside: avoid; }
+  .step > h2 { margin-bottom: .4rem; font-size: 1.15rem; break-after: avoid; page-break-after: avoid; }
+  .step-body { display: flow-root; }
+  .step-body > figure { float: right; margin: 0 0 2mm 5mm; break-inside: avoid; }
+  .text p, .text ul, .text ol, .text blockquote, .text pre { margin-bottom: .6rem; }
+  figure img { border: .3mm solid var(--rule); border-radius: 0; background: #fff; }
+  .check, .teacher-notes { display: flow-root; margin-top: .6rem; padding: .45rem .8rem; }
   .number { background: none; color: var(--ink); border: 1.5px solid var(--ink); }
   .check, .teacher-notes { break-inside: avoid; -webkit-print-color-adjust: exact; print-color-adjust: exact; }
   .answer-key { break-before: page; page-break-before: always; border-top: none; padding-top: 0; max-width: none; }
@@ -85,11 +96,21 @@ footer { margin-top: 3rem; color: var(--quiet); font-size: .8rem; }
 }
 )css";
 
+// The paper's size and margins, and the pictures' printed width.
+std::string print_style(Paper paper) {
+    char width[32];
+    std::snprintf(width, sizeof width, "%gmm", kPrintedPictureWidthMm);
+    return std::string("@page { size: ") + (paper == Paper::Letter ? "letter" : "A4") +
+           "; margin: 12mm 14mm; }\n"
+           "@media print { .step-body > figure { width: " +
+           width + "; } }\n";
+}
+
+// The hint of a task is in the answer key, not here: a student tries first.
 void append_check(std::string& html, const Check& check) {
     if (const auto* task = std::get_if<Task>(&check)) {
         html += "<div class=\"check task\"><p class=\"label\">Task</p>\n<p>" + html_escape(task->task) + "</p>\n";
-        if (!task->hint.empty())
-            html += "<p class=\"hint\"><strong>Hint:</strong> " + html_escape(task->hint) + "</p>\n";
+        if (!task->hint.empty()) html += "<p class=\"hint\">A hint is in the answer key.</p>\n";
         html += "</div>\n";
         return;
     }
@@ -104,8 +125,14 @@ void append_step(std::string& html, const HandoutContent& content, std::size_t i
     const Step& step = content.lesson.steps[index];
     const std::string number = std::to_string(index + 1);
     html += "<section class=\"step\" id=\"step-" + number + "\">\n<h2><span class=\"number\">" + number +
-            "</span><span>" + html_escape(step.title) +
-            "</span></h2>\n<div class=\"step-body\">\n<div class=\"text\">\n";
+            "</span><span>" + html_escape(step.title) + "</span></h2>\n<div class=\"step-body\">\n";
+    if (index < content.step_pngs.size()) {
+        html += "<figure><img src=\"data:image/png;base64," + base64_encode(content.step_pngs[index]) + "\" width=\"" +
+                std::to_string(content.image_size.x) + "\" height=\"" + std::to_string(content.image_size.y) +
+                "\" alt=\"" + html_escape("The 3D view of step " + number + ": " + step.title) +
+                "\">\n<figcaption>Step " + number + " in ShadeLab</figcaption></figure>\n";
+    }
+    html += "<div class=\"text\">\n";
     std::vector<std::string> taken_out;
     html += filter_urls(markdown_to_html(step.text), content.embed_image, taken_out);
     for (const std::string& note : taken_out) notes.push_back("step " + number + ": " + note);
@@ -113,14 +140,7 @@ void append_step(std::string& html, const HandoutContent& content, std::size_t i
     if (content.teacher_notes && !step.teacher_notes.empty())
         html += "<aside class=\"teacher-notes\"><p class=\"label\">Teacher notes</p>\n<p>" +
                 html_escape(step.teacher_notes) + "</p></aside>\n";
-    html += "</div>\n";
-    if (index < content.step_pngs.size()) {
-        html += "<figure><img src=\"data:image/png;base64," + base64_encode(content.step_pngs[index]) + "\" width=\"" +
-                std::to_string(content.image_size.x) + "\" height=\"" + std::to_string(content.image_size.y) +
-                "\" alt=\"" + html_escape("The 3D view of step " + number + ": " + step.title) +
-                "\">\n<figcaption>Step " + number + " in ShadeLab</figcaption></figure>\n";
-    }
-    html += "</div>\n</section>\n";
+    html += "</div>\n</div>\n</section>\n";
 }
 
 void append_answer_key(std::string& html, const Lesson& lesson) {
@@ -135,6 +155,8 @@ void append_answer_key(std::string& html, const Lesson& lesson) {
         html += "<section>\n<h3><a href=\"#step-" + number + "\">Step " + number + ": " + html_escape(step.title) +
                 "</a></h3>\n";
         if (const auto* task = std::get_if<Task>(&*step.check)) {
+            if (!task->hint.empty())
+                html += "<p class=\"hint\"><strong>Hint:</strong> " + html_escape(task->hint) + "</p>\n";
             html += "<p>" +
                     html_escape(task->success.empty() ? "The task is done when every condition holds."
                                                       : task->success) +
@@ -162,6 +184,19 @@ void append_answer_key(std::string& html, const Lesson& lesson) {
 
 }  // namespace
 
+std::optional<Paper> parse_paper(const std::string& word) {
+    if (word == "a4") return Paper::A4;
+    if (word == "letter") return Paper::Letter;
+    return std::nullopt;
+}
+
+float printed_ui_scale(int image_width) {
+    constexpr double kMmPerPoint = 25.4 / 72.0;
+    const double mm_per_pixel = kPrintedPictureWidthMm / double(image_width);
+    const double scale = kSmallestPrintedTextPt * kMmPerPoint / (kDesignMonoFontSize * mm_per_pixel);
+    return std::clamp(float(scale), kMinUiScale, kMaxUiScale);
+}
+
 std::string answer_letter(std::size_t index) {
     std::string letters;
     for (std::size_t n = index + 1; n > 0; n = (n - 1) / 26) letters.insert(letters.begin(), char('A' + (n - 1) % 26));
@@ -177,7 +212,7 @@ std::string handout_html(const HandoutContent& content, std::vector<std::string>
             "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
             "style-src 'unsafe-inline'\">\n"
             "<title>" +
-            html_escape(lesson.title) + " — ShadeLab handout</title>\n<style>" + kStyle +
+            html_escape(lesson.title) + " — ShadeLab handout</title>\n<style>" + kStyle + print_style(content.paper) +
             "</style>\n"
             "</head>\n<body>\n<main>\n<header>\n<p class=\"kicker\">ShadeLab lesson</p>\n<h1>" +
             html_escape(lesson.title) + "</h1>\n";

@@ -85,6 +85,18 @@ void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes) {
         ->group(kPresentationGroup);
 }
 
+SetOption::SetOption() : text_("--set", "KEY=VALUE", "KEY=VALUE (shadelab params lists the keys)") {}
+
+void SetOption::add_to(CLI::App& app) {
+    text_.add_to(app, "set one parameter (repeatable; applied last; shadelab params lists them)", kStateGroup);
+}
+
+void apply_assignments(LabState& state, const std::vector<std::string>& assignments, std::vector<std::string>& errors) {
+    for (const auto& assignment : assignments)
+        if (auto error = apply_assignment(state, assignment)) errors.push_back("--set " + *error);
+    for (auto& e : validate(state)) errors.push_back(std::move(e));
+}
+
 LookOptions::LookOptions()
     : theme_("--theme", "NAME", "one of " + comma_list(theme_names())),
       ui_scale_("--ui-scale", "F", "a number from " + format_float(kMinUiScale) + " to " + format_float(kMaxUiScale)) {}
@@ -123,7 +135,6 @@ LabOptions::LabOptions()
     : lesson_("--lesson", "FILE", "a lesson file (.toml)"),
       step_("--step", "N", "a step number (1 is the first)"),
       state_("--state", "FILE", "a file of KEY=VALUE lines, or a lesson (.toml)"),
-      set_("--set", "KEY=VALUE", "KEY=VALUE (shadelab params lists the keys)"),
       shaders_("--shaders", "DIR", "a folder of GLSL files") {}
 
 void LabOptions::add_to(CLI::App& app) {
@@ -131,7 +142,7 @@ void LabOptions::add_to(CLI::App& app) {
     step_.add_to(app, "with a lesson: its step N (default 1; in the window: where you left off)", kLessonGroup);
     state_.add_to(app, "a file of KEY=VALUE lines ('#' starts a comment), or a lesson (.toml) at --step N",
                   kStateGroup);
-    set_.add_to(app, "set one parameter (repeatable; applied last; shadelab params lists them)", kStateGroup);
+    set_.add_to(app);
     app.add_flag("--present", present_, "classroom mode: high contrast, UI scale 1.5, fullscreen in the window")
         ->group(kPresentationGroup);
     look_.add_to(app);
@@ -173,9 +184,7 @@ void LabOptions::read_state(LabSetup& setup, int step, std::vector<std::string>&
     if (setup.step && !lesson_file && !lesson_state)
         errors.push_back("--step needs a lesson: --lesson FILE.toml or --state FILE.toml");
     setup.assignments = set_.values(errors);
-    for (const auto& assignment : setup.assignments)
-        if (auto error = apply_assignment(setup.state, assignment)) errors.push_back("--set " + *error);
-    for (auto& e : validate(setup.state)) errors.push_back(std::move(e));
+    apply_assignments(setup.state, setup.assignments, errors);
     if (!is_builtin_mesh(setup.state.mesh)) setup.inputs.push_back({"the mesh", setup.state.mesh});
 }
 

@@ -41,6 +41,22 @@ private:
 // --teacher-notes, in the presentation group: the lab options and `handout` take it.
 void add_teacher_notes_flag(CLI::App& app, bool& teacher_notes);
 
+// --set KEY=VALUE, repeatable, in the state group: the lab options and `handout` take it.
+class SetOption {
+public:
+    SetOption();
+    void add_to(CLI::App& app);
+    // Every assignment given, in order (each one without a value is a line in errors).
+    std::vector<std::string> values(std::vector<std::string>& errors) const { return text_.values(errors); }
+
+private:
+    TextOption text_;
+};
+
+// Applies each assignment to state, in order, then checks the whole state: each problem is one
+// line in errors, the assignments' prefixed with "--set ".
+void apply_assignments(LabState& state, const std::vector<std::string>& assignments, std::vector<std::string>& errors);
+
 // The look: --theme dark|light|high-contrast (--high-contrast is --theme high-contrast),
 // --ui-scale F and --no-antialiasing.
 class LookOptions {
@@ -49,6 +65,7 @@ public:
     void add_to(CLI::App& app);
     // Over base (the presenter's look with --present): what was given wins.
     Look read(Look base, std::vector<std::string>& errors) const;
+    bool theme_given() const { return theme_.given() || high_contrast_; }
 
 private:
     TextOption theme_, ui_scale_;
@@ -79,7 +96,8 @@ public:
 private:
     void read_state(LabSetup& setup, int step, std::vector<std::string>& errors) const;
 
-    TextOption lesson_, step_, state_, set_, shaders_;
+    TextOption lesson_, step_, state_, shaders_;
+    SetOption set_;
     LookOptions look_;
     bool present_ = false, teacher_notes_ = false;
 };

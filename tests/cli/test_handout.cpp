@@ -1,12 +1,16 @@
 // `shadelab handout`: one self-contained HTML page per lesson, with every step's title, text (as
-// HTML), check and screenshot, the answer key at the end, teacher notes only on request; bad input
-// exits 2 with one line per problem and writes nothing.
+// HTML), check and screenshot, the answer key (with the hints) at the end, teacher notes only on
+// request, laid out for A4 or Letter, its pictures light and labelled for paper unless told
+// otherwise; bad input exits 2 with one line per problem and writes nothing. How it prints in a
+// real browser is tests/print/handout_print_test.sh.
 #include "cli/cli_fixture.h"
+#include "cli/handout_html.h"
 #include "core/png_io.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 
 namespace shadelab::test {
 
@@ -75,6 +79,14 @@ std::string base64_decode(const std::string& text) {
     return bytes;
 }
 
+// The picture of the first step in a handout.
+std::optional<Image> first_picture(const std::string& html, const std::filesystem::path& scratch) {
+    const std::string marker = "data:image/png;base64,";
+    const std::size_t data = html.find(marker) + marker.size();
+    { std::ofstream(scratch, std::ios::binary) << base64_decode(html.substr(data, html.find('"', data) - data)); }
+    return read_png(scratch);
+}
+
 }  // namespace
 
 class HandoutTest : public CliTest {
@@ -119,7 +131,6 @@ TEST_F(HandoutTest, MarkdownBecomesHtmlAndOtherTextIsEscaped) {
     EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
     EXPECT_EQ(html.find("<b>"), std::string::npos);
     EXPECT_NE(html.find("Make alpha&#39; big."), std::string::npos);
-    EXPECT_NE(html.find("Drag it to the right."), std::string::npos) << "the hint";
 }
 
 TEST_F(HandoutTest, TheAnswerKeyComesAfterTheStepsWithTheCorrectAnswers) {
@@ -136,6 +147,45 @@ TEST_F(HandoutTest, TheAnswerKeyComesAfterTheStepsWithTheCorrectAnswers) {
     EXPECT_EQ(html.find("Because it is right."), key + answers.find("Because it is right.")) << "only in the key";
     EXPECT_NE(answers.find("Well done: big."), std::string::npos);
     EXPECT_EQ(html.find("Well done: big."), key + answers.find("Well done: big."));
+    EXPECT_NE(answers.find("<strong>Hint:</strong> Drag it to the right."), std::string::npos) << answers;
+    EXPECT_EQ(html.find("Drag it to the right."), key + answers.find("Drag it to the right.")) << "only in the key";
+    EXPECT_LT(html.find("A hint is in the answer key."), key) << "the task says where its hint is";
+}
+
+TEST_F(HandoutTest, LaidOutForA4OrLetter) {
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "a4", "--size", "32x24"}).exit_code, 0);
+    const std::string a4 = read_file(path("a4/lesson.html"));
+    EXPECT_NE(a4.find("@page { size: A4;"), std::string::npos);
+    EXPECT_NE(a4.find(".step-body > figure { width: 64mm; }"), std::string::npos);
+    EXPECT_NE(a4.find("break-inside: avoid"), std::string::npos) << "a step stays on one page";
+    EXPECT_EQ(count(a4, "break-before: page"), 1u) << "only the answer key starts a page";
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "letter", "--size", "32x24", "--paper=letter"}).exit_code, 0);
+    EXPECT_NE(read_file(path("letter/lesson.html")).find("@page { size: letter;"), std::string::npos);
+}
+
+TEST_F(HandoutTest, PicturesAreLightAndTheirTextPrintsLegibly) {
+    // 6.5 pt = 2.293 mm for the 14-pixel numbers; a picture 800 pixels wide printed 64 mm wide has
+    // 0.08 mm pixels, so they need 2.293 / (14 * 0.08) = 2.047 times their size.
+    EXPECT_NEAR(printed_ui_scale(800), 2.047f, 0.001f);
+    EXPECT_NEAR(printed_ui_scale(1600), 4.0f, 1e-6f) << "at most the largest UI scale";
+    EXPECT_NEAR(printed_ui_scale(32), 0.5f, 1e-6f) << "at least the smallest";
+
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "light", "--size", "64x48"}).exit_code, 0);
+    const auto light = first_picture(read_file(path("light/lesson.html")), dir() / "light.png");
+    ASSERT_TRUE(light);
+    EXPECT_GT(light->color(1, 1).x, 0.95f) << "white behind the surface: the light theme";
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "dark", "--size", "64x48", "--theme", "dark"}).exit_code, 0);
+    const auto dark = first_picture(read_file(path("dark/lesson.html")), dir() / "dark.png");
+    ASSERT_TRUE(dark);
+    EXPECT_LT(dark->color(1, 1).x, 0.3f) << "--theme chooses another";
+}
+
+TEST_F(HandoutTest, SetAppliesOverEveryStep) {
+    ASSERT_EQ(shadelab({"handout", lesson_, "--out", "out", "--size", "64x48", "--set", "background=1,0,1"}).exit_code,
+              0);
+    const auto picture = first_picture(read_file(path("out/lesson.html")), dir() / "set.png");
+    ASSERT_TRUE(picture);
+    EXPECT_EQ(picture->color(1, 1), glm::vec3(1.0f, 0.0f, 1.0f));
 }
 
 TEST_F(HandoutTest, TeacherNotesOnlyWithTheFlag) {
@@ -162,8 +212,16 @@ TEST_F(HandoutTest, BadInputExitsTwoAndWritesNothing) {
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out"}), "--out needs a value: a folder for the handout (DIR)");
     EXPECT_BAD_INPUT(shadelab({"handout", "missing.toml", "--out", "out"}), "missing.toml: cannot open");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--frobnicate"}),
-                     "unknown option '--frobnicate' for handout (accepted: --out DIR, --size WxH, --teacher-notes, "
-                     "--theme NAME, --ui-scale F, --high-contrast, --no-antialiasing)");
+                     "unknown option '--frobnicate' for handout (accepted: --out DIR, --size WxH, --paper a4|letter, "
+                     "--set KEY=VALUE, --teacher-notes, --theme NAME, --ui-scale F, --high-contrast, "
+                     "--no-antialiasing)");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--paper", "a5"}),
+                     "--paper 'a5' is not accepted: expected a4 or letter");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--set", "shininess=3"}),
+                     "--set unknown key 'shininess'");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--set", "blinn_exponent=-1"}),
+                     "--set blinn_exponent: '-1' is not accepted");
+    EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--theme", "sepia"}), "--theme 'sepia'");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size", "0x5"}),
                      "--size '0x5' is not accepted: expected WxH, each side from 1 to 8192");
     EXPECT_BAD_INPUT(shadelab({"handout", lesson_, "--out", "out", "--size"}), "--size needs a value");
