@@ -97,6 +97,7 @@ set(UI_SOURCES
   ui/mode_caption.cpp
   ui/panel.cpp
   ui/param_widgets.cpp
+  ui/presenter_notes.cpp
   ui/readout_view.cpp
   ui/text_style.cpp
   ui/theme.cpp
@@ -111,6 +112,8 @@ target_compile_options(shadelab_ui PRIVATE ${SHADELAB_WARNINGS})
 set(PLATFORM_SOURCES
   platform/headless_context.cpp
   platform/headless_lab.cpp
+  platform/monitors.cpp
+  platform/notes_window.cpp
   platform/window.cpp)
 add_library(shadelab_platform STATIC ${PLATFORM_SOURCES})
 target_link_libraries(shadelab_platform PUBLIC shadelab_ui PkgConfig::OSMESA glfw)

@@ -104,6 +104,10 @@ add_test(NAME window_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:shadelab>
           $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
 set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME presenter_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/presenter_test.sh $<TARGET_FILE:shadelab>
+          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
+set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 add_test(NAME handout_in_chromium

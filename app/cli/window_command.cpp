@@ -48,7 +48,8 @@ private:
 
     LabOptions lab_;
     SizeOption size_{{1440, 900}};
-    bool fullscreen_ = false;
+    bool fullscreen_ = false, presenter_notes_ = false;
+    TextOption monitor_{"--monitor", "N|NAME", "a monitor's number (from 1) or name"};
     TextOption benchmark_frames_{"--benchmark-frames", "N", "a positive integer"};
     TextOption screenshot_{"--screenshot", "FILE.png", "the image file to write (FILE.png)"};
     TextOption save_state_{"--save-state", "FILE", "a file to write the state to"};
@@ -58,6 +59,11 @@ void WindowArguments::add_to(CLI::App& app) {
     lab_.add_to(app);
     size_.add_to(app, "window size", kWindowGroup);
     app.add_flag("--fullscreen", fullscreen_, "start fullscreen (F11 toggles)")->group(kWindowGroup);
+    monitor_.add_to(app, "with --present or --fullscreen: the monitor to fill (an unknown one lists them)",
+                    kWindowGroup);
+    app.add_flag("--presenter-notes", presenter_notes_,
+                 "the lesson's teacher notes in a second window, for your own screen (T toggles)")
+        ->group(kWindowGroup);
     benchmark_frames_.add_to(app, "render N frames without vsync, print the frames per second, exit", kWindowGroup);
     screenshot_.add_to(app, "save the window's first settled frame and exit", kWindowGroup);
     save_state_.add_to(app, "write the lab state (KEY=VALUE lines) there on exit", kWindowGroup);
@@ -82,6 +88,8 @@ WindowLaunch WindowArguments::read(const CLI::App& app, std::vector<std::string>
     launch.window.shaders = lab.shaders;
     launch.window.look = lab.look;
     launch.window.fullscreen = launch.window.fullscreen || lab.present;
+    if (monitor_.given() && !launch.window.fullscreen)
+        errors.push_back("--monitor needs --present or --fullscreen (it names the monitor the view fills)");
     launch.window.lesson = lab.lesson;
     launch.window.lesson_options = LessonOptions{default_progress_file(), lab.step, lab.teacher_notes};
     launch.window.assignments = lab.assignments;
@@ -95,6 +103,8 @@ WindowLaunch WindowArguments::read(const CLI::App& app, std::vector<std::string>
 void WindowArguments::read_window(WindowOptions& window, std::vector<std::string>& errors) const {
     window.size = size_.read(errors);
     window.fullscreen = fullscreen_;
+    window.presenter_notes = presenter_notes_;
+    if (const auto monitor = monitor_.value(errors)) window.monitor = *monitor;
     if (const auto text = benchmark_frames_.value(errors)) {
         const auto frames = parse_int(*text);
         if (frames && *frames >= 1) window.benchmark_frames = *frames;

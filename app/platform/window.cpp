@@ -1,8 +1,11 @@
 #include "platform/window.h"
 
 #include "core/atomic_file.h"
+#include "core/message_text.h"
 #include "core/params.h"
 #include "core/png_io.h"
+#include "platform/monitors.h"
+#include "platform/notes_window.h"
 #include "render/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
@@ -27,7 +30,8 @@ bool display_available() {
 
 namespace {
 
-constexpr int kSettleFrames = 3;  // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr int kSettleFrames = 3;        // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr float kNotesUiScale = 1.25f;  // the teacher reads the notes at a glance, from arm's length
 
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
@@ -38,27 +42,30 @@ void report_glfw_error(int code, const char* description) {
 class LabWindow {
 public:
     // Opens it and makes its context current with the GL functions loaded; nullptr after a message.
-    static std::unique_ptr<LabWindow> open(glm::ivec2 size, bool vsync);
+    // monitor: where fullscreen goes (may be nullptr: none).
+    static std::unique_ptr<LabWindow> open(glm::ivec2 size, bool vsync, GLFWmonitor* monitor);
     ~LabWindow() { glfwDestroyWindow(window_); }
     LabWindow(const LabWindow&) = delete;
     LabWindow& operator=(const LabWindow&) = delete;
 
     GLFWwindow* glfw() const { return window_; }
-    // Between fullscreen on the primary monitor and the window's placement before it.
+    GLFWmonitor* monitor() const { return monitor_; }
+    // Between fullscreen on the monitor and the window's placement before it.
     void toggle_fullscreen();
     // The presses since the last call, in order.
     std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
 
 private:
-    explicit LabWindow(GLFWwindow* window);
+    LabWindow(GLFWwindow* window, GLFWmonitor* monitor);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
 
     GLFWwindow* window_;
+    GLFWmonitor* monitor_;
     std::vector<KeyPress> key_presses_;
     glm::ivec2 windowed_position_{0}, windowed_size_{0};  // kept on the way to fullscreen
 };
 
-std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
+std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync, GLFWmonitor* monitor) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -70,7 +77,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
         std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
         return nullptr;
     }
-    std::unique_ptr<LabWindow> lab_window(new LabWindow(window));
+    std::unique_ptr<LabWindow> lab_window(new LabWindow(window, monitor));
     glfwMakeContextCurrent(window);
     glfwSwapInterval(vsync ? 1 : 0);
     if (!gladLoadGL(glfwGetProcAddress)) {
@@ -80,7 +87,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
     return lab_window;
 }
 
-LabWindow::LabWindow(GLFWwindow* window) : window_(window) {
+LabWindow::LabWindow(GLFWwindow* window, GLFWmonitor* monitor) : window_(window), monitor_(monitor) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, record_key);  // before ImGui's backend is installed, which chains to it
 }
@@ -93,10 +100,9 @@ void LabWindow::toggle_fullscreen() {
     }
     glfwGetWindowPos(window_, &windowed_position_.x, &windowed_position_.y);
     glfwGetWindowSize(window_, &windowed_size_.x, &windowed_size_.y);
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    if (!monitor) return;
-    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-    glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+    if (!monitor_) return;
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor_);
+    glfwSetWindowMonitor(window_, monitor_, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
 // Every key press goes to the queue as it happens (ImGui's backend passes keys on to this), so
@@ -125,12 +131,29 @@ void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, g
               << framebuffer.x << "x" << framebuffer.y << "\n";
 }
 
+// The teacher notes window: opened or closed on request (T, --presenter-notes), gone when its close
+// button is pressed; the step keys pressed in it go to the class view as if pressed there.
+void update_notes(std::unique_ptr<NotesWindow>& notes, const LabWindow& window, const ImGuiSession& imgui,
+                  UiState& ui) {
+    if (std::exchange(ui.presenter_notes_request, false)) {
+        if (notes) notes.reset();
+        else notes = NotesWindow::open(window.glfw(), imgui, kNotesUiScale, ui.theme, window.monitor());
+    }
+    if (notes && notes->closed()) notes.reset();
+    if (!notes) return;
+    const std::vector<KeyPress> keys = notes->take_step_keys();
+    ui.keys_pressed.insert(ui.keys_pressed.end(), keys.begin(), keys.end());
+}
+
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
-int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, const WindowOptions& options) {
+int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, LessonSession* lesson,
+               const WindowOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     int frames = 0;
+    std::unique_ptr<NotesWindow> notes;
     while (!glfwWindowShouldClose(window.glfw())) {
         glfwPollEvents();
+        update_notes(notes, window, imgui, view.ui);
         glm::ivec2 framebuffer;
         glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
         if (framebuffer.x == 0 || framebuffer.y == 0) {  // minimised
@@ -145,6 +168,7 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
             return error ? 2 : 0;
         }
         glfwSwapBuffers(window.glfw());
+        if (notes) notes->draw(lesson ? &lesson->player() : nullptr);
         if (options.benchmark_frames > 0 && frames == options.benchmark_frames) {
             print_frame_rate(frames, start, framebuffer);
             return 0;
@@ -170,7 +194,8 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
             for (const std::string& assignment : options.assignments) apply_assignment(state, assignment);
         }
         if (options.fullscreen) window.toggle_fullscreen();
-        status = run_frames(window, imgui, view, state, options);
+        view.ui.presenter_notes_request = options.presenter_notes;
+        status = run_frames(window, imgui, view, state, lesson.get(), options);
     } catch (const ShaderError& e) {
         std::cerr << "shadelab: " << e.what() << "\n";
         status = 1;
@@ -184,8 +209,18 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
 int run_window(LabState state, const WindowOptions& options) {
     glfwSetErrorCallback(report_glfw_error);
     if (!glfwInit()) return 1;
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!options.monitor.empty()) {
+        std::string error;
+        monitor = find_monitor(options.monitor, error);
+        if (!monitor) {
+            std::cerr << "shadelab: " << escape_controls(error) << "\n";
+            glfwTerminate();
+            return 2;
+        }
+    }
     int status = 1;
-    if (const auto window = LabWindow::open(options.size, options.benchmark_frames == 0)) {
+    if (const auto window = LabWindow::open(options.size, options.benchmark_frames == 0, monitor)) {
         status = run_lab(*window, state, options);
         if (!options.save_state.empty())
             if (auto e = write_file_atomically(options.save_state, format_state(state))) {

@@ -19,7 +19,9 @@ struct WindowOptions {
     std::filesystem::path shaders;     // empty: find_shader_directory()
     std::filesystem::path screenshot;  // set: after the layout settles, save the window as PNG and exit
     std::filesystem::path save_state;  // set: write the final lab state there (key=value) on exit
-    bool fullscreen = false;           // on the primary monitor (F11 toggles it)
+    bool fullscreen = false;           // on the monitor (F11 toggles it)
+    std::string monitor;               // --monitor N|NAME (platform/monitors.h); empty: the primary one
+    bool presenter_notes = false;      // open the teacher notes in a second window (T toggles it)
     Look look;                         // multiplied by the monitor's content scale
     std::optional<Lesson> lesson;      // opened in the lesson pane
     LessonOptions lesson_options;
@@ -28,7 +30,8 @@ struct WindowOptions {
 
 bool display_available();  // DISPLAY or WAYLAND_DISPLAY is set
 
-// Runs until the window is closed; returns the exit status (1 if no window could be opened).
+// Runs until the window is closed; returns the exit status (1 if no window could be opened, 2 for
+// a monitor GLFW does not report).
 int run_window(LabState state, const WindowOptions& options);
 
 }  // namespace shadelab

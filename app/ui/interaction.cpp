@@ -49,6 +49,7 @@ void handle_keys(LabState& s, UiState& ui) {
     }
     if (pressed(keys::kTab)) ui.show_panel = !ui.show_panel;
     if (pressed(keys::letter('l'))) ui.show_side_pane = !ui.show_side_pane;
+    if (pressed(keys::letter('t'))) ui.presenter_notes_request = true;
     // A presenter remote sends page up and down.
     for (const KeyPress& p : presses) {
         if (p.ctrl) continue;
@@ -86,6 +87,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"R", "reset the view"},
         {"→  ←  PgDn  PgUp", "next / previous lesson step (a presenter remote)"},
         {"L", "hide / show the lesson"},
+        {"T", "teacher notes in a second window, for your own screen (in the window)"},
         {"Tab", "hide / show the panels"},
         {"Esc", "clear the pick"},
         {"F1  ?", "this help"},

@@ -47,7 +47,8 @@ struct UiState {
     bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
     bool show_help = false;
-    float panel_width = 380.0f;  // in points (before the UI scale)
+    bool presenter_notes_request = false;  // T: the window opens or closes the teacher notes window
+    float panel_width = 380.0f;            // in points (before the UI scale)
     Drag drag = Drag::None;
     glm::vec2 drag_last{0.0f};           // framebuffer pixels
     std::string obj_path_field;          // the mesh path being typed in the panel

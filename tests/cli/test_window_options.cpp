@@ -29,6 +29,14 @@ TEST_F(WindowOptions, AnUnknownOptionGetsTheLikelySpelling) {
                      "shadelab: unknown option '--save-sate' (did you mean '--save-state'? accepted: --lesson FILE, ");
 }
 
+// The monitor GLFW does not report is refused once the window starts (tests/window/presenter_test.sh).
+TEST_F(WindowOptions, AMonitorIsNamedOnlyForFullscreen) {
+    EXPECT_BAD_INPUT(shadelab({"--monitor", "2"}),
+                     "shadelab: --monitor needs --present or --fullscreen (it names the monitor the view fills)");
+    EXPECT_BAD_INPUT(shadelab({"--present", "--monitor"}),
+                     "shadelab: --monitor needs a value: a monitor's number (from 1) or name");
+}
+
 TEST_F(WindowOptions, ALessonFileWithoutTheOptionSaysHowToOpenIt) {
     EXPECT_BAD_INPUT(shadelab({"welcome.toml"}),
                      "shadelab: unknown command 'welcome.toml' (a lesson opens with --lesson welcome.toml; accepted: "

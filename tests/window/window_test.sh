@@ -33,21 +33,8 @@ wait_for() {
     poll "$seconds" "$@" || fail "waited ${seconds} s for: $*"
 }
 
-# A private X server on a free display number; -noreset keeps the pointer where the test puts it
-# (a reset, each time the last client leaves, would centre it over the window). The screen is
-# also a file (-fbdir, in XWD format) whose pixels say what the window shows; -nocursor keeps the
-# pointer out of them.
-display=""
-for n in $(seq 90 120); do
-    if [[ ! -e /tmp/.X$n-lock && ! -e /tmp/.X11-unix/X$n ]]; then display=:$n; break; fi
-done
-[[ -n $display ]] || fail "no free X display number"
-mkdir -p "$work/screen"
-Xvfb "$display" -screen 0 1600x1000x24 -nolisten tcp -noreset -nocursor -fbdir "$work/screen" >"$work/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true' EXIT
-export DISPLAY=$display
-wait_for 30 xdotool getmouselocation
+source "$(dirname "$0")/xvfb.sh"
+start_xvfb 1600x1000 90 120
 xdotool mousemove 1599 999   # keep the pointer off the window: hover highlights would differ
 
 # pixel X Y: the colour on the screen there, as rrggbb. The XWD header gives where the pixels start
