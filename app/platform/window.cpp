@@ -1,8 +1,11 @@
 #include "platform/window.h"
 
 #include "core/atomic_file.h"
+#include "core/message_text.h"
 #include "core/params.h"
 #include "core/png_io.h"
+#include "platform/monitors.h"
+#include "platform/notes_window.h"
 #include "render/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
@@ -27,7 +30,8 @@ bool display_available() {
 
 namespace {
 
-constexpr int kSettleFrames = 3;  // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr int kSettleFrames = 3;        // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr float kNotesUiScale = 1.25f;  // the teacher reads the notes at a glance, from arm's length
 
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
@@ -38,13 +42,15 @@ void report_glfw_error(int code, const char* description) {
 class LabWindow {
 public:
     // Opens it and makes its context current with the GL functions loaded; nullptr after a message.
-    static std::unique_ptr<LabWindow> open(glm::ivec2 size, bool vsync);
+    // monitor: where fullscreen goes (may be nullptr: none).
+    static std::unique_ptr<LabWindow> open(glm::ivec2 size, bool vsync, GLFWmonitor* monitor);
     ~LabWindow() { glfwDestroyWindow(window_); }
     LabWindow(const LabWindow&) = delete;
     LabWindow& operator=(const LabWindow&) = delete;
 
     GLFWwindow* glfw() const { return window_; }
-    // Between fullscreen on the primary monitor and the window's placement before it.
+    GLFWmonitor* monitor() const { return monitor_; }
+    // Between fullscreen on the monitor and the window's placement before it.
     void toggle_fullscreen();
     // The presses since the last call, in order.
     std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
@@ -52,19 +58,20 @@ public:
     bool take_event() { return std::exchange(event_, false); }
 
 private:
-    explicit LabWindow(GLFWwindow* window);
+    LabWindow(GLFWwindow* window, GLFWmonitor* monitor);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void note_event(GLFWwindow* window) {
         static_cast<LabWindow*>(glfwGetWindowUserPointer(window))->event_ = true;
     }
 
     GLFWwindow* window_;
+    GLFWmonitor* monitor_;
     std::vector<KeyPress> key_presses_;
     bool event_ = true;                                   // the first frames are drawn
     glm::ivec2 windowed_position_{0}, windowed_size_{0};  // kept on the way to fullscreen
 };
 
-std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
+std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync, GLFWmonitor* monitor) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -76,7 +83,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
         std::cerr << "shadelab: cannot open an OpenGL 3.3 core window\n";
         return nullptr;
     }
-    std::unique_ptr<LabWindow> lab_window(new LabWindow(window));
+    std::unique_ptr<LabWindow> lab_window(new LabWindow(window, monitor));
     glfwMakeContextCurrent(window);
     glfwSwapInterval(vsync ? 1 : 0);
     if (!gladLoadGL(glfwGetProcAddress)) {
@@ -86,7 +93,7 @@ std::unique_ptr<LabWindow> LabWindow::open(glm::ivec2 size, bool vsync) {
     return lab_window;
 }
 
-LabWindow::LabWindow(GLFWwindow* window) : window_(window) {
+LabWindow::LabWindow(GLFWwindow* window, GLFWmonitor* monitor) : window_(window), monitor_(monitor) {
     glfwSetWindowUserPointer(window_, this);
     // Before ImGui's backend is installed, which chains to the callbacks it replaces.
     glfwSetKeyCallback(window_, record_key);
@@ -108,10 +115,9 @@ void LabWindow::toggle_fullscreen() {
     }
     glfwGetWindowPos(window_, &windowed_position_.x, &windowed_position_.y);
     glfwGetWindowSize(window_, &windowed_size_.x, &windowed_size_.y);
-    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    if (!monitor) return;
-    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-    glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+    if (!monitor_) return;
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor_);
+    glfwSetWindowMonitor(window_, monitor_, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
 // Every key press goes to the queue as it happens (ImGui's backend passes keys on to this), so
@@ -141,19 +147,45 @@ void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, g
               << framebuffer.x << "x" << framebuffer.y << "\n";
 }
 
+// The teacher notes window: opened or closed on request (T, --presenter-notes), gone when its close
+// button is pressed; the step keys pressed in it go to the class view as if pressed there. Whether
+// any of that happened (the class view then has something to draw).
+bool update_notes(std::unique_ptr<NotesWindow>& notes, const LabWindow& window, const ImGuiSession& imgui,
+                  UiState& ui) {
+    bool changed = false;
+    if (std::exchange(ui.presenter_notes_request, false)) {
+        if (notes) notes.reset();
+        else notes = NotesWindow::open(window.glfw(), imgui, kNotesUiScale, ui.theme, window.monitor());
+        changed = true;
+    }
+    if (notes && notes->closed()) {
+        notes.reset();
+        changed = true;
+    }
+    if (!notes) return changed;
+    const std::vector<KeyPress> keys = notes->take_step_keys();
+    ui.keys_pressed.insert(ui.keys_pressed.end(), keys.begin(), keys.end());
+    return changed || !keys.empty();
+}
+
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
 // A frame is drawn for each event, for kSettleFrames after it (ImGui settles layout and hovering
 // over a few frames) and while a caption is on screen; otherwise the loop sleeps in glfwWaitEvents,
-// so a window where nothing changes draws nothing. The benchmark draws every frame.
-int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, const WindowOptions& options) {
+// so a window where nothing changes draws nothing. The notes window's clock wakes it once a second.
+// The benchmark draws every frame.
+int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, LessonSession* lesson,
+               const WindowOptions& options) {
     auto start = std::chrono::steady_clock::now();
     int frames = 0;
     int frames_since_event = 0;
+    std::unique_ptr<NotesWindow> notes;
     while (!glfwWindowShouldClose(window.glfw())) {
         const bool settling = frames_since_event < kSettleFrames || view.ui.caption.seconds_left > 0.0f;
         if (options.benchmark_frames > 0 || settling) glfwPollEvents();
+        else if (notes) glfwWaitEventsTimeout(1.0);
         else glfwWaitEvents();
-        if (window.take_event()) frames_since_event = 0;
+        const bool notes_changed = update_notes(notes, window, imgui, view.ui);
+        if (window.take_event() || notes_changed) frames_since_event = 0;
         glm::ivec2 framebuffer;
         glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
         if (framebuffer.x == 0 || framebuffer.y == 0) {  // minimised
@@ -169,6 +201,7 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
             return error ? 2 : 0;
         }
         glfwSwapBuffers(window.glfw());
+        if (notes) notes->draw(lesson ? &lesson->player() : nullptr);
         // The benchmark times the frames after the settling ones, which also compile the shaders.
         if (frames == kSettleFrames) start = std::chrono::steady_clock::now();
         if (options.benchmark_frames > 0 && frames == kSettleFrames + options.benchmark_frames) {
@@ -196,7 +229,8 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
             for (const std::string& assignment : options.assignments) apply_assignment(state, assignment);
         }
         if (options.fullscreen) window.toggle_fullscreen();
-        status = run_frames(window, imgui, view, state, options);
+        view.ui.presenter_notes_request = options.presenter_notes;
+        status = run_frames(window, imgui, view, state, lesson.get(), options);
     } catch (const ShaderError& e) {
         std::cerr << "shadelab: " << e.what() << "\n";
         status = 1;
@@ -210,8 +244,18 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
 int run_window(LabState state, const WindowOptions& options) {
     glfwSetErrorCallback(report_glfw_error);
     if (!glfwInit()) return 1;
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!options.monitor.empty()) {
+        std::string error;
+        monitor = find_monitor(options.monitor, error);
+        if (!monitor) {
+            std::cerr << "shadelab: " << escape_controls(error) << "\n";
+            glfwTerminate();
+            return 2;
+        }
+    }
     int status = 1;
-    if (const auto window = LabWindow::open(options.size, options.benchmark_frames == 0)) {
+    if (const auto window = LabWindow::open(options.size, options.benchmark_frames == 0, monitor)) {
         status = run_lab(*window, state, options);
         if (!options.save_state.empty())
             if (auto e = write_file_atomically(options.save_state, format_state(state))) {
