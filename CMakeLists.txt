@@ -24,6 +24,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(GIF REQUIRED)  # giflib (libgif-dev): animated GIFs (app/core/gif_file.h) and their tests
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

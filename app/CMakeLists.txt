@@ -5,10 +5,13 @@
 configure_file(core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/shadelab/version.h)
 
 set(CORE_SOURCES
+  core/animation.cpp
   core/atomic_file.cpp
   core/camera_control.cpp
   core/colormap.cpp
+  core/export_paths.cpp
   core/framing.cpp
+  core/gif_file.cpp
   core/lighting.cpp
   core/lobe.cpp
   core/mesh.cpp
@@ -30,7 +33,7 @@ set(CORE_SOURCES
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB GIF::GIF)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 
@@ -38,6 +41,7 @@ set(RENDER_SOURCES
   render/arrow_geometry.cpp
   render/gpu_mesh.cpp
   render/multisample_target.cpp
+  render/offscreen_framebuffer.cpp
   render/overlay_renderer.cpp
   render/renderer.cpp
   render/shader_defines.cpp
@@ -78,6 +82,7 @@ pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 
 # ui: Dear ImGui over render, with the lesson pane and session over lessons.
 set(UI_SOURCES
+  ui/animation_export.cpp
   ui/axis_ticks.cpp
   ui/fitted_widgets.cpp
   ui/gizmos.cpp
@@ -97,6 +102,8 @@ set(UI_SOURCES
   ui/mode_caption.cpp
   ui/panel.cpp
   ui/param_widgets.cpp
+  ui/picture_export.cpp
+  ui/picture_renderer.cpp
   ui/readout_view.cpp
   ui/text_style.cpp
   ui/theme.cpp
@@ -129,6 +136,7 @@ set(CLI_SOURCES
   cli/lab_options.cpp
   cli/output_paths.cpp
   cli/params_command.cpp
+  cli/record_command.cpp
   cli/render_command.cpp
   cli/report_json.cpp
   cli/script_command.cpp

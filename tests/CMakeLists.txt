@@ -26,8 +26,11 @@ target_compile_options(shadelab_test_support PRIVATE ${SHADELAB_WARNINGS})
 
 shadelab_test_binary(core_tests core
   SOURCES
+    test_animation.cpp
     test_atomic_file.cpp
     test_camera_control.cpp
+    test_export_paths.cpp
+    test_gif_file.cpp
     test_lighting.cpp
     test_lobe.cpp
     test_mesh.cpp
@@ -40,7 +43,7 @@ shadelab_test_binary(core_tests core
     test_space_costs.cpp
     test_spaces.cpp
     test_transforms.cpp
-  LINKS shadelab_core)
+  LINKS shadelab_core GIF::GIF)
 shadelab_test_binary(render_tests render
   SOURCES
     test_agreement.cpp
@@ -54,13 +57,14 @@ shadelab_test_binary(render_tests render
     test_mode_caption.cpp
     test_overlays.cpp
     test_panel.cpp
+    test_picture_export.cpp
     test_shader_contract.cpp
     test_shader_errors.cpp
     test_step_texts.cpp
     test_text_fits.cpp
     test_uniforms.cpp
     test_view_layout.cpp
-  LINKS shadelab_platform)
+  LINKS shadelab_platform GIF::GIF)
 shadelab_test_binary(cli_tests cli
   SOURCES
     cli_fixture.cpp
@@ -71,6 +75,7 @@ shadelab_test_binary(cli_tests cli
     test_messages.cpp
     test_obj_errors.cpp
     test_options.cpp
+    test_record.cpp
     test_render_output.cpp
     test_run_process.cpp
     test_script.cpp
@@ -79,7 +84,7 @@ shadelab_test_binary(cli_tests cli
     test_state_files.cpp
     test_untrusted_files.cpp
     test_window_options.cpp
-  LINKS shadelab_cli shadelab_test_support)
+  LINKS shadelab_cli shadelab_test_support GIF::GIF)
 shadelab_test_binary(golden_tests golden
   SOURCES
     golden_support.cpp
@@ -87,7 +92,8 @@ shadelab_test_binary(golden_tests golden
     image_compare.cpp
     test_image_compare.cpp
     test_lesson_goldens.cpp
-  LINKS shadelab_cli shadelab_test_support)
+    test_record_goldens.cpp
+  LINKS shadelab_cli shadelab_test_support GIF::GIF)
 
 add_executable(shadelab_bench bench/render_bench.cpp)
 target_link_libraries(shadelab_bench PRIVATE shadelab_cli benchmark::benchmark)

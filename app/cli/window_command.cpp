@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "cli/lab_options.h"
 #include "cli/render_command.h"
+#include "core/export_paths.h"
 #include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/progress.h"
@@ -20,6 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kWindowGroup = "Window";
+constexpr int kMaxScreenshotAfter = 100000;
 
 struct WindowLaunch {
     LabSetup lab;
@@ -51,6 +53,8 @@ private:
     bool fullscreen_ = false;
     TextOption benchmark_frames_{"--benchmark-frames", "N", "a positive integer"};
     TextOption screenshot_{"--screenshot", "FILE.png", "the image file to write (FILE.png)"};
+    TextOption screenshot_after_{"--screenshot-after", "N", "a whole number of frames from 1 to 100000"};
+    TextOption export_dir_{"--export-dir", "DIR", "an existing folder"};
     TextOption save_state_{"--save-state", "FILE", "a file to write the state to"};
 };
 
@@ -59,7 +63,11 @@ void WindowArguments::add_to(CLI::App& app) {
     size_.add_to(app, "window size", kWindowGroup);
     app.add_flag("--fullscreen", fullscreen_, "start fullscreen (F11 toggles)")->group(kWindowGroup);
     benchmark_frames_.add_to(app, "render N frames without vsync, print the frames per second, exit", kWindowGroup);
-    screenshot_.add_to(app, "save the window's first settled frame and exit", kWindowGroup);
+    screenshot_.add_to(app, "save the window's first settled frame (or frame N) and exit", kWindowGroup);
+    screenshot_after_.add_to(app, "take the --screenshot after N frames (default 3: the layout has settled)",
+                             kWindowGroup);
+    export_dir_.add_to(app, "save F12's pictures there (default: the XDG pictures folder, ~/Pictures or ~)",
+                       kWindowGroup);
     save_state_.add_to(app, "write the lab state (KEY=VALUE lines) there on exit", kWindowGroup);
 }
 
@@ -104,6 +112,18 @@ void WindowArguments::read_window(WindowOptions& window, std::vector<std::string
         window.screenshot = *screenshot;
         if (window.screenshot.extension() != ".png")
             errors.push_back("--screenshot " + in_quotes(*screenshot) + " must end in .png");
+    }
+    if (const auto after = screenshot_after_.value(errors)) {
+        const auto frames = parse_int(*after);
+        if (frames && *frames >= 1 && *frames <= kMaxScreenshotAfter) window.screenshot_after = *frames;
+        else errors.push_back(screenshot_after_.not_accepted(*after));
+        if (!screenshot_.given()) errors.push_back("--screenshot-after needs --screenshot FILE.png");
+    }
+    window.export_dir = default_pictures_folder();
+    if (const auto folder = export_dir_.value(errors)) {
+        std::error_code error;
+        if (fs::is_directory(*folder, error)) window.export_dir = *folder;
+        else errors.push_back("--export-dir " + in_quotes(*folder) + " is not accepted: it is not an existing folder");
     }
     if (const auto save_state = save_state_.value(errors)) window.save_state = *save_state;
 }

@@ -8,10 +8,13 @@
 #include "render/shader_program.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
+#include "ui/animation_export.h"
+#include "ui/picture_export.h"
 
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <imgui_impl_glfw.h>
 #include <iostream>
 #include <memory>
@@ -26,8 +29,6 @@ bool display_available() {
 }
 
 namespace {
-
-constexpr int kSettleFrames = 3;  // ImGui sizes auto-fitting windows over the first frames (as headless)
 
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
@@ -125,6 +126,18 @@ void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, g
               << framebuffer.x << "x" << framebuffer.y << "\n";
 }
 
+// F12 or the View group's buttons: the picture or the animation is drawn offscreen after this
+// frame (whose pixels are already in the back buffer), and the caption says where it went.
+void export_view(LabView& view, const LabState& state, glm::ivec2 framebuffer, const WindowOptions& options) {
+    const std::filesystem::path shaders = find_shader_directory(options.shaders);
+    const ExportResult result = view.ui.exporting.requested
+                                    ? export_picture(state, view, framebuffer, shaders, std::time(nullptr))
+                                    : export_animation(state, view, framebuffer, shaders, std::time(nullptr));
+    view.ui.exporting.requested = view.ui.recording.requested = false;
+    view.ui.caption = {result.message, kExportCaptionSeconds};
+    (result.saved ? std::cout : std::cerr) << "shadelab: " << result.message << std::endl;
+}
+
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
 int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, const WindowOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -139,7 +152,8 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
         }
         draw_frame(window, imgui, view, state, framebuffer);
         ++frames;
-        if (!options.screenshot.empty() && frames == kSettleFrames) {
+        if (view.ui.exporting.requested || view.ui.recording.requested) export_view(view, state, framebuffer, options);
+        if (!options.screenshot.empty() && frames == options.screenshot_after) {
             const auto error = write_png(options.screenshot, Renderer::read_pixels(framebuffer));
             if (error) std::cerr << "shadelab: " << *error << "\n";
             return error ? 2 : 0;
@@ -164,6 +178,7 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
         LabView view(find_shader_directory(options.shaders));
         view.ui.theme = options.look.theme;
         view.ui.antialiasing = options.look.antialiasing;
+        view.ui.exporting.folder = options.export_dir;
         std::unique_ptr<LessonSession> lesson;
         if (options.lesson) {
             lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);

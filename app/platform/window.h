@@ -17,7 +17,9 @@ struct WindowOptions {
     glm::ivec2 size{1440, 900};        // in screen coordinates; HiDPI scales the framebuffer
     int benchmark_frames = 0;          // > 0: render this many frames without vsync, print fps, exit
     std::filesystem::path shaders;     // empty: find_shader_directory()
-    std::filesystem::path screenshot;  // set: after the layout settles, save the window as PNG and exit
+    std::filesystem::path screenshot;  // set: after screenshot_after frames, save the window as PNG and exit
+    int screenshot_after = 3;          // frames: by the third, ImGui's layout has settled (as headless)
+    std::filesystem::path export_dir;  // where F12 and the View group save pictures
     std::filesystem::path save_state;  // set: write the final lab state there (key=value) on exit
     bool fullscreen = false;           // on the primary monitor (F11 toggles it)
     Look look;                         // multiplied by the monitor's content scale

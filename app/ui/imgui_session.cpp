@@ -48,7 +48,8 @@ ImFont* load_font(std::initializer_list<const char*> files, float size) {
 
 ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : theme_{theme, ui_scale, theme_palette(theme)} {
     IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
+    context_ = ImGui::CreateContext();
+    make_current();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is a function of the window size, not of a saved file
     io.LogFilename = nullptr;
@@ -66,8 +67,11 @@ ImGuiSession::ImGuiSession(float ui_scale, Theme theme) : theme_{theme, ui_scale
 }
 
 ImGuiSession::~ImGuiSession() {
+    ImGuiContext* const previous = ImGui::GetCurrentContext();
+    make_current();
     ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext();
+    ImGui::DestroyContext(context_);
+    ImGui::SetCurrentContext(previous == context_ ? nullptr : previous);
 }
 
 void ImGuiSession::new_frame() {

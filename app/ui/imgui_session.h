@@ -26,6 +26,8 @@ struct UiFonts {
     ImFont* heading2 = nullptr;     // DejaVu Sans Bold at 1.15x: ## headings
 };
 
+// Each session is its own ImGui context, made current when it is created; a second one (an export
+// drawn at another size, with fonts of that size) is made current around its frames.
 class ImGuiSession {
 public:
     // Needs a current OpenGL 3.3 context. ui_scale multiplies fonts and sizes (HiDPI, projector).
@@ -34,6 +36,7 @@ public:
     ImGuiSession(const ImGuiSession&) = delete;
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 
+    void make_current() { ImGui::SetCurrentContext(context_); }
     void new_frame();  // after the platform has set io.DisplaySize, io.DeltaTime and the input
     void render();     // ImGui::Render and draw it into the current framebuffer
 
@@ -41,6 +44,7 @@ public:
     float ui_scale() const { return theme_.ui_scale; }
 
 private:
+    ImGuiContext* context_ = nullptr;
     UiFonts fonts_;
     ThemeInUse theme_;  // found by palette() and switch_theme() through io.UserData
 };

@@ -56,6 +56,7 @@ void handle_keys(LabState& s, UiState& ui) {
         if (p.key == keys::kLeft || p.key == keys::kPageUp) --ui.step_request;
     }
     if (pressed(keys::kF1) || question_mark) ui.show_help = !ui.show_help;
+    if (pressed(keys::kF12)) ui.exporting.requested = true;
     if (pressed(keys::kEscape)) {
         if (ui.show_help) ui.show_help = false;
         else s.pick.active = false;
@@ -90,6 +91,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"Esc", "clear the pick"},
         {"F1  ?", "this help"},
         {"F11", "fullscreen (in the window)"},
+        {"F12", "save a picture of the view (in the window; size and panes: the View group)"},
         {"Ctrl+Q", "quit"},
     };
     return list;

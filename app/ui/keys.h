@@ -12,6 +12,7 @@ constexpr int kLeft = 263;
 constexpr int kPageUp = 266;
 constexpr int kPageDown = 267;
 constexpr int kF1 = 290;
+constexpr int kF12 = 301;
 constexpr int kSlash = 47;  // '?' is shift + slash on most layouts
 constexpr int letter(char c) { return c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c; }  // GLFW: ASCII upper case
 constexpr int digit(char c) { return c; }                                          // GLFW: ASCII

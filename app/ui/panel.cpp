@@ -16,6 +16,8 @@
 #include "ui/lobe_plot.h"
 #include "ui/matrix_view.h"
 #include "ui/param_widgets.h"
+#include "ui/animation_export.h"
+#include "ui/picture_export.h"
 #include "ui/readout_view.h"
 #include "ui/text_style.h"
 #include "ui/theme.h"
@@ -25,6 +27,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <initializer_list>
 #include <variant>
 
 namespace shadelab {
@@ -375,6 +378,57 @@ void mistakes_group(LabState& s, PanelState& panel) {
     if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
 }
 
+// Radio buttons in a row that wraps where the panel is narrow; chosen is the index of the one on.
+void radio_row(std::initializer_list<const char*> labels, int& chosen) {
+    int i = 0;
+    for (const char* label : labels) {
+        if (i > 0) same_line_if_fits(radio_button_width(label));
+        ImGui::RadioButton(label, &chosen, i++);
+    }
+}
+
+// Saving a picture (ui/picture_export.h): its size, the panes or not, and the button (F12 too).
+void export_controls(ExportSettings& exporting) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Save a picture (F12)");
+    int resolution = int(exporting.resolution);
+    radio_row({"the window's", "1920x1080", "3840x2160", "W x H"}, resolution);
+    exporting.resolution = ExportResolution(resolution);
+    if (exporting.resolution == ExportResolution::Custom) {
+        ImGui::InputInt2(fitted_label("pixels").c_str(), &exporting.custom.x);
+        exporting.custom = glm::clamp(exporting.custom, glm::ivec2(kMinExportSide), glm::ivec2(kMaxExportSide));
+    }
+    fitted_checkbox("with the panes", &exporting.with_panels);
+    if (ImGui::Button("Save picture")) exporting.requested = true;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("to %s", exporting.folder.string().c_str());  // a long folder wraps, never clipped
+    ImGui::PopStyleColor();
+}
+
+// Recording an animation (ui/animation_export.h) at the picture's size: what, how many frames, Start.
+void record_controls(RecordSettings& recording) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Record a GIF");
+    int kind = int(recording.kind);
+    radio_row({"orbit", "sweep", "toggle"}, kind);
+    recording.kind = AnimationKind(kind);
+    if (recording.kind == AnimationKind::Sweep) {
+        ImGui::InputText(fitted_label("KEY=FROM..TO").c_str(), &recording.sweep);
+        fitted_checkbox("logarithmic steps", &recording.logarithmic);
+    }
+    if (recording.kind == AnimationKind::Toggle) ImGui::InputText(fitted_label("KEY=A,B").c_str(), &recording.toggle);
+    ImGui::SliderInt(fitted_label("frames").c_str(), &recording.frames, kMinAnimationFrames, kMaxAnimationFrames);
+    ImGui::SliderInt(fitted_label("fps").c_str(), &recording.fps, int(kMinAnimationFps), int(kMaxAnimationFps));
+    std::string error;
+    if (!chosen_animation(recording, error)) {
+        ImGui::PushStyleColor(ImGuiCol_Text, palette().warning);
+        ImGui::TextWrapped("%s", error.c_str());
+        ImGui::PopStyleColor();
+    } else if (ImGui::Button("Start recording")) {
+        recording.requested = true;
+    }
+}
+
 // How the window looks (the UI state, never a lab parameter): the theme and the antialiasing.
 void view_group(UiState& ui) {
     ImGui::TextUnformatted("Theme");
@@ -386,6 +440,8 @@ void view_group(UiState& ui) {
     ui.theme = Theme(theme);
     fitted_checkbox("antialiasing (multisampled edges)", &ui.antialiasing);
     fitted_checkbox("readout pinned at the top", &ui.panel.readout_pinned);
+    export_controls(ui.exporting);
+    record_controls(ui.recording);
 }
 
 // On the readout's header, at its right: keep it at the top of the panel, or let it scroll.

@@ -1,9 +1,11 @@
 // What the user interface itself remembers between frames (not part of the lab state: a lesson
 // or a saved state never sets it).
 #pragma once
+#include "core/animation.h"
 #include "core/lab_state.h"
 #include "ui/theme.h"
 
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -43,6 +45,28 @@ struct Caption {
     float seconds_left = 0.0f;
 };
 
+// Saving a picture of the view from the window (ui/picture_export.h): F12 or the View group's button.
+enum class ExportResolution { Window, FullHd, Uhd, Custom };  // the window's, 1920x1080, 3840x2160, W x H
+struct ExportSettings {
+    ExportResolution resolution = ExportResolution::Window;
+    glm::ivec2 custom{2560, 1440};
+    bool with_panels = false;      // the panes too, or the 3D view alone
+    std::filesystem::path folder;  // where pictures go (the platform sets it: --export-dir or XDG)
+    bool requested = false;        // the platform saves a picture after this frame and clears it
+};
+
+// Recording an animation from the window (ui/animation_export.h): the View group's Record part,
+// at the picture's size and with its panes or not.
+struct RecordSettings {
+    AnimationKind kind = AnimationKind::Orbit;
+    std::string sweep = "exponent=1..256";              // KEY=FROM..TO: Phong's α, the default lighting
+    bool logarithmic = true;                            // the sweep in even steps of the logarithm
+    std::string toggle = "lighting=phong,blinn-phong";  // KEY=A,B
+    int frames = 30;
+    int fps = 15;
+    bool requested = false;  // the platform records after this frame and clears it
+};
+
 struct UiState {
     bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
@@ -60,6 +84,8 @@ struct UiState {
     bool antialiasing = true;   // multisampled view (render/multisample_target.h)
     Framing framing;
     Caption caption;
+    ExportSettings exporting;
+    RecordSettings recording;
 };
 
 }  // namespace shadelab

@@ -7,7 +7,7 @@ namespace {
 
 using CommandLine = CliTest;
 
-const std::vector<std::string> kSubcommands{"render", "params", "check-lesson", "shots", "script", "handout"};
+const std::vector<std::string> kSubcommands{"render", "params", "check-lesson", "shots", "script", "handout", "record"};
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -24,6 +24,18 @@ TEST_F(WindowOptions, EveryBadValueIsALine) {
         "shadelab: --screenshot 'shot.jpg' must end in .png", "shadelab: --set unknown key 'colour'");
 }
 
+TEST_F(WindowOptions, TheExportFolderAndTheScreenshotsFrameAreChecked) {
+    write_input("a-file", "");
+    EXPECT_BAD_INPUT(shadelab({"--export-dir", "no-such-folder"}),
+                     "shadelab: --export-dir 'no-such-folder' is not accepted: it is not an existing folder");
+    EXPECT_BAD_INPUT(shadelab({"--export-dir", "a-file"}),
+                     "shadelab: --export-dir 'a-file' is not accepted: it is not an existing folder");
+    EXPECT_BAD_INPUT(shadelab({"--screenshot", "a.png", "--screenshot-after", "0"}),
+                     "shadelab: --screenshot-after '0' is not accepted: expected a whole number of frames from 1 to "
+                     "100000");
+    EXPECT_BAD_INPUT(shadelab({"--screenshot-after", "5"}), "shadelab: --screenshot-after needs --screenshot FILE.png");
+}
+
 TEST_F(WindowOptions, AnUnknownOptionGetsTheLikelySpelling) {
     EXPECT_BAD_INPUT(shadelab({"--save-sate", "after.state"}),
                      "shadelab: unknown option '--save-sate' (did you mean '--save-state'? accepted: --lesson FILE, ");
@@ -32,7 +44,7 @@ TEST_F(WindowOptions, AnUnknownOptionGetsTheLikelySpelling) {
 TEST_F(WindowOptions, ALessonFileWithoutTheOptionSaysHowToOpenIt) {
     EXPECT_BAD_INPUT(shadelab({"welcome.toml"}),
                      "shadelab: unknown command 'welcome.toml' (a lesson opens with --lesson welcome.toml; accepted: "
-                     "render, params, check-lesson, shots, script, handout, --help, --version)");
+                     "render, params, check-lesson, shots, script, handout, record, --help, --version)");
 }
 
 }  // namespace

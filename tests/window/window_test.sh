@@ -3,7 +3,8 @@
 # light and with three, equals `render --ui` of the same state; (2) mouse input through the X
 # server and GLFW: a drag on empty space orbits the camera, a click on the sphere picks it, a key
 # switches the shading, Ctrl+Q quits and the state is saved; (3) a lesson: arrow and page keys
-# change steps, progress is saved, and the next session resumes where the student left off. Every
+# change steps, progress is saved, and the next session resumes where the student left off; (4) F12
+# saves a picture of the window's size into the XDG pictures folder. Every
 # step waits on a condition (the window's pixels on the X server's screen, the progress file), for
 # a bounded time; none sleeps.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
@@ -151,3 +152,25 @@ timeout 120 "$shadelab" render --ui --size 1000x700 --lesson "$lesson" --step 2 
 "$compare" "$work/lesson-headless.png" "$work/lesson-window.png" "$work/lesson-diff.png" ||
     fail "the resumed lesson differs from step 2 rendered headless (see $work)"
 echo "lesson: the arrow and page keys moved through the steps, progress was saved and resumed at step 2"
+
+# --- 4. F12 saves a picture into the pictures folder that user-dirs.dirs names -----------------
+pictures=$work/pictures
+mkdir -p "$pictures" "$work/config"
+printf 'XDG_PICTURES_DIR="%s"\n' "$pictures" >"$work/config/user-dirs.dirs"
+XDG_CONFIG_HOME=$work/config timeout 60 "$shadelab" --size 1000x700 --set background=1,0,1 >"$work/export.log" &
+app=$!
+window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+xdotool windowmove --sync "$window" 0 0
+xdotool windowfocus --sync "$window"
+wait_for 60 pixel_is 5 5 $magenta
+exported() { compgen -G "$pictures/shadelab-*.png" >/dev/null; }
+xdotool key F12
+wait_for 60 exported
+xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
+wait $app || fail "shadelab exited with status $? after F12"
+picture=$(compgen -G "$pictures/shadelab-*.png" | head -1)
+[[ $(basename "$picture") =~ ^shadelab-[0-9]{8}-[0-9]{6}\.png$ ]] || fail "F12 wrote $picture"
+size=$(od -An -tu4 --endian=big -j16 -N8 "$picture" | xargs)
+[[ $size == "1000 700" ]] || fail "F12's picture is $size, not the window's 1000 700"
+grep -qF "Saved $picture (1000x700)" "$work/export.log" || fail "shadelab did not say where F12 saved: $(cat "$work/export.log")"
+echo "export: F12 saved $(basename "$picture") (1000x700) into the XDG pictures folder"
