@@ -108,8 +108,8 @@ void RecordArguments::read_animation(RecordOptions& o, std::vector<std::string>&
         const int frames = seconds ? int(std::lround(*seconds * o.fps)) : 0;
         if (!seconds || frames < kMinAnimationFrames || frames > kMaxAnimationFrames)
             errors.push_back("--orbit " + in_quotes(*text) + " is not accepted: expected seconds that make " +
-                             std::to_string(kMinAnimationFrames) + " to " + std::to_string(kMaxAnimationFrames) + " frames at " +
-                             format_float(o.fps) + " fps (SECONDS x --fps)");
+                             std::to_string(kMinAnimationFrames) + " to " + std::to_string(kMaxAnimationFrames) +
+                             " frames at " + format_float(o.fps) + " fps (SECONDS x --fps)");
         o.animation.kind = AnimationKind::Orbit;
         o.frames = frames;
         if (frames_.given()) errors.push_back("--frames does not go with --orbit: its frames are SECONDS x --fps");
@@ -139,13 +139,11 @@ void RecordArguments::read_out(RecordOptions& o, std::vector<std::string>& error
     if (extension == ".mp4")
         errors.push_back("--out " + in_quotes(*out) +
                          ": MP4 is not available in this version of shadelab; record writes .gif (giflib)");
-    else if (extension != ".gif")
-        errors.push_back("--out " + in_quotes(*out) + " must end in .gif");
+    else if (extension != ".gif") errors.push_back("--out " + in_quotes(*out) + " must end in .gif");
     const fs::path folder = o.out.has_parent_path() ? o.out.parent_path() : fs::path(".");
     std::error_code error;
     if (!fs::is_directory(folder, error))  // found before recording, not after
-        errors.push_back("--out " + in_quotes(*out) + ": the folder " + in_quotes(folder.string()) +
-                         " does not exist");
+        errors.push_back("--out " + in_quotes(*out) + ": the folder " + in_quotes(folder.string()) + " does not exist");
     if (const auto unwritable = unwritable_name(o.out)) errors.push_back("--out: " + *unwritable);
     check_output_paths({{"--out", o.out}}, o.lab.inputs, errors);
 }

@@ -47,7 +47,8 @@ std::optional<Animation> parse_sweep(std::string_view text, bool logarithmic, st
     if (!numeric(*p)) {
         error = "cannot sweep " + in_quotes(p->name) + ": it is a " + p->type_name() + " (" + p->accepted() +
                 "); a sweep takes a number, an integer, a vector or a colour (a choice or flag can be toggled: "
-                "--toggle " + p->name + "=A,B)";
+                "--toggle " +
+                p->name + "=A,B)";
         return std::nullopt;
     }
     const auto dots = value.find("..");

@@ -27,8 +27,10 @@ ExportResult export_animation(const LabState& state, const LabView& view, glm::i
     const auto animation = chosen_animation(settings, error);
     if (!animation) return {false, {}, "Not recorded: " + error};
     if (size.x > kMaxAnimationSize.x || size.y > kMaxAnimationSize.y)
-        return {false, {}, "Not recorded: " + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                               " is too large to record (at most 1920x1080): choose a smaller size"};
+        return {false,
+                {},
+                "Not recorded: " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                    " is too large to record (at most 1920x1080): choose a smaller size"};
     const int frames = std::clamp(settings.frames, kMinAnimationFrames, kMaxAnimationFrames);
     if (const auto problems = invalid_frames(state, *animation, frames); !problems.empty())
         return {false, {}, "Not recorded: " + problems.front()};
@@ -39,8 +41,8 @@ ExportResult export_animation(const LabState& state, const LabView& view, glm::i
         PictureRenderer renderer(size, export_ui_scale(view.info().view_scale, window_framebuffer, size), ui.theme,
                                  shader_directory);
         for (int i = 0; i < frames; ++i)
-            if (const auto failed = gif.add_frame(renderer.render(animation_frame(state, *animation, i, frames), ui,
-                                                                  view.side_pane)))
+            if (const auto failed = gif.add_frame(
+                    renderer.render(animation_frame(state, *animation, i, frames), ui, view.side_pane)))
                 return {false, {}, "Not recorded: " + *failed};
     } catch (const std::runtime_error& e) {  // a ShaderError too
         return {false, {}, std::string("Not recorded: ") + e.what()};

@@ -8,10 +8,7 @@ constexpr int kSettleFrames = 3;  // ImGui sizes auto-fitting windows over the f
 
 PictureRenderer::PictureRenderer(glm::ivec2 size, float ui_scale, Theme theme,
                                  const std::filesystem::path& shader_directory)
-    : previous_(ImGui::GetCurrentContext()),
-      framebuffer_(size),
-      imgui_(ui_scale, theme),
-      view_(shader_directory) {
+    : previous_(ImGui::GetCurrentContext()), framebuffer_(size), imgui_(ui_scale, theme), view_(shader_directory) {
     ImGui::SetCurrentContext(previous_);
 }
 

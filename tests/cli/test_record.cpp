@@ -17,8 +17,8 @@ DecodedGif read_gif(const std::filesystem::path& file) {
 }
 
 TEST_F(Record, AnOrbitHasSecondsTimesFpsFramesThatChange) {
-    const auto r = shadelab({"record", "--size", "64x48", "--set", "mesh=teapot", "--orbit", "0.4", "--fps", "10",
-                             "--out", "orbit.gif"});
+    const auto r = shadelab(
+        {"record", "--size", "64x48", "--set", "mesh=teapot", "--orbit", "0.4", "--fps", "10", "--out", "orbit.gif"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err, "");  // stderr is no terminal here: no progress bar
     const DecodedGif gif = read_gif(path("orbit.gif"));

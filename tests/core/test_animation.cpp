@@ -55,7 +55,8 @@ TEST(Animation, ALinearSweepRunsFromOneEndToTheOther) {
 TEST(Animation, ALogarithmicSweepDoublesInEvenSteps) {
     const Animation a = sweep("blinn_exponent=1..256", true);
     for (int i = 0; i < 9; ++i)  // 1, 2, 4, ... 256: 2^i
-        EXPECT_NEAR(animation_frame(LabState{}, a, i, 9).blinn_exponent, std::pow(2.0f, float(i)), 1e-3f * float(1 << i));
+        EXPECT_NEAR(animation_frame(LabState{}, a, i, 9).blinn_exponent, std::pow(2.0f, float(i)),
+                    1e-3f * float(1 << i));
 }
 
 TEST(Animation, AVectorSweepsEveryComponentAndAnIntegerRounds) {
@@ -90,8 +91,7 @@ TEST(Animation, BadSweepsSayWhatIsAccepted) {
 }
 
 TEST(Animation, BadTogglesSayWhatIsAccepted) {
-    EXPECT_EQ(toggle_error("lighting=phong"),
-              "expected lighting=A,B, two values (one of phong, blinn-phong)");
+    EXPECT_EQ(toggle_error("lighting=phong"), "expected lighting=A,B, two values (one of phong, blinn-phong)");
     EXPECT_EQ(toggle_error("lighting=phong,blin"),
               "lighting 'blin' is not accepted: expected one of phong, blinn-phong");
     EXPECT_EQ(toggle_error("scale=1,1,1"),

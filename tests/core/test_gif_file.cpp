@@ -31,7 +31,8 @@ Image frame(int k) {
 // The largest difference of any channel between two images of one size.
 int largest_difference(const Image& a, const Image& b) {
     int largest = 0;
-    for (std::size_t i = 0; i < a.rgba.size(); ++i) largest = std::max(largest, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+    for (std::size_t i = 0; i < a.rgba.size(); ++i)
+        largest = std::max(largest, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
     return largest;
 }
 

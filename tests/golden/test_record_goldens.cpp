@@ -19,10 +19,9 @@ TEST(RecordGoldens, AnOrbitsFramesMatchTheirReviewedImages) {
     fs::create_directories(output);
     const fs::path gif_file = output / "orbit.gif";
     fs::remove(gif_file);
-    const test::ProcessResult run =
-        test::run_process(SHADELAB_EXE, {"record", "--size", "320x240", "--set", "pick.active=on", "--set",
-                                         "pick.position=0.35,0.3,0.888", "--orbit", "0.2", "--fps", "15", "--out",
-                                         gif_file.string()});
+    const test::ProcessResult run = test::run_process(
+        SHADELAB_EXE, {"record", "--size", "320x240", "--set", "pick.active=on", "--set",
+                       "pick.position=0.35,0.3,0.888", "--orbit", "0.2", "--fps", "15", "--out", gif_file.string()});
     ASSERT_EQ(run.exit_code, 0) << run.err;
     std::ifstream in(gif_file, std::ios::binary);
     std::stringstream bytes;
