@@ -6,9 +6,9 @@
 #include "render/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
+#include "ui/animation_export.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
-#include "ui/animation_export.h"
 #include "ui/picture_export.h"
 
 #include <GLFW/glfw3.h>
