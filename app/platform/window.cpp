@@ -9,12 +9,15 @@
 #include "render/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
+#include "ui/animation_export.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
+#include "ui/picture_export.h"
 
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <imgui_impl_glfw.h>
 #include <iostream>
 #include <memory>
@@ -168,11 +171,23 @@ bool update_notes(std::unique_ptr<NotesWindow>& notes, const LabWindow& window, 
     return changed || !keys.empty();
 }
 
+// F12 or the View group's buttons: the picture or the animation is drawn offscreen after this
+// frame (whose pixels are already in the back buffer), and the caption says where it went.
+void export_view(LabView& view, const LabState& state, glm::ivec2 framebuffer, const WindowOptions& options) {
+    const std::filesystem::path shaders = find_shader_directory(options.shaders);
+    const ExportResult result = view.ui.exporting.requested
+                                    ? export_picture(state, view, framebuffer, shaders, std::time(nullptr))
+                                    : export_animation(state, view, framebuffer, shaders, std::time(nullptr));
+    view.ui.exporting.requested = view.ui.recording.requested = false;
+    view.ui.caption = {result.message, kExportCaptionSeconds};
+    (result.saved ? std::cout : std::cerr) << "shadelab: " << result.message << std::endl;
+}
+
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
 // A frame is drawn for each event, for kSettleFrames after it (ImGui settles layout and hovering
 // over a few frames) and while a caption is on screen; otherwise the loop sleeps in glfwWaitEvents,
 // so a window where nothing changes draws nothing. The notes window's clock wakes it once a second.
-// The benchmark draws every frame.
+// The benchmark, and a window that takes a screenshot after N frames, draw every frame.
 int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, LessonSession* lesson,
                const WindowOptions& options) {
     auto start = std::chrono::steady_clock::now();
@@ -181,7 +196,8 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
     std::unique_ptr<NotesWindow> notes;
     while (!glfwWindowShouldClose(window.glfw())) {
         const bool settling = frames_since_event < kSettleFrames || view.ui.caption.seconds_left > 0.0f;
-        if (options.benchmark_frames > 0 || settling) glfwPollEvents();
+        const bool counting = options.benchmark_frames > 0 || !options.screenshot.empty();  // frames are due
+        if (counting || settling) glfwPollEvents();
         else if (notes) glfwWaitEventsTimeout(1.0);
         else glfwWaitEvents();
         const bool notes_changed = update_notes(notes, window, imgui, view.ui);
@@ -195,7 +211,8 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
         draw_frame(window, imgui, view, state, framebuffer);
         ++frames;
         ++frames_since_event;
-        if (!options.screenshot.empty() && frames == kSettleFrames) {
+        if (view.ui.exporting.requested || view.ui.recording.requested) export_view(view, state, framebuffer, options);
+        if (!options.screenshot.empty() && frames == options.screenshot_after) {
             const auto error = write_png(options.screenshot, Renderer::read_pixels(framebuffer));
             if (error) std::cerr << "shadelab: " << *error << "\n";
             return error ? 2 : 0;
@@ -223,6 +240,7 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
         LabView view(find_shader_directory(options.shaders));
         view.ui.theme = options.look.theme;
         view.ui.antialiasing = options.look.antialiasing;
+        view.ui.exporting.folder = options.export_dir;
         std::unique_ptr<LessonSession> lesson;
         if (options.lesson) {
             lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);

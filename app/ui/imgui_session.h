@@ -26,8 +26,9 @@ struct UiFonts {
     ImFont* heading2 = nullptr;     // DejaVu Sans Bold at 1.15x: ## headings
 };
 
-// Each session is its own ImGui context, made current when it is created (a second window has
-// its own, platform/notes_window.h); make_current() switches back to it.
+// Each session is its own ImGui context, made current when it is created: a second window has
+// its own (platform/notes_window.h), and so has an export drawn at another size, with fonts of that
+// size, made current around its frames. make_current() switches to it.
 class ImGuiSession {
 public:
     // Needs a current OpenGL 3.3 context. ui_scale multiplies fonts and sizes (HiDPI, projector).
@@ -44,7 +45,7 @@ public:
     float ui_scale() const { return theme_.ui_scale; }
 
 private:
-    ImGuiContext* context_;
+    ImGuiContext* context_ = nullptr;
     UiFonts fonts_;
     ThemeInUse theme_;  // found by palette() and switch_theme() through io.UserData
 };
