@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <glm/glm.hpp>
 #include <gif_lib.h>
+#include <unordered_map>
 #include <vector>
 
 namespace shadelab {
@@ -10,10 +13,88 @@ namespace shadelab {
 namespace {
 
 constexpr int kColors = 256;
+constexpr std::size_t kFlatShare = 500;  // a colour of at least 1/500 of the pixels is a flat area's
+constexpr std::size_t kMostFlatColors = 64;
 
 int append_bytes(GifFileType* gif, const GifByteType* data, int length) {
     static_cast<std::string*>(gif->UserData)->append(reinterpret_cast<const char*>(data), std::size_t(length));
     return length;
+}
+
+// The colours of large flat areas (the background, the panels), most common first: they go into
+// the palette exactly, so that dithering leaves them flat instead of mixing their nearest median-cut
+// colours into a grain of another tint.
+std::vector<GifColorType> flat_colors(const Image& frame, std::size_t at_most) {
+    std::unordered_map<std::uint32_t, std::size_t> counts;
+    const std::size_t pixels = std::size_t(frame.width) * std::size_t(frame.height);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const std::uint8_t* p = &frame.rgba[4 * i];
+        ++counts[std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]];
+    }
+    std::vector<std::pair<std::size_t, std::uint32_t>> common;
+    for (const auto& [color, count] : counts)
+        if (count * kFlatShare >= pixels) common.emplace_back(count, color);
+    std::sort(common.rbegin(), common.rend());
+    if (common.size() > at_most) common.resize(at_most);
+    std::vector<GifColorType> colors;
+    for (const auto& [count, c] : common)
+        colors.push_back({GifByteType(c >> 16), GifByteType(c >> 8 & 0xff), GifByteType(c & 0xff)});
+    return colors;
+}
+
+// The palette entry nearest a colour, remembered for each colour at 6 bits a channel.
+class NearestColor {
+public:
+    NearestColor(const std::vector<GifColorType>& palette, int colors)
+        : palette_(palette), colors_(colors), cache_(std::size_t(1) << 18, -1) {}
+
+    int operator()(glm::ivec3 c) {
+        std::int16_t& known = cache_[std::size_t((c.x >> 2) << 12 | (c.y >> 2) << 6 | (c.z >> 2))];
+        if (known >= 0) return known;
+        int best = 0, best_distance = 1 << 30;
+        for (int i = 0; i < colors_; ++i) {
+            const glm::ivec3 d = c - glm::ivec3(palette_[std::size_t(i)].Red, palette_[std::size_t(i)].Green,
+                                                palette_[std::size_t(i)].Blue);
+            const int distance = d.x * d.x + d.y * d.y + d.z * d.z;
+            if (distance < best_distance) best = i, best_distance = distance;
+        }
+        known = std::int16_t(best);
+        return best;
+    }
+
+private:
+    const std::vector<GifColorType>& palette_;
+    int colors_;
+    std::vector<std::int16_t> cache_;
+};
+
+// Floyd-Steinberg: each pixel takes the palette colour nearest its own plus the error its
+// neighbours passed on, and passes its own error on (7/16 to the right, 3/16, 5/16 and 1/16 to the
+// row below). Smooth shading then becomes a fine grain instead of the contour bands that 256
+// colours draw, which would look like a shading artefact of their own.
+std::vector<GifByteType> dither(const Image& frame, const std::vector<GifColorType>& palette, int colors) {
+    NearestColor nearest(palette, colors);
+    const std::size_t width = std::size_t(frame.width);
+    std::vector<GifByteType> indices(width * std::size_t(frame.height));
+    std::vector<glm::vec3> error(width + 2, glm::vec3(0.0f)), below(width + 2, glm::vec3(0.0f));
+    for (int y = 0; y < frame.height; ++y) {
+        for (std::size_t x = 0; x < width; ++x) {
+            const std::uint8_t* p = &frame.rgba[4 * (std::size_t(y) * width + x)];
+            // Clamped: an error that no palette colour can take back would otherwise grow without bound.
+            const glm::vec3 wanted = glm::clamp(glm::vec3(p[0], p[1], p[2]) + error[x + 1], 0.0f, 255.0f);
+            const int index = nearest(glm::ivec3(glm::round(wanted)));
+            indices[std::size_t(y) * width + x] = GifByteType(index);
+            const GifColorType& got = palette[std::size_t(index)];
+            const glm::vec3 e = wanted - glm::vec3(got.Red, got.Green, got.Blue);
+            error[x + 2] += e * (7.0f / 16.0f);
+            below[x] += e * (3.0f / 16.0f);
+            below[x + 1] += e * (5.0f / 16.0f);
+            below[x + 2] += e * (1.0f / 16.0f);
+        }
+        std::swap(error, below);
+        std::fill(below.begin(), below.end(), glm::vec3(0.0f));
+    }
+    return indices;
 }
 
 }  // namespace
@@ -64,11 +145,14 @@ std::optional<std::string> GifEncoder::add_frame(const Image& frame) {
         green[i] = frame.rgba[4 * i + 1];
         blue[i] = frame.rgba[4 * i + 2];
     }
-    int colors = kColors;
-    std::vector<GifColorType> palette(kColors);
+    std::vector<GifColorType> palette = flat_colors(frame, kMostFlatColors);
+    const int flat = int(palette.size());
+    int colors = kColors - flat;  // giflib's median cut chooses the rest
+    palette.resize(kColors);
     if (GifQuantizeBuffer(unsigned(size_.x), unsigned(size_.y), &colors, red.data(), green.data(), blue.data(),
-                          indices.data(), palette.data()) == GIF_ERROR)
+                          indices.data(), palette.data() + flat) == GIF_ERROR)
         return fail("colours", D_GIF_ERR_NOT_ENOUGH_MEM);
+    indices = dither(frame, palette, flat + colors);
     GraphicsControlBlock control{DISPOSE_DO_NOT, false, delay_, NO_TRANSPARENT_COLOR};
     GifByteType extension[4];
     const std::size_t length = EGifGCBToExtension(&control, extension);

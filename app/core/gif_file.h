@@ -1,7 +1,8 @@
-// Animated GIF files through giflib (Debian's libgif): each frame quantised to its own 256
-// colours by giflib's median cut, shown for a fixed delay, the whole looping forever. The file is
-// built in memory and written at the end through core/atomic_file.h, so a recording that fails or
-// is interrupted leaves no half-written GIF.
+// Animated GIF files through giflib (Debian's libgif): each frame gets its own 256 colours, its
+// flat areas' colours exactly and the rest by giflib's median cut, and is dithered onto them
+// (Floyd-Steinberg) so that smooth shading shows no bands; each is shown for a fixed delay, the
+// whole looping forever. The file is built in memory and written at the end through
+// core/atomic_file.h, so a recording that fails or is interrupted leaves no half-written GIF.
 #pragma once
 #include "core/image.h"
 
