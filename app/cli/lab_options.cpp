@@ -59,23 +59,28 @@ std::optional<glm::ivec2> parse_size(const std::string& text) {
     return size;
 }
 
-SizeOption::SizeOption(glm::ivec2 fallback)
+static std::string size_text(glm::ivec2 size) { return std::to_string(size.x) + "x" + std::to_string(size.y); }
+
+static std::string most_text(glm::ivec2 largest) {
+    return largest.x == largest.y ? std::to_string(largest.x) + " on a side" : size_text(largest);
+}
+
+SizeOption::SizeOption(glm::ivec2 fallback, glm::ivec2 largest)
     : text_("--size", "WxH",
-            "WxH, each side from 1 to " + std::to_string(kMaxImageSide) + " (for example " +
-                std::to_string(fallback.x) + "x" + std::to_string(fallback.y) + ")"),
-      fallback_(fallback) {}
+            (largest.x == largest.y ? "WxH, each side from 1 to " + std::to_string(largest.x)
+                                    : "WxH, from 1x1 to " + size_text(largest)) +
+                " (for example " + size_text(fallback) + ")"),
+      fallback_(fallback),
+      largest_(largest) {}
 
 void SizeOption::add_to(CLI::App& app, const std::string& description, const std::string& group) {
-    text_.add_to(app,
-                 description + ", default " + std::to_string(fallback_.x) + "x" + std::to_string(fallback_.y) +
-                     ", at most " + std::to_string(kMaxImageSide) + " on a side",
-                 group);
+    text_.add_to(app, description + ", default " + size_text(fallback_) + ", at most " + most_text(largest_), group);
 }
 
 glm::ivec2 SizeOption::read(std::vector<std::string>& errors) const {
     const auto text = text_.value(errors);
     if (!text) return fallback_;
-    if (const auto size = parse_size(*text)) return *size;
+    if (const auto size = parse_size(*text); size && size->x <= largest_.x && size->y <= largest_.y) return *size;
     errors.push_back(text_.not_accepted(*text));
     return fallback_;
 }

@@ -28,14 +28,15 @@ std::optional<glm::ivec2> parse_size(const std::string& text);
 // --size WxH.
 class SizeOption {
 public:
-    explicit SizeOption(glm::ivec2 fallback);
+    // largest: the most each side may be (by default kMaxImageSide on both).
+    explicit SizeOption(glm::ivec2 fallback, glm::ivec2 largest = glm::ivec2(kMaxImageSide));
     void add_to(CLI::App& app, const std::string& description, const std::string& group);
     // The size given, else the fallback (also when the one given is bad, which is a line in errors).
     glm::ivec2 read(std::vector<std::string>& errors) const;
 
 private:
     TextOption text_;
-    glm::ivec2 fallback_;
+    glm::ivec2 fallback_, largest_;
 };
 
 // --teacher-notes, in the presentation group: the lab options and `handout` take it.

@@ -49,7 +49,7 @@ private:
     void read_out(RecordOptions& o, std::vector<std::string>& errors) const;
 
     LabOptions lab_;
-    SizeOption size_{{640, 480}};
+    SizeOption size_{{640, 480}, kMaxAnimationSize};
     bool ui_ = false, log_ = false;
     TextOption orbit_{"--orbit", "SECONDS", "the seconds of one turn, a number"};
     TextOption sweep_{"--sweep", "KEY=FROM..TO", "KEY=FROM..TO, e.g. blinn_exponent=1..256"};
@@ -63,7 +63,7 @@ private:
 
 void RecordArguments::add_to(CLI::App& app) {
     lab_.add_to(app);
-    size_.add_to(app, "frame size (at most 1920x1080)", kAnimationGroup);
+    size_.add_to(app, "frame size", kAnimationGroup);
     app.add_flag("--ui", ui_, "also draw the panels, as the window shows them")->group(kAnimationGroup);
     orbit_.add_to(app, "turn the camera once round its target in SECONDS (frames: SECONDS x --fps)", kAnimationGroup);
     sweep_.add_to(app, "move a numeric parameter from FROM to TO", kAnimationGroup);
@@ -78,9 +78,6 @@ RecordOptions RecordArguments::read(const CLI::App& app, std::vector<std::string
     report_left_over(app, "record takes options only (see shadelab record --help)", errors);
     RecordOptions o;
     o.size = size_.read(errors);
-    if (o.size.x > kMaxAnimationSize.x || o.size.y > kMaxAnimationSize.y)
-        errors.push_back("--size " + std::to_string(o.size.x) + "x" + std::to_string(o.size.y) +
-                         " is too large to record: at most 1920x1080");
     o.lab = lab_.read(LabState{}, errors);
     o.ui = ui_;
     if (const auto text = fps_.value(errors)) {

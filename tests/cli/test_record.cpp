@@ -76,7 +76,7 @@ TEST_F(Record, BadParametersAndBoundsAreNamed) {
     EXPECT_BAD_INPUT(shadelab({"record", "--orbit", "2", "--frames", "10", "--out", "a.gif"}),
                      "--frames does not go with --orbit: its frames are SECONDS x --fps");
     EXPECT_BAD_INPUT(shadelab({"record", "--orbit", "2", "--size", "3840x2160", "--out", "a.gif"}),
-                     "--size 3840x2160 is too large to record: at most 1920x1080");
+                     "--size '3840x2160' is not accepted: expected WxH, from 1x1 to 1920x1080 (for example 640x480)");
     EXPECT_BAD_INPUT(shadelab({"record", "--toggle", "light.selected=1,2", "--frames", "2", "--out", "a.gif"}),
                      "frame 2: ");
 }
