@@ -30,7 +30,8 @@ ExportResult export_animation(const LabState& state, const LabView& view, glm::i
         return {false,
                 {},
                 "Not recorded: " + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                    " is too large to record (at most 1920x1080): choose a smaller size"};
+                    " is too large to record (at most " + std::to_string(kMaxAnimationSize.x) + "x" +
+                    std::to_string(kMaxAnimationSize.y) + "): choose a smaller size"};
     const int frames = std::clamp(settings.frames, kMinAnimationFrames, kMaxAnimationFrames);
     if (const auto problems = invalid_frames(state, *animation, frames); !problems.empty())
         return {false, {}, "Not recorded: " + problems.front()};
