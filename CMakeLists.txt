@@ -25,6 +25,7 @@ find_package(glm REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GIF REQUIRED)  # giflib (libgif-dev): animated GIFs (app/core/gif_file.h) and their tests
+find_package(PNG REQUIRED)  # libpng (libpng-dev): writing PNG files (app/core/png_io.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

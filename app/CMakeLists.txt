@@ -34,7 +34,7 @@ set(CORE_SOURCES
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB GIF::GIF)
+target_link_libraries(shadelab_core PUBLIC glm::glm PRIVATE PkgConfig::STB GIF::GIF PNG::PNG)
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(shadelab_core PRIVATE ${SHADELAB_WARNINGS})
 

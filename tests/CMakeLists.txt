@@ -40,6 +40,7 @@ shadelab_test_binary(core_tests core
     test_output_files.cpp
     test_params.cpp
     test_picking.cpp
+    test_png_io.cpp
     test_read_file.cpp
     test_space_costs.cpp
     test_spaces.cpp
@@ -108,7 +109,7 @@ target_link_libraries(floor_scene PUBLIC shadelab_core glad)
 add_executable(floor_window bench/floor_window.cpp)
 target_link_libraries(floor_window PRIVATE floor_scene glfw)
 add_executable(floor_headless bench/floor_headless.cpp)
-target_link_libraries(floor_headless PRIVATE floor_scene PkgConfig::OSMESA PkgConfig::STB)
+target_link_libraries(floor_headless PRIVATE floor_scene PkgConfig::OSMESA)
 add_executable(shadelab_versus_floor bench/versus_floor.cpp)
 target_compile_definitions(shadelab_versus_floor PRIVATE
   SHADELAB_EXE="$<TARGET_FILE:shadelab>" SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,11 +1,12 @@
 // The bare headless floor: an OSMesa OpenGL 3.3 core context, FloorScene drawn once, read back and
-// written as a PNG (stb, as ShadeLab writes its PNGs): what a cold `shadelab render` must do at least.
+// written as a PNG with ShadeLab's own encoder (core/png_io.h: the encoding is not what the floor
+// compares): what a cold `shadelab render` must do at least.
+#include "core/png_io.h"
 #include "floor_scene.h"
 
 #include <GL/osmesa.h>
 #include <algorithm>
 #include <cstdio>
-#include <stb_image_write.h>
 #include <vector>
 
 int main(int argc, char** argv) {
@@ -39,11 +40,10 @@ int main(int argc, char** argv) {
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, options.size.x, options.size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     }
-    std::vector<unsigned char> top_down(pixels.size());  // GL rows run bottom-up
+    shadelab::Image top_down(options.size.x, options.size.y);  // GL rows run bottom-up
     for (int y = 0; y < options.size.y; ++y)
-        std::copy_n(&pixels[std::size_t(options.size.y - 1 - y) * row], row, &top_down[std::size_t(y) * row]);
-    const bool written = stbi_write_png(options.out.c_str(), options.size.x, options.size.y, 4, top_down.data(),
-                                        int(row)) != 0;
+        std::copy_n(&pixels[std::size_t(options.size.y - 1 - y) * row], row, top_down.at(0, y));
+    const bool written = !shadelab::write_png(options.out, top_down);
     OSMesaDestroyContext(context);
     return written ? 0 : 1;
 }

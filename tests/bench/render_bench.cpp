@@ -14,6 +14,10 @@
 //       and mesh); each mesh is uploaded once, outside the timed loop, and one untimed frame
 //       first warms llvmpipe's shader JIT. Median of 5 repetitions, wall-clock time (the CPU
 //       column counts only the calling thread; llvmpipe rasterises on threads of its own).
+//   png/level:L/filters:F               encode_png of one 800x600 frame of the default state (what
+//                                       a lesson shot is) at zlib level L with row filters F; the
+//                                       bytes counter is the file's size. This measurement chose
+//                                       PngEncoding's default (core/png_io.h).
 //   cold_render                         one whole `shadelab render --out X.png` process, spawned
 //                                       (posix_spawn, no shell) and waited for; its exit status
 //                                       must be 0. Median of 10 runs.
@@ -23,6 +27,7 @@
 // It reports times and asserts none.
 #include "core/lab_state.h"
 #include "core/mesh.h"
+#include "core/png_io.h"
 #include "platform/headless_context.h"
 #include "render/gl.h"
 #include "render/renderer.h"
@@ -104,6 +109,41 @@ void frame(benchmark::State& st, glm::ivec2 size, int tessellation, Shading shad
     }
 }
 
+void png(benchmark::State& st, PngEncoding encoding) {
+    std::string error;
+    Lab* lab = shared_lab(error);
+    if (!lab) return st.SkipWithError(error.c_str());
+    const glm::ivec2 size{800, 600};
+    if (lab->context->size() != size && !lab->context->resize(size))
+        return st.SkipWithError("cannot resize the OSMesa buffer");
+    LabState state;
+    if (lab->tessellation != state.tessellation) {
+        lab->renderer->set_mesh(make_sphere(state.tessellation));
+        lab->tessellation = state.tessellation;
+    }
+    lab->renderer->draw_lit_frame(state, size, state.camera, state.background);
+    const Image image = Renderer::read_pixels(size);
+    std::size_t bytes = 0;
+    for (auto _ : st) {
+        const std::string file = encode_png(image, encoding);
+        if (file.empty()) return st.SkipWithError("encode_png failed");
+        bytes = file.size();
+    }
+    st.counters["bytes"] = double(bytes);
+}
+
+const char* name(PngFilters f) {
+    switch (f) {
+        case PngFilters::None: return "none";
+        case PngFilters::Sub: return "sub";
+        case PngFilters::Up: return "up";
+        case PngFilters::Paeth: return "paeth";
+        case PngFilters::Fast: return "fast";
+        case PngFilters::All: return "all";
+    }
+    return "?";
+}
+
 void cold_render(benchmark::State& st, std::vector<std::string> options) {
     namespace fs = std::filesystem;
     const fs::path out = fs::temp_directory_path() / ("shadelab-bench-" + std::to_string(getpid()) + ".png");
@@ -178,6 +218,16 @@ int main(int argc, char** argv) {
     add_frame(Shading::Flat, {1920, 1080}, 256);
     add_frame(Shading::Gouraud, {1920, 1080}, 256);
     add_light_series(Shading::Gouraud, {1920, 1080}, 256);  // bound by its vertices
+    for (int level : {1, 3, 6, 9})
+        for (PngFilters filters : {PngFilters::None, PngFilters::Sub, PngFilters::Up, PngFilters::Paeth,
+                                   PngFilters::Fast, PngFilters::All}) {
+            const std::string label = "png/level:" + std::to_string(level) + "/filters:" + name(filters);
+            benchmark::RegisterBenchmark(label.c_str(), png, PngEncoding{level, filters})
+                ->Repetitions(5)
+                ->ReportAggregatesOnly(true)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
+        }
     const std::pair<const char*, std::vector<std::string>> cold_variants[] = {{"cold_render", {}},
                                                                               {"cold_render/plain", {"--plain"}}};
     for (const auto& [label, options] : cold_variants) {
