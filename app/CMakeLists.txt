@@ -28,6 +28,7 @@ set(CORE_SOURCES
   core/shapes.cpp
   core/space_costs.cpp
   core/spaces.cpp
+  core/tangent_frame.cpp
   core/teapot.cpp
   core/teapot_patches.cpp
   core/transforms.cpp)

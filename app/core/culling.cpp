@@ -5,13 +5,30 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <tuple>
 #include <vector>
 
 namespace shadelab {
 
+// For each vertex, the first vertex at the same place: the surface has one point there, however
+// many vertices its texture coordinates or hard edges give it.
+static std::vector<std::uint32_t> welded_vertices(const Mesh& mesh) {
+    std::map<std::tuple<float, float, float>, std::uint32_t> first_at;
+    std::vector<std::uint32_t> welded(mesh.positions.size());
+    for (std::size_t i = 0; i < welded.size(); ++i) {
+        const glm::vec3& p = mesh.positions[i];
+        welded[i] = first_at.try_emplace({p.x, p.y, p.z}, std::uint32_t(i)).first->second;
+    }
+    return welded;
+}
+
 bool is_closed_outward(const Mesh& mesh) {
     if (mesh.triangles.empty()) return false;
-    const auto edge = [](std::uint32_t from, std::uint32_t to) { return std::uint64_t(from) << 32 | to; };
+    const std::vector<std::uint32_t> welded = welded_vertices(mesh);
+    const auto edge = [&](std::uint32_t from, std::uint32_t to) {
+        return std::uint64_t(welded[from]) << 32 | welded[to];
+    };
     std::vector<std::uint64_t> edges, reversed;
     edges.reserve(mesh.triangles.size() * 3);
     reversed.reserve(mesh.triangles.size() * 3);

@@ -12,8 +12,9 @@
 namespace shadelab {
 
 // Every edge (a, b) of a triangle is the edge (b, a) of exactly one other (closed and consistently
-// wound) and the signed volume is positive (counter-clockwise seen from outside). The sphere and
-// the torus are; the cube (each face its own vertices), the plane and the teapot are not.
+// wound) and the signed volume is positive (counter-clockwise seen from outside). Vertices at the
+// same place count as one (the sphere's and the torus's seams, the cube's hard edges). The sphere,
+// the torus and the cube are; the plane and the teapot are not.
 bool is_closed_outward(const Mesh& mesh);
 
 // Back faces of a closed mesh within bounding_radius of its origin cannot show when drawn with the

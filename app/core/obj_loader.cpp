@@ -1,6 +1,6 @@
 // Wavefront OBJ parsing in one pass over the lines: face indices are resolved as they come, each
-// distinct (position, normal) pair becomes one vertex; then normals for the corners that had none,
-// and a fit into the unit sphere.
+// distinct (position, texture coordinates, normal) triple becomes one vertex; then normals for the
+// corners that had none, a fit into the unit sphere, and tangent frames where every corner had a vt.
 #include "core/obj_loader.h"
 
 #include "core/message_text.h"
@@ -11,14 +11,15 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
+#include <map>
+#include <tuple>
 #include <utility>
 
 namespace shadelab {
 
 namespace {
 
-constexpr std::string_view kKeywords = "accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p";
+constexpr std::string_view kKeywords = "accepted: v, vt, vn, f; ignored: o, g, s, usemtl, mtllib, l, p";
 constexpr std::string_view kCornerForms = "v, v/vt, v//vn or v/vt/vn, with whole-number indices";
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -68,6 +69,7 @@ std::optional<long long> parse_index(std::string_view s) {
 
 struct Corner {
     std::size_t position;
+    std::optional<std::size_t> texcoord;
     std::optional<std::size_t> normal;
 };
 
@@ -83,6 +85,7 @@ private:
     bool all_finite(std::size_t count) const;
     void parse_position();
     void parse_normal();
+    void parse_texcoord();
     void parse_face();
     std::optional<Corner> parse_corner(std::string_view text);
     std::optional<std::size_t> resolve(std::string_view text, std::size_t count, const char* kind);
@@ -97,12 +100,14 @@ private:
     std::size_t error_count_ = 0;
     std::vector<glm::vec3> positions_;  // as read from 'v' lines
     std::vector<glm::vec3> normals_;    // as read from 'vn' lines, normalised
-    std::size_t texcoord_count_ = 0;
+    std::vector<glm::vec2> texcoords_;  // as read from 'vt' lines (u, v; a w is not used)
     std::size_t face_lines_ = 0;
     Mesh mesh_;
-    std::vector<bool> has_normal_;                           // per mesh vertex: its normal came from the file
-    std::unordered_map<std::uint64_t, unsigned> vertex_of_;  // (position, normal + 1) -> vertex
-    std::vector<Corner> corners_;                            // of the current face
+    std::vector<bool> has_normal_;  // per mesh vertex: its normal came from the file
+    bool every_corner_has_texcoord_ = true;
+    // (position, texcoord + 1, normal + 1) -> vertex, 0 for none
+    std::map<std::tuple<std::size_t, std::size_t, std::size_t>, unsigned> vertex_of_;
+    std::vector<Corner> corners_;  // of the current face
 };
 
 void ObjParser::error(const std::string& what) {
@@ -126,7 +131,7 @@ void ObjParser::parse_line(std::string_view line, std::size_t number) {
     } else if (keyword == "f") {
         parse_face();
     } else if (keyword == "vt") {
-        ++texcoord_count_;
+        parse_texcoord();
     } else if (keyword != "o" && keyword != "g" && keyword != "s" && keyword != "usemtl" && keyword != "mtllib" &&
                keyword != "l" && keyword != "p") {
         error("unknown keyword " + in_quotes(keyword) + " (" + std::string(kKeywords) + ")");
@@ -183,6 +188,17 @@ void ObjParser::parse_normal() {
     }
 }
 
+void ObjParser::parse_texcoord() {
+    glm::vec2& t = texcoords_.emplace_back(0.0f);
+    if (!parse_numbers() || numbers_.empty() || numbers_.size() > 3) {
+        error("'vt' needs 1 to 3 numbers, got " + in_quotes(arguments_) + " (u, optionally v and w)");
+    } else if (!all_finite(numbers_.size())) {
+        error("'vt' coordinates must be finite, got " + in_quotes(arguments_) + " (u, optionally v and w)");
+    } else {
+        t = glm::vec2(numbers_[0], numbers_.size() > 1 ? numbers_[1] : 0.0);
+    }
+}
+
 void ObjParser::parse_face() {
     ++face_lines_;
     const std::size_t count = words_.size() - 1;
@@ -225,10 +241,11 @@ std::optional<Corner> ObjParser::parse_corner(std::string_view text) {
     }
     const std::optional<std::size_t> position = resolve(position_field, positions_.size(), "v");
     if (!position) return std::nullopt;
-    if (!texcoord_field.empty() && !resolve(texcoord_field, texcoord_count_, "vt")) {
-        return std::nullopt;
+    Corner corner{*position, std::nullopt, std::nullopt};
+    if (!texcoord_field.empty()) {
+        corner.texcoord = resolve(texcoord_field, texcoords_.size(), "vt");
+        if (!corner.texcoord) return std::nullopt;
     }
-    Corner corner{*position, std::nullopt};
     if (!normal_field.empty()) {
         corner.normal = resolve(normal_field, normals_.size(), "vn");
         if (!corner.normal) return std::nullopt;
@@ -266,13 +283,15 @@ std::optional<std::size_t> ObjParser::resolve(std::string_view text, std::size_t
 }
 
 unsigned ObjParser::vertex_for(const Corner& corner) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(corner.position) << 32) |
-                              (corner.normal ? *corner.normal + 1 : 0);
+    const auto one_based = [](std::optional<std::size_t> index) { return index ? *index + 1 : 0; };
+    const auto key = std::tuple(corner.position, one_based(corner.texcoord), one_based(corner.normal));
     const auto [it, inserted] = vertex_of_.try_emplace(key, static_cast<unsigned>(mesh_.positions.size()));
     if (inserted) {
         mesh_.positions.push_back(positions_[corner.position]);
         mesh_.normals.push_back(corner.normal ? normals_[*corner.normal] : glm::vec3(0.0f));
+        mesh_.texcoords.push_back(corner.texcoord ? texcoords_[*corner.texcoord] : glm::vec2(0.0f));
         has_normal_.push_back(corner.normal.has_value());
+        every_corner_has_texcoord_ = every_corner_has_texcoord_ && corner.texcoord.has_value();
     }
     return it->second;
 }
@@ -291,6 +310,11 @@ ObjLoadResult ObjParser::finish() {
         for (std::size_t i = 0; i < has_normal_.size(); ++i) {
             if (!has_normal_[i]) mesh_.normals[i] = weighted.normals[i];
         }
+    }
+    if (every_corner_has_texcoord_) {
+        compute_uv_tangents(mesh_);
+    } else {
+        mesh_.texcoords.clear();
     }
     return {std::move(mesh_), {}};
 }

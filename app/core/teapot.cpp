@@ -1,5 +1,5 @@
 // The Utah teapot: each of Newell's 32 bicubic Bezier patches (teapot_patches.cpp) sampled on an
-// n x n grid, turned y up, with normals from the patch derivatives.
+// n x n grid, turned y up, with normals and tangent frames from the patch derivatives.
 #include "core/mesh.h"
 
 #include <algorithm>
@@ -57,18 +57,15 @@ PatchPoint evaluate(const Patch& patch, float u, float v) {
     return {in_v.point, bezier(across_v, u).tangent, in_v.tangent};
 }
 
-// The outward normal at (u, v). Where one derivative vanishes (an edge collapsed to a point), the
-// normal there is the limit of the normals next to it: take it a little way into the patch.
-glm::vec3 outward_normal(const Patch& patch, float u, float v) {
+// The derivatives that give the outward normal dv x du at (u, v). Where one of them vanishes (an
+// edge collapsed to a point), the normal there is the limit of the normals next to it: take them a
+// little way into the patch.
+PatchPoint derivatives_for_normal(const Patch& patch, float u, float v) {
     const auto inward = [](float t) { return t + 1e-3f * (0.5f - t); };
-    PatchPoint s = evaluate(patch, u, v);
-    glm::vec3 n = glm::cross(s.dv, s.du);
+    const PatchPoint s = evaluate(patch, u, v);
     const float scale = std::max(glm::length(s.du), glm::length(s.dv));
-    if (glm::length(n) <= 1e-6f * scale * scale) {
-        s = evaluate(patch, inward(u), inward(v));
-        n = glm::cross(s.dv, s.du);
-    }
-    return glm::normalize(n);
+    if (glm::length(glm::cross(s.dv, s.du)) > 1e-6f * scale * scale) return s;
+    return evaluate(patch, inward(u), inward(v));
 }
 
 }  // namespace
@@ -84,8 +81,13 @@ Mesh make_teapot(int tessellation) {
         for (int i = 0; i < n; ++i) {
             for (int j = 0; j < n; ++j) {
                 const float u = static_cast<float>(i) / steps, v = static_cast<float>(j) / steps;
+                const PatchPoint d = derivatives_for_normal(patch, u, v);
+                const glm::vec3 normal = glm::normalize(glm::cross(d.dv, d.du));
                 mesh.positions.push_back(evaluate(patch, u, v).point);
-                mesh.normals.push_back(outward_normal(patch, u, v));
+                mesh.normals.push_back(normal);
+                // The texture's (u, v) is the patch's (v, u): then T x B = n, as dv x du is outward.
+                mesh.texcoords.emplace_back(v, u);
+                mesh.tangents.push_back(tangent_frame(normal, d.dv, d.du));
             }
         }
         // Outward is dv x du, so the quad (i, j) (i, j+1) (i+1, j+1) (i+1, j) runs

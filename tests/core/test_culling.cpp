@@ -9,16 +9,17 @@
 namespace shadelab {
 namespace {
 
-TEST(Culling, TheSphereAndTheTorusAreClosedAndWoundOutwards) {
+TEST(Culling, TheSphereTheTorusAndTheCubeAreClosedAndWoundOutwards) {
+    // Their seams, poles and hard edges have several vertices at one place: one point of the surface.
     for (int tessellation : {3, 4, 16, 64}) {
         EXPECT_TRUE(is_closed_outward(make_sphere(tessellation))) << tessellation;
         EXPECT_TRUE(is_closed_outward(make_torus(tessellation))) << tessellation;
+        EXPECT_TRUE(is_closed_outward(make_cube(tessellation))) << tessellation;
     }
 }
 
 TEST(Culling, OpenUnweldedOrInsideOutMeshesAreNot) {
     EXPECT_FALSE(is_closed_outward(make_plane(16)));
-    EXPECT_FALSE(is_closed_outward(make_cube(16)));  // each face has its own vertices
     EXPECT_FALSE(is_closed_outward(make_teapot(16)));
     EXPECT_FALSE(is_closed_outward(Mesh{}));
     Mesh inside_out = make_sphere(16);

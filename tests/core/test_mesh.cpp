@@ -1,7 +1,9 @@
 // Tests of the Mesh type, area-weighted normals, fitting to the unit sphere, the built-in shapes
-// and the teapot: counts from the formulas, unit normals, outward winding.
+// and the teapot: counts from the formulas, unit normals, outward winding, and tangent frames that
+// are orthonormal and follow each shape's texture coordinates.
 #include "core/mesh.h"
 
+#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -186,10 +188,11 @@ TEST(ShapeTest, EveryBuiltinMeshIsWellFormedAtEveryTessellation) {
 }
 
 TEST(ShapeTest, SphereCountsFollowTheTessellation) {
-    // s segments, r rings: 2 poles + (r-1) rings of s vertices; 2s cap triangles + 2s(r-2) between.
+    // s segments, r rings: 2 poles of s vertices + (r-1) rings of s+1 vertices; 2s cap triangles +
+    // 2s(r-2) between.
     for (const auto& [tessellation, s, r] : {std::tuple{3, 3, 2}, {8, 8, 4}, {33, 33, 16}}) {
         const Mesh mesh = make_sphere(tessellation);
-        EXPECT_EQ(mesh.positions.size(), static_cast<std::size_t>(2 + (r - 1) * s)) << tessellation;
+        EXPECT_EQ(mesh.positions.size(), static_cast<std::size_t>(2 * s + (r - 1) * (s + 1))) << tessellation;
         EXPECT_EQ(mesh.triangles.size(), static_cast<std::size_t>(2 * s * (r - 1))) << tessellation;
     }
 }
@@ -208,10 +211,10 @@ TEST(ShapeTest, SphereNormalsAreItsPositionsAndFacesPointOutwards) {
 }
 
 TEST(ShapeTest, TorusCountsRadiiAndOutwardFaces) {
-    const Mesh mesh = make_torus(16);  // 16 around the axis, 8 around the tube
-    EXPECT_EQ(mesh.positions.size(), 16u * 8u);
+    const Mesh mesh = make_torus(16);            // 16 around the axis, 8 around the tube
+    EXPECT_EQ(mesh.positions.size(), 17u * 9u);  // the seams doubled
     EXPECT_EQ(mesh.triangles.size(), 2u * 16u * 8u);
-    EXPECT_EQ(make_torus(4).positions.size(), 4u * 3u);
+    EXPECT_EQ(make_torus(4).positions.size(), 5u * 4u);
     // The centre of the tube's cross-section nearest to p.
     const auto tube_centre = [](glm::vec3 p) { return 0.7f * glm::normalize(glm::vec3(p.x, 0, p.z)); };
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -268,6 +271,108 @@ TEST(ShapeTest, ClosedShapesSeenFromOutsideShowOnlyFrontFaces) {
     EXPECT_EQ(front_facing_fraction(make_sphere(12), 12), 1.0f);
     EXPECT_EQ(front_facing_fraction(make_torus(12), 12), 1.0f);
     EXPECT_EQ(front_facing_fraction(make_cube(16), 12), 1.0f);
+}
+
+// dp/du and dp/dv of a triangle from its corners' texture coordinates: e1 = du1 dp/du + dv1 dp/dv,
+// e2 likewise, solved for both (zero when the texture coordinates span no area).
+std::pair<glm::vec3, glm::vec3> texture_derivatives(const Mesh& mesh, std::size_t triangle) {
+    const glm::uvec3 t = mesh.triangles[triangle];
+    const glm::vec3 e1 = mesh.positions[t.y] - mesh.positions[t.x], e2 = mesh.positions[t.z] - mesh.positions[t.x];
+    const glm::vec2 w1 = mesh.texcoords[t.y] - mesh.texcoords[t.x], w2 = mesh.texcoords[t.z] - mesh.texcoords[t.x];
+    const float det = w1.x * w2.y - w2.x * w1.y;
+    if (std::fabs(det) < 1e-12f) return {glm::vec3(0.0f), glm::vec3(0.0f)};
+    return {(w2.y * e1 - w1.y * e2) / det, (w1.x * e2 - w2.x * e1) / det};
+}
+
+TEST(TangentFrameTest, EveryBuiltinMeshHasAnOrthonormalFrameThatFollowsItsTextureCoordinates) {
+    for (const std::string& name : builtin_mesh_names()) {
+        for (int tessellation : {0, 8, 16, 17, 64}) {
+            SCOPED_TRACE(name + " " + std::to_string(tessellation));
+            const Mesh mesh = make_builtin_mesh(name, tessellation);
+            ASSERT_TRUE(mesh.has_tangent_frame());
+            ASSERT_EQ(mesh.texcoords.size(), mesh.positions.size());
+            ASSERT_EQ(mesh.tangents.size(), mesh.positions.size());
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+                const glm::vec3 t(mesh.tangents[i]), b = mesh.bitangent(i), n = mesh.normals[i];
+                ASSERT_NEAR(glm::length(t), 1.0f, 1e-5f) << "vertex " << i;
+                ASSERT_NEAR(glm::dot(t, n), 0.0f, 1e-5f) << "vertex " << i;
+                ASSERT_EQ(std::fabs(mesh.tangents[i].w), 1.0f) << "vertex " << i;
+                ASSERT_NEAR(glm::length(b), 1.0f, 1e-5f) << "vertex " << i;
+                ASSERT_NEAR(glm::dot(b, t), 0.0f, 1e-5f) << "vertex " << i;
+                // Every built-in parametrisation is right-handed: T x B = n.
+                expect_vec3_near(glm::cross(t, b), n);
+            }
+            // At each corner of each triangle T points the way u grows there, B the way v grows (where
+            // the triangles are fine enough to follow the surface: a torus tube of 3 sides is not, nor
+            // the teapot's spout sampled 4 x 4 or 5 x 5 a patch).
+            if (tessellation < (name == "teapot" ? 64 : 16)) continue;
+            for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+                const auto [dp_du, dp_dv] = texture_derivatives(mesh, k);
+                for (int c = 0; c < 3; ++c) {
+                    const unsigned i = mesh.triangles[k][c];
+                    ASSERT_GT(glm::dot(glm::vec3(mesh.tangents[i]), dp_du), 0.0f)
+                        << "triangle " << k << " vertex " << i;
+                    ASSERT_GT(glm::dot(mesh.bitangent(i), dp_dv), 0.0f) << "triangle " << k << " vertex " << i;
+                }
+            }
+        }
+    }
+}
+
+TEST(TangentFrameTest, TheSphereHasTheAnalyticFrameOfItsParametrisation) {
+    // p = (sin theta sin phi, cos theta, sin theta cos phi), u = phi / 2 pi, v = 1 - theta / pi:
+    // T = dp/dphi / |dp/dphi| = (cos phi, 0, -sin phi), B = -dp/dtheta = (-cos theta sin phi,
+    // sin theta, -cos theta cos phi), s = +1.
+    const Mesh mesh = make_sphere(32);
+    int checked = 0;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 p = mesh.positions[i];
+        const float sin_theta = std::hypot(p.x, p.z);
+        if (sin_theta < 1e-6f) continue;  // a pole: no one phi
+        const float theta = std::acos(p.y), phi = std::atan2(p.x, p.z);
+        SCOPED_TRACE("vertex " + std::to_string(i));
+        expect_vec3_near(glm::vec3(mesh.tangents[i]), {std::cos(phi), 0.0f, -std::sin(phi)});
+        EXPECT_EQ(mesh.tangents[i].w, 1.0f);
+        expect_vec3_near(mesh.bitangent(i),
+                         {-std::cos(theta) * std::sin(phi), std::sin(theta), -std::cos(theta) * std::cos(phi)});
+        EXPECT_NEAR(mesh.texcoords[i].y, 1.0f - theta / glm::pi<float>(), 1e-5f);
+        const float u = phi / glm::two_pi<float>();
+        const float u_in_turn = u < 0.0f ? u + 1.0f : u;  // atan2 gives -pi .. pi
+        // On the seam (phi = 0) the vertex is there twice, with u = 0 and u = 1.
+        EXPECT_NEAR(mesh.texcoords[i].x == 1.0f ? 0.0f : mesh.texcoords[i].x, u_in_turn, 1e-5f);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 15 * 33);
+}
+
+TEST(TangentFrameTest, TextureCoordinatesDoNotJumpAcrossASeam) {
+    // Within every triangle u and v change by at most one segment's or ring's share (at most 1/8
+    // here), also where the sphere and the torus close: their last vertices lie on their first, with
+    // u (or v) = 1.
+    for (const auto& [mesh, most] : {std::pair{make_sphere(16), 1.0f / 8.0f}, {make_torus(16), 1.0f / 8.0f}}) {
+        for (const glm::uvec3& t : mesh.triangles) {
+            for (int a = 0; a < 3; ++a) {
+                const glm::vec2 d = glm::abs(mesh.texcoords[t[a]] - mesh.texcoords[t[(a + 1) % 3]]);
+                ASSERT_LE(std::max(d.x, d.y), most + 1e-6f);
+            }
+        }
+    }
+}
+
+TEST(TangentFrameTest, TangentFrameIsGramSchmidtWithTheHandedness) {
+    const glm::vec3 n(0, 0, 1);
+    // dp/du not perpendicular to n: its part along n is removed.
+    const glm::vec4 t = tangent_frame(n, {2, 0, 1}, {0, 3, 0});
+    expect_vec3_near(glm::vec3(t), {1, 0, 0});
+    EXPECT_EQ(t.w, 1.0f);
+    EXPECT_EQ(tangent_frame(n, {2, 0, 1}, {0, -3, 0}).w, -1.0f);  // v grows against n x T: mirrored
+    // No u direction: T from v's, T = B x n.
+    expect_vec3_near(glm::vec3(tangent_frame(n, {0, 0, 0}, {0, 1, 0})), {1, 0, 0});
+    expect_vec3_near(glm::vec3(tangent_frame(n, {0, 0, 5}, {0, 1, 0})), {1, 0, 0});
+    // Neither: some unit T perpendicular to n.
+    const glm::vec4 any = tangent_frame(n, {0, 0, 0}, {0, 0, 0});
+    EXPECT_NEAR(glm::length(glm::vec3(any)), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::dot(glm::vec3(any), n), 0.0f, 1e-6f);
 }
 
 TEST(TeapotTest, CountsFollowTheTessellation) {

@@ -133,6 +133,76 @@ TEST(ObjLoaderTest, CornersWithoutNormalsGetAreaWeightedNormals) {
     expect_vec3_near(mesh.normals[3], small);
 }
 
+TEST(ObjLoaderTest, TextureCoordinatesGiveATangentFrame) {
+    // The quad in the xy plane facing +z, u growing along +x and v along +y.
+    const ObjLoadResult result = load_obj(kData + "quad_crlf.obj");
+    ASSERT_TRUE(result.mesh.has_value());
+    const Mesh& mesh = *result.mesh;
+    ASSERT_TRUE(mesh.has_tangent_frame());
+    ASSERT_EQ(mesh.texcoords.size(), 4u);
+    EXPECT_EQ(mesh.texcoords[2], glm::vec2(1, 1));
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        expect_vec3_near(glm::vec3(mesh.tangents[i]), {1, 0, 0});
+        EXPECT_EQ(mesh.tangents[i].w, 1.0f);
+        expect_vec3_near(mesh.bitangent(i), {0, 1, 0});
+    }
+}
+
+TEST(ObjLoaderTest, AMirroredTextureKeepsItsHandedness) {
+    // u grows along -x, v along +y: T = -x, and n x T = -y points against v, so s = -1, B = +y.
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 1 0\nvt 0 0\nvt 1 1 0.5\nf 1/1 2/2 3/3\n");
+    ASSERT_TRUE(mesh.has_tangent_frame());
+    for (std::size_t i = 0; i < 3; ++i) {
+        expect_vec3_near(glm::vec3(mesh.tangents[i]), {-1, 0, 0});
+        EXPECT_EQ(mesh.tangents[i].w, -1.0f);
+        expect_vec3_near(mesh.bitangent(i), {0, 1, 0});
+    }
+}
+
+TEST(ObjLoaderTest, VerticesAreSplitPerTextureCoordinates) {
+    // Position 1 with vt 1 and with vt 4 (a seam): two vertices.
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 0.5 0.5\n"
+                               "f 1/1 2/2 3/3\nf 1/4 4/3 2/2\n");
+    EXPECT_EQ(mesh.positions.size(), 5u);
+    EXPECT_EQ(mesh.texcoords[mesh.triangles[1].x], glm::vec2(0.5f, 0.5f));
+    EXPECT_EQ(mesh.texcoords[mesh.triangles[0].x], glm::vec2(0.0f, 0.0f));
+}
+
+TEST(ObjLoaderTest, WithoutTextureCoordinatesEverywhereThereIsNoTangentFrame) {
+    for (const char* faces : {"f 1 2 3\n", "f 1/1 2/2 3/3\nf 1 3 4\n"}) {
+        SCOPED_TRACE(faces);
+        const Mesh mesh = parse_ok(std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nvt 0 0\nvt 1 0\nvt 0 1\n") +
+                                   faces);
+        EXPECT_FALSE(mesh.triangles.empty());
+        EXPECT_FALSE(mesh.has_tangent_frame());
+        EXPECT_TRUE(mesh.texcoords.empty());
+    }
+}
+
+TEST(ObjLoaderTest, TextureCoordinatesWithoutAreaStillGiveAUnitFrame) {
+    // All three corners share one (u, v): no direction of u or v, so any T perpendicular to n.
+    const Mesh mesh = parse_ok("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 0.5\nf 1/1 2/1 3/1\n");
+    ASSERT_TRUE(mesh.has_tangent_frame());
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(glm::length(glm::vec3(mesh.tangents[i])), 1.0f, 1e-6f);
+        EXPECT_NEAR(glm::dot(glm::vec3(mesh.tangents[i]), mesh.normals[i]), 0.0f, 1e-6f);
+    }
+}
+
+TEST(ObjLoaderTest, MalformedTextureCoordinatesAreErrors) {
+    const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    EXPECT_EQ(parse_errors(v + "vt\nf 1 2 3\n"),
+              std::vector<std::string>{"test.obj:4: 'vt' needs 1 to 3 numbers, got '' (u, optionally v and w)"});
+    EXPECT_EQ(parse_errors(v + "vt 1 2 3 4\nf 1 2 3\n"),
+              std::vector<std::string>{"test.obj:4: 'vt' needs 1 to 3 numbers, got '1 2 3 4' (u, optionally v and w)"});
+    EXPECT_EQ(
+        parse_errors(v + "vt 0 inf\nf 1 2 3\n"),
+        std::vector<std::string>{"test.obj:4: 'vt' coordinates must be finite, got '0 inf' (u, optionally v and w)"});
+    EXPECT_EQ(parse_errors(v + "vt 0 0\nf 1/1 2/2 3/1\n"),
+              std::vector<std::string>{"test.obj:5: 'vt' index 2 is out of range: 1 'vt' line comes before it "
+                                       "(accepted: 1, or -1 counting back)"});
+}
+
 TEST(ObjLoaderTest, EachMalformedFileGivesItsExactMessage) {
     const std::string corner_forms = " (v, v/vt, v//vn or v/vt/vn, with whole-number indices)";
     const std::string after_three_v = " is out of range: 3 'v' lines come before it "
@@ -149,7 +219,7 @@ TEST(ObjLoaderTest, EachMalformedFileGivesItsExactMessage) {
           "(accepted: 1, or -1 counting back)"}},
         {"unknown_keyword.obj",
          {":4: unknown keyword 'cstype' "
-          "(accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)"}},
+          "(accepted: v, vt, vn, f; ignored: o, g, s, usemtl, mtllib, l, p)"}},
         {"no_faces.obj", {": no faces (an OBJ mesh needs 'f' lines, e.g. 'f 1 2 3')"}},
         {"not_finite.obj",
          {":1: 'v' coordinates must be finite, got 'nan 0 0' (x y z)",
@@ -202,7 +272,7 @@ TEST(ObjLoaderTest, LongQuotedTextIsCut) {
     const std::vector<std::string> errors = parse_errors(std::string(1000, 'x') + "\nf 1 2 3\n");
     ASSERT_FALSE(errors.empty());
     EXPECT_EQ(errors[0], "test.obj:1: unknown keyword '" + std::string(80, 'x') +
-                             "…' (accepted: v, vn, f; ignored: vt, o, g, s, usemtl, mtllib, l, p)");
+                             "…' (accepted: v, vt, vn, f; ignored: o, g, s, usemtl, mtllib, l, p)");
 }
 
 TEST(ObjLoaderTest, LargeGridLoadsInOnePass) {
