@@ -61,6 +61,7 @@ struct Camera {
 // What is drawn over the lit surface (none of it with `render --plain`).
 struct Overlays {
     bool gizmos = true;           // n, l, v, r, h arrows at the pick, with labels and legend
+    bool tangent_frame = false;   // with them, T, B, N at the pick (a mesh with texture coordinates)
     bool normals = false;         // hedgehog of the normals in use (and the correct ones if they differ)
     bool view_vectors = false;    // hedgehog of v: parallel (infinite viewer) or converging (local)
     bool heatmap = false;         // per pixel, the angle between the normal in use and the correct one

@@ -297,6 +297,10 @@ static std::vector<Param> make_params() {
              [](S& s) -> glm::vec3& { return s.pick.position; }),
         flag("show.gizmos", "draw n, l, v, r, h as labelled arrows at the pick",
              [](S& s) -> bool& { return s.show.gizmos; }),
+        flag("show.tangent_frame",
+             "with the arrows, the tangent frame T, B, N at the pick: T the way the texture's u grows, B the way v "
+             "grows",
+             [](S& s) -> bool& { return s.show.tangent_frame; }),
         flag("show.normals", "normal hedgehog: the normals in use (and the correct ones where they differ)",
              [](S& s) -> bool& { return s.show.normals; }),
         flag("show.view_vectors", "hedgehog of v: parallel for the infinite viewer, converging for the local one",

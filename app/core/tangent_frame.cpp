@@ -52,8 +52,8 @@ void compute_uv_tangents(Mesh& mesh) {
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         const double size = std::max(glm::length(along_u[i]), glm::length(along_v[i]));
         const double to_unit = size > 0.0 && std::isfinite(size) ? 1.0 / size : 0.0;
-        mesh.tangents[i] =
-            tangent_frame(mesh.normals[i], glm::vec3(along_u[i] * to_unit), glm::vec3(along_v[i] * to_unit));
+        mesh.tangents[i] = tangent_frame(mesh.normals[i], glm::vec3(along_u[i] * to_unit),
+                                         glm::vec3(along_v[i] * to_unit));
     }
 }
 

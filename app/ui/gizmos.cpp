@@ -45,6 +45,37 @@ const ThemedStyles<5>& themed_vector_styles() {
 
 }  // namespace
 
+const std::array<VectorStyle, 2>& tangent_styles() {
+    static const std::array<std::array<VectorStyle, 2>, 3> styles = [] {
+        std::array<std::array<VectorStyle, 2>, 3> all;
+        for (const Theme theme : {Theme::Dark, Theme::Light, Theme::HighContrast})
+            all[std::size_t(theme)] = {
+                VectorStyle{"T", "tangent: the way u grows", theme_palette(theme).view.vectors[6]},
+                VectorStyle{"B", "bitangent: the way v grows", theme_palette(theme).view.vectors[7]}};
+        return all;
+    }();
+    return styles[std::size_t(current_theme())];
+}
+
+std::optional<TangentFrame> world_tangent_frame(const LabState& state, const Mesh& mesh, const PickHit& at) {
+    if (!mesh.has_tangent_frame() || at.triangle >= mesh.triangles.size()) return std::nullopt;
+    const glm::uvec3 corners = mesh.triangles[at.triangle];
+    glm::vec3 t(0.0f), n(0.0f);
+    float handedness = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+        t += at.barycentric[i] * glm::vec3(mesh.tangents[corners[i]]);
+        n += at.barycentric[i] * mesh.normals[corners[i]];
+        handedness += at.barycentric[i] * mesh.tangents[corners[i]].w;
+    }
+    const glm::mat3 model(model_matrix(state));
+    const glm::vec3 world_n = safe_normalize(normal_matrix(model, NormalTransform::InverseTranspose).matrix * n);
+    const glm::vec3 along = model * t;
+    const glm::vec3 world_t = safe_normalize(along - glm::dot(along, world_n) * world_n);
+    if (world_n == glm::vec3(0.0f) || world_t == glm::vec3(0.0f)) return std::nullopt;
+    const float s = handedness < 0.0f ? -1.0f : 1.0f;
+    return TangentFrame{world_t, s * glm::cross(world_n, world_t), world_n};
+}
+
 const std::array<VectorStyle, 5>& vector_styles() { return themed_vector_styles()[std::size_t(current_theme())]; }
 
 const VectorStyle& correct_normal_style() {
@@ -111,6 +142,17 @@ static void add_arrows(const LabState& state, const FrameInfo& info, const Mesh&
         if (glm::length(directions[i]) < 1e-6f) continue;
         g.arrows.push_back({origin, directions[i], length, style.color});
         g.labels.push_back({origin + length * glm::normalize(directions[i]), origin, style.label, style.color});
+    }
+    if (state.show.tangent_frame) {
+        if (const auto frame = world_tangent_frame(state, mesh, r.at)) {
+            const std::pair<glm::vec3, const VectorStyle*> axes[3] = {
+                {frame->t, &tangent_styles()[0]}, {frame->b, &tangent_styles()[1]}, {frame->n, &vector_styles()[0]}};
+            for (const auto& [direction, style] : axes) {
+                const char* label = style == &vector_styles()[0] ? "N" : style->label;
+                g.arrows.push_back({origin, direction, kArrowLength, style->color});
+                g.labels.push_back({origin + kArrowLength * direction, origin, label, style->color});
+            }
+        }
     }
     if (state.normal_transform == NormalTransform::InverseTranspose) return;
     LabState correct = state;

@@ -21,6 +21,16 @@ struct VectorStyle {
 // n, l, v, r, h in that order, and the correct normal drawn beside a wrong one.
 const std::array<VectorStyle, 5>& vector_styles();
 const VectorStyle& correct_normal_style();
+// T and B of the tangent frame (show.tangent_frame); its N is drawn in n's colour.
+const std::array<VectorStyle, 2>& tangent_styles();
+
+// The tangent frame at a hit in world coordinates: T and N interpolated from the corners (T, s)
+// and n, T carried by M (it lies along the surface), N by M^-T, then T made perpendicular to N and
+// B = s N x T, all unit. Nothing where the mesh has no texture coordinates.
+struct TangentFrame {
+    glm::vec3 t{1, 0, 0}, b{0, 1, 0}, n{0, 0, 1};
+};
+std::optional<TangentFrame> world_tangent_frame(const LabState& state, const Mesh& mesh, const PickHit& at);
 
 struct Label {
     glm::vec3 world;  // what it names: an arrow's tip, a marker (the label goes beside it)

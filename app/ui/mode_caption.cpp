@@ -85,6 +85,8 @@ std::string mode_caption(const LabState& a, const LabState& b) {
     light_captions(a, b, changes);
     const Overlays &x = a.show, &y = b.show;
     if (x.gizmos != y.gizmos) changes.push_back(on_off("Arrows at the pick", y.gizmos));
+    if (x.tangent_frame != y.tangent_frame)
+        changes.push_back(on_off("Tangent frame T, B, N at the pick", y.tangent_frame));
     if (x.normals != y.normals) changes.push_back(on_off("Normal hedgehog", y.normals));
     if (x.view_vectors != y.view_vectors) changes.push_back(on_off("v hedgehog", y.view_vectors));
     if (x.heatmap != y.heatmap) changes.push_back(on_off("Angle-error heatmap", y.heatmap));

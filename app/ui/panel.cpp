@@ -330,6 +330,7 @@ void camera_group(LabState& s, PanelState& panel) {
 
 void overlays_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "show.gizmos", "n l v r h arrows at the pick");
+    param_widget(s, panel, "show.tangent_frame", "T B N with them (the tangent frame)");
     param_widget(s, panel, "show.normals", "normal hedgehog");
     param_widget(s, panel, "show.view_vectors", "v hedgehog");
     param_widget(s, panel, "show.observer", "watch from the side (the eye drawn)");
@@ -517,8 +518,8 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
         {{"Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { camera_group(s, ui.panel); }},
         {{"Overlays",
-          {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
-           "show.split_position"},
+          {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap",
+           "show.split", "show.split_position"},
           false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
         {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},

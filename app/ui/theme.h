@@ -27,7 +27,7 @@ struct ViewColors {
     glm::vec3 outline;                 // around arrows and markers: reads on any background
     glm::vec3 label_halo;              // around the labels' text, the other way from their colours
     glm::vec3 divider;                 // the split view's divider
-    std::array<glm::vec3, 6> vectors;  // n, l, v, r, h, and the correct normal beside a wrong one
+    std::array<glm::vec3, 8> vectors;  // n, l, v, r, h, the correct normal beside a wrong one, T, B
     ImVec4 box;                        // behind the legend, captions and numbers in the view
     ImVec4 box_text;
     ImVec4 box_border;  // alpha 0: none

@@ -1,9 +1,10 @@
 // What the gizmos draw at a pick: n, v and the selected light's l, r, h, and a marker for every
 // light that shines (a point light where it is, a directional one as a sun out along its
-// direction, with an arrow the way its light travels).
+// direction, with an arrow the way its light travels); on request the tangent frame T, B, N.
 #include "core/transforms.h"
 #include "platform/headless_lab.h"
 #include "ui/gizmos.h"
+#include "ui/theme.h"
 
 #include <gtest/gtest.h>
 
@@ -98,4 +99,53 @@ TEST(Gizmos, NoMarkersWithoutTheArrowsOrAPick) {
     s.show.gizmos = true;
     s.pick.active = false;
     EXPECT_TRUE(gizmos_for(s).gizmos.markers.empty());
+}
+
+TEST(Gizmos, TheTangentFrameAtThePickIsTheSpheresTurnedByTheModel) {
+    LabState s;
+    s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
+    s.rotate = {0.0f, 30.0f, 0.0f};
+    s.show.tangent_frame = true;
+    const Built b = gizmos_for(s);
+    ASSERT_EQ(b.gizmos.arrows.size(), 8u);  // n, l, v, r, h, then T, B, N
+    // On the sphere T = (cos phi, 0, -sin phi) = (z, 0, -x)/|(z, 0, -x)| at p, N = p, B = N x T.
+    const glm::vec3 p = b.world_readout.at.object_position;
+    const glm::mat3 turn(model_matrix(s));
+    const glm::vec3 t = turn * glm::normalize(glm::vec3(p.z, 0.0f, -p.x)), n = turn * glm::normalize(p);
+    expect_near(glm::normalize(b.gizmos.arrows[5].direction), t, 2e-2f);  // interpolated across a triangle
+    expect_near(glm::normalize(b.gizmos.arrows[6].direction), glm::cross(n, t), 2e-2f);
+    expect_near(glm::normalize(b.gizmos.arrows[7].direction), n, 2e-2f);
+    EXPECT_EQ(b.gizmos.labels[5].text, "T");
+    EXPECT_EQ(b.gizmos.labels[6].text, "B");
+    EXPECT_EQ(b.gizmos.labels[7].text, "N");
+    EXPECT_EQ(b.gizmos.arrows[5].color, theme_palette(Theme::Dark).view.vectors[6]);  // the default theme's
+    EXPECT_EQ(b.gizmos.arrows[6].color, theme_palette(Theme::Dark).view.vectors[7]);
+}
+
+TEST(Gizmos, UnderANonuniformScaleTStaysAlongTheSurfaceAndBNAcrossIt) {
+    // The plane's T is x and B is y; scaled and turned about z, T follows the surface (by M), N
+    // its normal (by M^-T), and B = N x T.
+    LabState s;
+    s.mesh = "plane";
+    s.pick = Pick{true, glm::vec3(0.2f, 0.1f, 0.0f)};
+    s.scale = {3.0f, 0.5f, 1.0f};
+    s.rotate = {0.0f, 0.0f, 30.0f};
+    const Mesh mesh = make_plane(16);
+    const auto hit = closest_surface_point(mesh, s.pick.position);
+    ASSERT_TRUE(hit);
+    const auto frame = world_tangent_frame(s, mesh, *hit);
+    ASSERT_TRUE(frame);
+    const float a = glm::radians(30.0f);
+    expect_near(frame->t, {std::cos(a), std::sin(a), 0.0f});
+    expect_near(frame->b, {-std::sin(a), std::cos(a), 0.0f});
+    expect_near(frame->n, {0.0f, 0.0f, 1.0f});
+}
+
+TEST(Gizmos, AMeshWithoutTextureCoordinatesHasNoTangentFrame) {
+    Mesh mesh = make_sphere(8);
+    mesh.texcoords.clear();
+    mesh.tangents.clear();
+    const auto hit = closest_surface_point(mesh, glm::vec3(0.0f, 0.0f, 1.0f));
+    ASSERT_TRUE(hit);
+    EXPECT_FALSE(world_tangent_frame(LabState{}, mesh, *hit));
 }
