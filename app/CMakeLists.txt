@@ -24,13 +24,15 @@ set(CORE_SOURCES
   core/picking.cpp
   core/png_io.cpp
   core/read_file.cpp
+  core/recent_files.cpp
   core/shading.cpp
   core/shapes.cpp
   core/space_costs.cpp
   core/spaces.cpp
   core/teapot.cpp
   core/teapot_patches.cpp
-  core/transforms.cpp)
+  core/transforms.cpp
+  core/undo_history.cpp)
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -68,6 +70,7 @@ set(LESSONS_SOURCES
   lessons/lesson_shelf.cpp
   lessons/progress.cpp
   lessons/step_parser.cpp
+  lessons/step_writer.cpp
   lessons/step_state_parser.cpp
   lessons/suggest.cpp
   lessons/toml_fields.cpp
@@ -85,6 +88,8 @@ pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 set(UI_SOURCES
   ui/animation_export.cpp
   ui/axis_ticks.cpp
+  ui/file_actions.cpp
+  ui/file_group.cpp
   ui/fitted_widgets.cpp
   ui/gizmos.cpp
   ui/heatmap_legend.cpp
@@ -138,6 +143,7 @@ set(CLI_SOURCES
   cli/html_text.cpp
   cli/html_urls.cpp
   cli/lab_options.cpp
+  cli/new_lesson_command.cpp
   cli/output_paths.cpp
   cli/params_command.cpp
   cli/record_command.cpp

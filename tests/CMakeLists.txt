@@ -41,18 +41,22 @@ shadelab_test_binary(core_tests core
     test_params.cpp
     test_picking.cpp
     test_read_file.cpp
+    test_recent_files.cpp
     test_space_costs.cpp
     test_spaces.cpp
     test_transforms.cpp
+    test_undo_history.cpp
   LINKS shadelab_core GIF::GIF)
 shadelab_test_binary(render_tests render
   SOURCES
     test_agreement.cpp
     test_axis_ticks.cpp
+    test_file_actions.cpp
     test_gizmos.cpp
     test_heatmap.cpp
     test_lab_view.cpp
     test_label_layout.cpp
+    test_lesson_reload.cpp
     test_markdown_blocks.cpp
     test_markdown_view.cpp
     test_mode_caption.cpp
@@ -74,6 +78,7 @@ shadelab_test_binary(cli_tests cli
     test_handout.cpp
     test_lesson_options.cpp
     test_messages.cpp
+    test_new_lesson.cpp
     test_obj_errors.cpp
     test_options.cpp
     test_record.cpp
@@ -132,6 +137,11 @@ add_test(NAME presenter_under_xvfb
           ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
 set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
+add_test(NAME undo_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/undo_test.sh $<TARGET_FILE:shadelab>
+          ${CMAKE_CURRENT_BINARY_DIR}/undo-output)
+set_tests_properties(undo_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 add_test(NAME handout_in_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print/handout_print_test.sh $<TARGET_FILE:shadelab>
@@ -150,6 +160,7 @@ shadelab_test_binary(lessons_tests lessons
     test_progress.cpp
     test_progress_killed.cpp
     test_shipped_lessons.cpp
+    test_step_writer.cpp
     test_untrusted_toml.cpp
   LINKS shadelab_lessons)
 

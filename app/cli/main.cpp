@@ -4,6 +4,7 @@
 #include "cli/command_line.h"
 #include "cli/exit_codes.h"
 #include "cli/handout_command.h"
+#include "cli/new_lesson_command.h"
 #include "cli/params_command.h"
 #include "cli/record_command.h"
 #include "cli/render_command.h"
@@ -58,9 +59,10 @@ int main(int argc, char** argv) {
     app.footer(std::string(kFooter) + shadelab::kExitStatuses);
     const auto open_window = shadelab::add_window_options(app);
     const std::vector<shadelab::Subcommand> subcommands{
-        shadelab::add_render_command(app), shadelab::add_params_command(app), shadelab::add_check_lesson_command(app),
-        shadelab::add_shots_command(app),  shadelab::add_script_command(app), shadelab::add_handout_command(app),
-        shadelab::add_record_command(app)};
+        shadelab::add_render_command(app),       shadelab::add_params_command(app),
+        shadelab::add_check_lesson_command(app), shadelab::add_shots_command(app),
+        shadelab::add_script_command(app),       shadelab::add_handout_command(app),
+        shadelab::add_record_command(app),       shadelab::add_new_lesson_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

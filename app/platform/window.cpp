@@ -4,12 +4,14 @@
 #include "core/message_text.h"
 #include "core/params.h"
 #include "core/png_io.h"
+#include "core/recent_files.h"
 #include "platform/monitors.h"
 #include "platform/notes_window.h"
 #include "render/gl.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
 #include "ui/animation_export.h"
+#include "ui/file_actions.h"
 #include "ui/imgui_session.h"
 #include "ui/lab_view.h"
 #include "ui/picture_export.h"
@@ -33,8 +35,9 @@ bool display_available() {
 
 namespace {
 
-constexpr int kSettleFrames = 3;        // ImGui sizes auto-fitting windows over the first frames (as headless)
-constexpr float kNotesUiScale = 1.25f;  // the teacher reads the notes at a glance, from arm's length
+constexpr int kSettleFrames = 3;              // ImGui sizes auto-fitting windows over the first frames (as headless)
+constexpr float kNotesUiScale = 1.25f;        // the teacher reads the notes at a glance, from arm's length
+constexpr double kLessonWatchSeconds = 0.25;  // how often an idle window looks whether the lesson file changed
 
 void report_glfw_error(int code, const char* description) {
     std::cerr << "shadelab: GLFW error " << code << ": " << description << "\n";
@@ -57,12 +60,15 @@ public:
     void toggle_fullscreen();
     // The presses since the last call, in order.
     std::vector<KeyPress> take_key_presses() { return std::exchange(key_presses_, {}); }
+    // The files dropped on the window since the last call, in order.
+    std::vector<std::filesystem::path> take_drops() { return std::exchange(drops_, {}); }
     // Whether any input or window event (keys, mouse, focus, resize, exposure) came since the last call.
     bool take_event() { return std::exchange(event_, false); }
 
 private:
     LabWindow(GLFWwindow* window, GLFWmonitor* monitor);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void record_drop(GLFWwindow* window, int count, const char** paths);
     static void note_event(GLFWwindow* window) {
         static_cast<LabWindow*>(glfwGetWindowUserPointer(window))->event_ = true;
     }
@@ -70,6 +76,7 @@ private:
     GLFWwindow* window_;
     GLFWmonitor* monitor_;
     std::vector<KeyPress> key_presses_;
+    std::vector<std::filesystem::path> drops_;
     bool event_ = true;                                   // the first frames are drawn
     glm::ivec2 windowed_position_{0}, windowed_size_{0};  // kept on the way to fullscreen
 };
@@ -108,6 +115,7 @@ LabWindow::LabWindow(GLFWwindow* window, GLFWmonitor* monitor) : window_(window)
     glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { note_event(w); });
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { note_event(w); });
     glfwSetWindowRefreshCallback(window_, note_event);
+    glfwSetDropCallback(window_, record_drop);
 }
 
 void LabWindow::toggle_fullscreen() {
@@ -132,6 +140,29 @@ void LabWindow::record_key(GLFWwindow* window, int key, int, int action, int mod
     if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(window, GLFW_TRUE);
     if (key == GLFW_KEY_F11) self->toggle_fullscreen();
     self->key_presses_.push_back({key, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0});
+}
+
+void LabWindow::record_drop(GLFWwindow* window, int count, const char** paths) {
+    note_event(window);
+    auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(window));
+    for (int i = 0; i < count; ++i) self->drops_.emplace_back(paths[i]);
+}
+
+// Files dropped on the window, or chosen from the recent ones: each opened (ui/file_actions.h), a
+// lesson in a new lesson pane (where the student left off), and what happened said in the caption.
+void open_requested_files(LabWindow& window, LabView& view, LabState& state, std::unique_ptr<LessonSession>& lesson,
+                          const WindowOptions& options) {
+    std::vector<std::filesystem::path> files = window.take_drops();
+    for (std::filesystem::path& file : std::exchange(view.ui.files.to_open, {})) files.push_back(std::move(file));
+    LessonOptions lesson_options = options.lesson_options;
+    lesson_options.step.reset();
+    for (const std::filesystem::path& file : files) {
+        open_file(file, state, view.ui.files, [&](Lesson opened) {
+            lesson.reset();  // its pane leaves the view before the new one comes
+            lesson = std::make_unique<LessonSession>(view, std::move(opened), lesson_options, state);
+        });
+        view.ui.caption = {view.ui.files.message, kExportCaptionSeconds};
+    }
 }
 
 // One frame of the lab into the window's framebuffer (not yet shown).
@@ -186,10 +217,11 @@ void export_view(LabView& view, const LabState& state, glm::ivec2 framebuffer, c
 // Frames until the window closes, the screenshot is written or the benchmark has run; the exit status.
 // A frame is drawn for each event, for kSettleFrames after it (ImGui settles layout and hovering
 // over a few frames) and while a caption is on screen; otherwise the loop sleeps in glfwWaitEvents,
-// so a window where nothing changes draws nothing. The notes window's clock wakes it once a second.
+// so a window where nothing changes draws nothing. The notes window's clock wakes it once a second;
+// with a lesson open it wakes four times a second to look whether the file changed (hot reload).
 // The benchmark, and a window that takes a screenshot after N frames, draw every frame.
-int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state, LessonSession* lesson,
-               const WindowOptions& options) {
+int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& state,
+               std::unique_ptr<LessonSession>& lesson, const WindowOptions& options) {
     auto start = std::chrono::steady_clock::now();
     int frames = 0;
     int frames_since_event = 0;
@@ -197,17 +229,23 @@ int run_frames(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState& 
     while (!glfwWindowShouldClose(window.glfw())) {
         const bool settling = frames_since_event < kSettleFrames || view.ui.caption.seconds_left > 0.0f;
         const bool counting = options.benchmark_frames > 0 || !options.screenshot.empty();  // frames are due
+        const bool watching = !counting && !settling && !notes &&
+                              lesson != nullptr;  // only to see the lesson file change
         if (counting || settling) glfwPollEvents();
         else if (notes) glfwWaitEventsTimeout(1.0);
+        else if (watching) glfwWaitEventsTimeout(kLessonWatchSeconds);
         else glfwWaitEvents();
         const bool notes_changed = update_notes(notes, window, imgui, view.ui);
-        if (window.take_event() || notes_changed) frames_since_event = 0;
+        const bool lesson_changed = lesson && lesson->lesson_file_changed();
+        if (window.take_event() || notes_changed || lesson_changed) frames_since_event = 0;
+        else if (watching) continue;  // nothing happened: nothing to draw
         glm::ivec2 framebuffer;
         glfwGetFramebufferSize(window.glfw(), &framebuffer.x, &framebuffer.y);
         if (framebuffer.x == 0 || framebuffer.y == 0) {  // minimised
             glfwWaitEvents();
             continue;
         }
+        open_requested_files(window, view, state, lesson, options);
         draw_frame(window, imgui, view, state, framebuffer);
         ++frames;
         ++frames_since_event;
@@ -241,6 +279,7 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
         view.ui.theme = options.look.theme;
         view.ui.antialiasing = options.look.antialiasing;
         view.ui.exporting.folder = options.export_dir;
+        if (const auto recent = default_recent_files_path()) load_recent_files(*recent, view.ui.files);
         std::unique_ptr<LessonSession> lesson;
         if (options.lesson) {
             lesson = std::make_unique<LessonSession>(view, *options.lesson, options.lesson_options, state);
@@ -248,7 +287,7 @@ int run_lab(LabWindow& window, LabState& state, const WindowOptions& options) {
         }
         if (options.fullscreen) window.toggle_fullscreen();
         view.ui.presenter_notes_request = options.presenter_notes;
-        status = run_frames(window, imgui, view, state, lesson.get(), options);
+        status = run_frames(window, imgui, view, state, lesson, options);
     } catch (const ShaderError& e) {
         std::cerr << "shadelab: " << e.what() << "\n";
         status = 1;

@@ -27,7 +27,12 @@ void handle_keys(LabState& s, UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     const std::vector<KeyPress> presses = std::move(ui.keys_pressed);
     ui.keys_pressed.clear();
-    if (io.WantTextInput) return;  // typing in a field
+    if (io.WantTextInput) return;  // typing in a field (which has its own Ctrl+Z)
+    for (const KeyPress& p : presses) {
+        if (!p.ctrl) continue;
+        if (p.key == keys::letter('z') && !p.shift) ui.history.undo(s);
+        if ((p.key == keys::letter('z') && p.shift) || p.key == keys::letter('y')) ui.history.redo(s);
+    }
     const auto pressed = [&](int key) {
         return std::any_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == key && !p.ctrl; });
     };
@@ -91,6 +96,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"T", "teacher notes in a second window, for your own screen (in the window)"},
         {"Tab", "hide / show the panels"},
         {"Esc", "clear the pick"},
+        {"Ctrl+Z  Ctrl+Shift+Z", "undo / redo a change (Ctrl+Y redoes too)"},
         {"F1  ?", "this help"},
         {"F11", "fullscreen (in the window)"},
         {"F12", "save a picture of the view (in the window; size and panes: the View group)"},

@@ -146,6 +146,8 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
     draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
+    // A drag, or a widget held (a slider), is one step when it ends.
+    ui.history.record(state, ui.drag != Drag::None || ImGui::IsAnyItemActive());
 }
 
 }  // namespace shadelab

@@ -16,6 +16,13 @@ namespace shadelab {
 
 namespace {
 
+std::optional<std::filesystem::file_time_type> modified(const std::filesystem::path& file) {
+    std::error_code error;
+    const auto time = std::filesystem::last_write_time(file, error);
+    if (error) return std::nullopt;
+    return time;
+}
+
 void colored_wrapped(const ImVec4& color, const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, color);
     ImGui::TextWrapped("%s", text.c_str());
@@ -120,6 +127,7 @@ LessonPane::LessonPane(Lesson lesson, const LessonOptions& options, LabState& st
     : options_(options), shelf_(lessons_beside(lesson.source)) {
     player_ = std::make_unique<LessonPlayer>(std::move(lesson), options_.progress_file);
     player_->go_to(options_.step.value_or(player_->resume_step()), state);
+    source_time_ = modified(player_->lesson().source);
 }
 
 const ShelfEntry* LessonPane::next_lesson() const {
@@ -134,8 +142,29 @@ void LessonPane::open(const std::filesystem::path& file, LabState& state) {
         return;
     }
     open_error_.clear();
+    reload_error_.clear();
     player_ = std::make_unique<LessonPlayer>(std::move(*loaded.lesson), options_.progress_file);
     player_->go_to(player_->resume_step(), state);
+    source_time_ = modified(player_->lesson().source);
+}
+
+bool LessonPane::source_changed() const { return modified(player_->lesson().source) != source_time_; }
+
+// The step shown stays (or, after "Append this view", the new last step), with its new state.
+void LessonPane::reload_if_changed(LabState& state, UiState& ui) {
+    if (!source_changed()) return;
+    const std::filesystem::path file = player_->lesson().source;
+    source_time_ = modified(file);
+    LessonLoadResult loaded = load_lesson(file);
+    if (!loaded.lesson) {
+        reload_error_ = "Not reloaded (the last good version is shown): " + loaded.errors.front();
+        return;
+    }
+    reload_error_.clear();
+    const std::size_t step = ui.files.show_last_step ? loaded.lesson->steps.size() - 1 : player_->step();
+    ui.files.show_last_step = false;
+    player_ = std::make_unique<LessonPlayer>(std::move(*loaded.lesson), options_.progress_file);
+    player_->go_to(step, state);
 }
 
 void LessonPane::lesson_chooser(LabState& state) {
@@ -158,6 +187,7 @@ void LessonPane::lesson_chooser(LabState& state) {
 }
 
 void LessonPane::update(LabState& state, UiState& ui) {
+    reload_if_changed(state, ui);
     if (ui.step_request != 0) {
         const long target = long(player_->step()) + ui.step_request;
         const ShelfEntry* next = next_lesson();
@@ -168,6 +198,7 @@ void LessonPane::update(LabState& state, UiState& ui) {
 }
 
 void LessonPane::show_step(UiState& ui) const {
+    ui.files.lesson = player_->lesson().source;
     ui.highlight = player_->current().highlight;
     ui.task_keys.clear();
     if (const Task* task = player_->current().check ? std::get_if<Task>(&*player_->current().check) : nullptr)
@@ -183,6 +214,7 @@ void LessonPane::draw(LabState& state, UiState& ui, const FrameInfo&, const UiFo
     const CheckResult* result = player_->task_result();
 
     if (shelf_.size() > 1) lesson_chooser(state);
+    if (!reload_error_.empty()) warning_box(reload_error_.c_str());
     ImGui::PushFont(fonts.heading);
     ImGui::TextWrapped("%s", player_->lesson().title.c_str());
     ImGui::PopFont();

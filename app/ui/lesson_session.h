@@ -21,6 +21,7 @@ public:
     LessonSession& operator=(const LessonSession&) = delete;
 
     LessonPlayer& player() { return pane_.player(); }  // the lesson shown now (the student may switch)
+    bool lesson_file_changed() const { return pane_.source_changed(); }  // the next frame reloads it
 
 private:
     LabView& view_;

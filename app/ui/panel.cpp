@@ -13,6 +13,7 @@
 #include "core/spaces.h"
 #include "core/transforms.h"
 #include "ui/animation_export.h"
+#include "ui/file_group.h"
 #include "ui/fitted_widgets.h"
 #include "ui/lobe_plot.h"
 #include "ui/matrix_view.h"
@@ -315,6 +316,7 @@ void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
     if (ImGui::InputTextWithHint("##obj", "an .obj file, then Enter", &ui.obj_path_field,
                                  ImGuiInputTextFlags_EnterReturnsTrue))
         s.mesh = ui.obj_path_field;
+    obj_file_choices(s, ui);
     param_widget(s, panel, "tessellation", "Tessellation");
     mesh_error_text(info);
 }
@@ -524,6 +526,7 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
         {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { mistakes_group(s, ui.panel); }},
         {{"View", {}, false}, [](LabState&, UiState& ui, const FrameInfo&, const UiFonts&) { view_group(ui); }},
+        {{"Files", {}, false}, [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { file_group(s, ui); }},
     };
     return list;
 }

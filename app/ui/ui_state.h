@@ -3,6 +3,7 @@
 #pragma once
 #include "core/animation.h"
 #include "core/lab_state.h"
+#include "core/undo_history.h"
 #include "ui/theme.h"
 
 #include <filesystem>
@@ -67,6 +68,22 @@ struct RecordSettings {
     bool requested = false;  // the platform records after this frame and clears it
 };
 
+// The panel's Files group (ui/file_group.h): state files saved and opened, the recent ones, the view
+// as a lesson step, and what the last of those did.
+struct FileSettings {
+    std::string path;                   // the state file typed in the panel
+    std::filesystem::path recent_list;  // where the recent files are kept (the platform sets it; empty: not kept)
+    std::vector<std::filesystem::path> recent;  // newest first
+    std::string message;                        // what the last save, open, copy or append did
+    bool failed = false;
+    std::filesystem::path lesson;  // the open lesson's file (the lesson pane sets it), where a view is appended
+    bool show_last_step = false;   // a view was appended: the pane shows that step once the lesson reloads
+    std::vector<std::filesystem::path>
+        to_open;                      // dropped on the window or a recent one clicked: the platform opens them
+    std::filesystem::path models_of;  // the lesson whose folder models lists (looked at again when it changes)
+    std::vector<std::filesystem::path> models;  // the OBJ files beside it, for the Mesh group
+};
+
 struct UiState {
     bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
@@ -87,6 +104,8 @@ struct UiState {
     Caption caption;
     ExportSettings exporting;
     RecordSettings recording;
+    FileSettings files;
+    UndoHistory history;  // Ctrl+Z, Ctrl+Shift+Z: every change to the state, recorded at the end of each frame
 };
 
 }  // namespace shadelab

@@ -1,0 +1,66 @@
+#include "core/recent_files.h"
+
+#include "core/atomic_file.h"
+#include "core/read_file.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+namespace shadelab {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr InputKind kRecentFilesList{"the list of recent files", kMiB};
+}
+
+std::optional<fs::path> recent_files_path(std::string_view xdg_state_home, std::string_view home) {
+    const fs::path xdg(xdg_state_home);
+    if (xdg.is_absolute()) return xdg / "shadelab" / "recent-files";
+    if (home.empty()) return std::nullopt;
+    return fs::path(home) / ".local" / "state" / "shadelab" / "recent-files";
+}
+
+std::optional<fs::path> default_recent_files_path() {
+    const char* xdg = std::getenv("XDG_STATE_HOME");
+    const char* home = std::getenv("HOME");
+    return recent_files_path(xdg ? xdg : "", home ? home : "");
+}
+
+RecentFiles read_recent_files(const fs::path& list_file) {
+    std::error_code error;
+    if (!fs::exists(list_file, error) && !error) return {};
+    RecentFiles result;
+    std::string unreadable;
+    const auto text = read_input_file(list_file, kRecentFilesList, unreadable);
+    if (!text) {
+        result.error = unreadable;
+        return result;
+    }
+    std::istringstream lines(*text);
+    for (std::string line; std::getline(lines, line) && result.files.size() < kMaxRecentFiles;)
+        if (fs::path(line).is_absolute()) result.files.emplace_back(line);
+    return result;
+}
+
+std::vector<fs::path> with_recent(const std::vector<fs::path>& files, const fs::path& file) {
+    std::error_code error;
+    const fs::path absolute = fs::absolute(file, error).lexically_normal();
+    std::vector<fs::path> list{error ? file : absolute};
+    for (const fs::path& f : files)
+        if (f != list.front() && list.size() < kMaxRecentFiles) list.push_back(f);
+    return list;
+}
+
+std::optional<std::string> write_recent_files(const fs::path& list_file, const std::vector<fs::path>& files) {
+    std::error_code error;
+    fs::create_directories(list_file.parent_path(), error);
+    if (error) return list_file.parent_path().string() + ": cannot make the folder: " + error.message();
+    std::string text;
+    for (const fs::path& f : files)
+        if (f.string().find('\n') == std::string::npos) text += f.string() + "\n";  // one path a line
+    return write_file_atomically(list_file, text);
+}
+
+}  // namespace shadelab
