@@ -32,7 +32,8 @@ std::string title_from(const fs::path& file) {
 class NewLessonArguments {
 public:
     void add_to(CLI::App& app) {
-        app.add_option("FILE", file_, "the lesson file to start (.toml; it must not exist yet)")->type_name("FILE.toml");
+        app.add_option("FILE", file_, "the lesson file to start (.toml; it must not exist yet)")
+            ->type_name("FILE.toml");
         app.add_option("--title", title_, "the lesson's title (default: from the file name)")->type_name("TEXT");
     }
     NewLessonOptions read(const CLI::App& app, std::vector<std::string>& errors) const {
@@ -47,8 +48,7 @@ public:
             errors.push_back(in_quotes(file_) + " is not accepted: a lesson file's name ends in .toml");
         else if (fs::exists(fs::symlink_status(file, error)))
             errors.push_back(in_quotes(file_) + " already exists: new-lesson never overwrites a file (name a new one)");
-        else if (auto unwritable = unwritable_name(file))
-            errors.push_back(*unwritable);
+        else if (auto unwritable = unwritable_name(file)) errors.push_back(*unwritable);
         return {file, title_.empty() ? title_from(file) : title_};
     }
 
@@ -70,8 +70,8 @@ int new_lesson(const NewLessonOptions& options) {
 
 Subcommand add_new_lesson_command(CLI::App& shadelab) {
     return add_subcommand<NewLessonArguments>(
-        shadelab, "new-lesson", "start a lesson file with one step (never over an existing file; see lessons/README.md)",
-        new_lesson);
+        shadelab, "new-lesson",
+        "start a lesson file with one step (never over an existing file; see lessons/README.md)", new_lesson);
 }
 
 }  // namespace shadelab

@@ -38,10 +38,23 @@ RecentFiles read_recent_files(const fs::path& list_file) {
         result.error = unreadable;
         return result;
     }
-    std::istringstream lines(*text);
-    for (std::string line; std::getline(lines, line) && result.files.size() < kMaxRecentFiles;)
-        if (fs::path(line).is_absolute()) result.files.emplace_back(line);
+    result.files = recent_files_from_text(*text);
     return result;
+}
+
+std::vector<fs::path> recent_files_from_text(std::string_view text) {
+    std::vector<fs::path> files;
+    std::istringstream lines{std::string(text)};
+    for (std::string line; std::getline(lines, line) && files.size() < kMaxRecentFiles;)
+        if (fs::path(line).is_absolute()) files.emplace_back(line);
+    return files;
+}
+
+std::string recent_files_text(const std::vector<fs::path>& files) {
+    std::string text;
+    for (const fs::path& f : files)
+        if (f.string().find('\n') == std::string::npos) text += f.string() + "\n";  // one path a line
+    return text;
 }
 
 std::vector<fs::path> with_recent(const std::vector<fs::path>& files, const fs::path& file) {
@@ -57,10 +70,7 @@ std::optional<std::string> write_recent_files(const fs::path& list_file, const s
     std::error_code error;
     fs::create_directories(list_file.parent_path(), error);
     if (error) return list_file.parent_path().string() + ": cannot make the folder: " + error.message();
-    std::string text;
-    for (const fs::path& f : files)
-        if (f.string().find('\n') == std::string::npos) text += f.string() + "\n";  // one path a line
-    return write_file_atomically(list_file, text);
+    return write_file_atomically(list_file, recent_files_text(files));
 }
 
 }  // namespace shadelab

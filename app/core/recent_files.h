@@ -25,6 +25,10 @@ struct RecentFiles {
 };
 // No file yet is an empty list, not an error. Lines that are not absolute paths are skipped.
 RecentFiles read_recent_files(const std::filesystem::path& list_file);
+// The list in a file's text: its absolute paths, the first kMaxRecentFiles.
+std::vector<std::filesystem::path> recent_files_from_text(std::string_view text);
+// The file's text for a list (a path with a line break in its name is left out).
+std::string recent_files_text(const std::vector<std::filesystem::path>& files);
 // file (made absolute) first, once, then the others, cut at kMaxRecentFiles.
 std::vector<std::filesystem::path> with_recent(const std::vector<std::filesystem::path>& files,
                                                const std::filesystem::path& file);

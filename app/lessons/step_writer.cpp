@@ -67,7 +67,8 @@ std::string toml_string(const std::string& text) {
 std::string lesson_step_toml(const LabState& lab_state, const std::vector<std::string>& highlight,
                              const std::optional<fs::path>& lesson_file) {
     const LabState state = with_lesson_mesh(lab_state, lesson_file);
-    std::string toml = "[[step]]\ntitle = \"A view from the lab\"\ntext = \"\"\"\nWhat the student should see here.\n\"\"\"\n";
+    std::string toml =
+        "[[step]]\ntitle = \"A view from the lab\"\ntext = \"\"\"\nWhat the student should see here.\n\"\"\"\n";
     if (!highlight.empty()) {
         toml += "highlight = [";
         for (std::size_t i = 0; i < highlight.size(); ++i) toml += (i ? ", " : "") + toml_string(highlight[i]);

@@ -94,13 +94,13 @@ void append_view_to_lesson(const LabState& state, const std::vector<std::string>
     std::string error;
     const auto text = read_input_file(lesson_file, kLessonFile, error);
     if (!text) return report(files, error, true);
-    const std::string appended =
-        *text + (text->empty() || text->back() == '\n' ? "\n" : "\n\n") + lesson_step_toml(state, highlight, lesson_file);
+    const std::string appended = *text + (text->empty() || text->back() == '\n' ? "\n" : "\n\n") +
+                                 lesson_step_toml(state, highlight, lesson_file);
     const LessonLoadResult check = parse_lesson(appended, lesson_file);
-    if (!check.lesson)
-        return report(files, "Not appended: the lesson would not load: " + first_of(check.errors), true);
+    if (!check.lesson) return report(files, "Not appended: the lesson would not load: " + first_of(check.errors), true);
     if (auto written = write_file_atomically(lesson_file, appended)) return report(files, *written, true);
-    report(files, "Appended the view as step " + std::to_string(check.lesson->steps.size()) + " to " + lesson_file.string(),
+    report(files,
+           "Appended the view as step " + std::to_string(check.lesson->steps.size()) + " to " + lesson_file.string(),
            false);
     files.show_last_step = true;
 }

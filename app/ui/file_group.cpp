@@ -17,7 +17,8 @@ namespace {
 
 void message_line(const FileSettings& files) {
     if (files.message.empty()) return;
-    ImGui::PushStyleColor(ImGuiCol_Text, files.failed ? palette().warning : ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::PushStyleColor(ImGuiCol_Text,
+                          files.failed ? palette().warning : ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("%s", files.message.c_str());  // a long path wraps, never clipped
     ImGui::PopStyleColor();
 }
@@ -60,7 +61,8 @@ void obj_file_choices(LabState& s, UiState& ui) {
     }
     std::vector<std::filesystem::path> choices = files.models;
     for (const std::filesystem::path& f : files.recent)
-        if (f.extension() == ".obj" && std::find(choices.begin(), choices.end(), f) == choices.end()) choices.push_back(f);
+        if (f.extension() == ".obj" && std::find(choices.begin(), choices.end(), f) == choices.end())
+            choices.push_back(f);
     if (choices.empty()) return;
     ImGui::SetNextItemWidth(-FLT_MIN);
     if (!ImGui::BeginCombo("##obj files", "an OBJ file beside the lesson or recent")) return;

@@ -37,7 +37,8 @@ TEST_F(CliTest, AViewAppendedToANewLessonPassesCheckLesson) {
 
 TEST_F(CliTest, NewLessonNeverOverwritesAFile) {
     write_input("taken.toml", "my own lesson\n");
-    EXPECT_BAD_INPUT(shadelab({"new-lesson", "taken.toml"}), "'taken.toml' already exists: new-lesson never overwrites");
+    EXPECT_BAD_INPUT(shadelab({"new-lesson", "taken.toml"}),
+                     "'taken.toml' already exists: new-lesson never overwrites");
     EXPECT_EQ(read_file(path("taken.toml")), "my own lesson\n");
     EXPECT_BAD_INPUT(shadelab({"new-lesson", "notes.txt"}), "a lesson file's name ends in .toml");
     EXPECT_BAD_INPUT(shadelab({"new-lesson"}), "name the lesson file to start");

@@ -50,7 +50,7 @@ TEST(UndoHistory, AGestureOverManyFramesIsOneStep) {
     UndoHistory history;
     history.record(with_exponent(32.0f));
     for (float e = 33.0f; e < 64.0f; e += 1.0f) history.record(with_exponent(e), true);  // a slider held
-    history.record(with_exponent(64.0f));                                                  // and let go
+    history.record(with_exponent(64.0f));                                                // and let go
     EXPECT_EQ(history.undo_steps(), 1u);
     LabState s = with_exponent(64.0f);
     ASSERT_TRUE(history.undo(s));
@@ -87,7 +87,6 @@ TEST(UndoHistory, KeepsTheNewestStepsUpToItsBound) {
     for (std::size_t i = 0; i <= kMaxUndoSteps + 10; ++i) history.record(with_exponent(float(i + 1)));
     EXPECT_EQ(history.undo_steps(), kMaxUndoSteps);
     LabState s = with_exponent(float(kMaxUndoSteps + 11));
-    while (history.undo(s)) {
-    }
+    while (history.undo(s)) {}
     EXPECT_EQ(s.exponent, 11.0f);  // the first ten steps were forgotten
 }

@@ -2,12 +2,13 @@
 # `fuzz` preset: clang, -fsanitize=fuzzer,address,undefined) each is a fuzzer, fuzz_NAME, run by
 # `./lab fuzz`; in every other build each is replayed by ctest (fuzz_replay_NAME) over its seeds
 # and its regressions, through replay_main.cpp.
-set(SHADELAB_FUZZ_HARNESSES state obj lesson script progress markdown handout_html)
+set(SHADELAB_FUZZ_HARNESSES state obj lesson script progress recent_files markdown handout_html)
 set(fuzz_links_state shadelab_core)
 set(fuzz_links_obj shadelab_core)
 set(fuzz_links_lesson shadelab_lessons)
 set(fuzz_links_script shadelab_cli)
 set(fuzz_links_progress shadelab_lessons)
+set(fuzz_links_recent_files shadelab_core)
 set(fuzz_links_markdown shadelab_ui)
 set(fuzz_links_handout_html shadelab_cli)
 

@@ -83,7 +83,8 @@ TEST(FileActions, ASaveThatFailsSaysWhyAndKeepsNoRecentFile) {
 TEST(FileActions, ADroppedFileOpensByItsKind) {
     TempFolder folder;
     const fs::path obj = folder.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    const fs::path lesson = folder.write("a.toml", "title = \"A\"\n[[step]]\ntitle = \"S\"\ntext = \"T\"\n[step.state]\nexponent = 9\n");
+    const fs::path lesson = folder.write(
+        "a.toml", "title = \"A\"\n[[step]]\ntitle = \"S\"\ntext = \"T\"\n[step.state]\nexponent = 9\n");
     const fs::path state_file = folder.write("b.state", "shading=flat\n");
     FileSettings files;
     LabState state;

@@ -50,7 +50,7 @@ TEST(LessonReload, TheStepShownTakesTheFilesNewStateAndABadVersionIsKeptOut) {
     EXPECT_EQ(pane.player().step(), 1u);  // still the step being edited
     EXPECT_TRUE(pane.reload_error().empty());
 
-    state.exponent = 20.0f;                         // the student moves on from there
+    state.exponent = 20.0f;                        // the student moves on from there
     edit(file, lesson_text("64\nexponent = 65"));  // the key twice: it does not load
     pane.update(state, ui);
     EXPECT_EQ(state.exponent, 20.0f);
