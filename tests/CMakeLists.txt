@@ -137,10 +137,10 @@ add_test(NAME presenter_under_xvfb
           ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
 set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
-add_test(NAME undo_under_xvfb
+add_test(NAME undo_and_reload_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/undo_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/undo-output)
-set_tests_properties(undo_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+          ${CMAKE_CURRENT_BINARY_DIR}/undo-reload-output)
+set_tests_properties(undo_and_reload_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 add_test(NAME handout_in_chromium
