@@ -2,6 +2,19 @@
 
 namespace shadelab {
 
+namespace {
+
+// The state becomes the newest of from, and goes onto to (whence the opposite move brings it back).
+bool move_step(std::vector<LabState>& from, std::vector<LabState>& to, LabState& state) {
+    if (from.empty()) return false;
+    to.push_back(state);
+    state = from.back();
+    from.pop_back();
+    return true;
+}
+
+}  // namespace
+
 void UndoHistory::record(const LabState& state, bool changing) {
     if (!recorded_) {
         recorded_ = state;
@@ -16,20 +29,14 @@ void UndoHistory::record(const LabState& state, bool changing) {
 
 bool UndoHistory::undo(LabState& state) {
     record(state);
-    if (undo_.empty()) return false;
-    redo_.push_back(state);
-    state = undo_.back();
-    undo_.pop_back();
+    if (!move_step(undo_, redo_, state)) return false;
     recorded_ = state;
     return true;
 }
 
 bool UndoHistory::redo(LabState& state) {
     record(state);
-    if (redo_.empty()) return false;
-    undo_.push_back(state);
-    state = redo_.back();
-    redo_.pop_back();
+    if (!move_step(redo_, undo_, state)) return false;
     recorded_ = state;
     return true;
 }

@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 #include <gtest/gtest.h>
 
 using namespace shadelab;
@@ -28,16 +30,26 @@ void edit(const fs::path& file, const std::string& text) {
     fs::last_write_time(file, before + std::chrono::seconds(1));
 }
 
-}  // namespace
-
-TEST(LessonReload, TheStepShownTakesTheFilesNewStateAndABadVersionIsKeptOut) {
+// The lesson of lesson_text("8") in a pane, at a step (from 0).
+class LessonReload : public ::testing::Test {
+protected:
+    LessonPane& open_at(std::size_t step) {
+        LessonLoadResult loaded = load_lesson(file);
+        if (!loaded.lesson) throw std::runtime_error(loaded.errors.front());
+        opened = std::make_unique<LessonPane>(*loaded.lesson, LessonOptions{std::nullopt, step, false}, state);
+        return *opened;
+    }
     TempFolder folder;
-    const fs::path file = folder.write("reloaded.toml", lesson_text("8"));
-    LessonLoadResult loaded = load_lesson(file);
-    ASSERT_TRUE(loaded.lesson) << loaded.errors.front();
+    fs::path file = folder.write("reloaded.toml", lesson_text("8"));
     LabState state;
     UiState ui;
-    LessonPane pane(*loaded.lesson, LessonOptions{std::nullopt, 1, false}, state);
+    std::unique_ptr<LessonPane> opened;
+};
+
+}  // namespace
+
+TEST_F(LessonReload, TheStepShownTakesTheFilesNewStateAndABadVersionIsKeptOut) {
+    LessonPane& pane = open_at(1);
     pane.update(state, ui);
     EXPECT_EQ(state.exponent, 8.0f);
     EXPECT_EQ(ui.files.lesson, file);  // where "Append this view" writes
@@ -65,14 +77,8 @@ TEST(LessonReload, TheStepShownTakesTheFilesNewStateAndABadVersionIsKeptOut) {
     EXPECT_TRUE(pane.reload_error().empty());
 }
 
-TEST(LessonReload, AfterAViewIsAppendedTheNewLastStepIsShown) {
-    TempFolder folder;
-    const fs::path file = folder.write("reloaded.toml", lesson_text("8"));
-    LessonLoadResult loaded = load_lesson(file);
-    ASSERT_TRUE(loaded.lesson) << loaded.errors.front();
-    LabState state;
-    UiState ui;
-    LessonPane pane(*loaded.lesson, LessonOptions{std::nullopt, 0, false}, state);
+TEST_F(LessonReload, AfterAViewIsAppendedTheNewLastStepIsShown) {
+    LessonPane& pane = open_at(0);
     edit(file, lesson_text("8") + "[[step]]\ntitle = \"Three\"\ntext = \"Third.\"\n[step.state]\nexponent = 3\n");
     ui.files.show_last_step = true;
     pane.update(state, ui);

@@ -12,33 +12,11 @@ set -euo pipefail
 shadelab=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
 export XDG_STATE_HOME=$work/state   # the recent files of this test, not the user's
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"   # as window_test.sh: Mesa's JIT
-
-poll() {
-    local deadline=$((SECONDS + $1))
-    shift
-    until "$@"; do
-        ((SECONDS < deadline)) || return 1
-        sleep 0.02
-    done
-}
-wait_for() {
-    local seconds=$1
-    shift
-    poll "$seconds" "$@" || fail "waited ${seconds} s for: $*"
-}
-
-source "$(dirname "$0")/xvfb.sh"
+source "$(dirname "$0")/screen_test_helpers.sh"
 start_xvfb 1600x1000 250 259
 xdotool mousemove 1599 999
-
-screen=$work/screen/Xvfb_screen0
-read -r header_size row_bytes colours < <(od -An -tu4 --endian=big -N80 "$screen" | xargs | awk '{print $1, $13, $20}')
-pixel() { od -An -tx1 -j $((header_size + 12 * colours + $2 * row_bytes + 4 * $1)) -N3 "$screen" | awk '{print $3 $2 $1}'; }
-pixel_is() { [[ $(pixel "$1" "$2") == "$3" ]]; }
-pixel_is_not() { [[ $(pixel "$1" "$2") != "$3" ]]; }
+read_screen
 # The sphere's centre and a point on its lit side: together they tell the states apart.
 look() { echo "$(pixel 310 350)/$(pixel 350 300)"; }
 looks() { [[ $(look) == "$1" ]]; }

@@ -12,39 +12,10 @@ set -euo pipefail
 shadelab=$1 compare=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# Under the sanitizers: Mesa's GLX driver allocates from its JIT-compiled shader code, whose frames
-# LeakSanitizer cannot name (so no suppression can match them); memory errors are still checked.
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-
-# poll SECONDS CMD...: runs CMD until it succeeds, for at most SECONDS; its status says which.
-poll() {
-    local deadline=$((SECONDS + $1))
-    shift
-    until "$@"; do
-        ((SECONDS < deadline)) || return 1
-        sleep 0.02   # between tries, to leave the CPU to the program under test
-    done
-}
-# wait_for SECONDS CMD...: the same, and after SECONDS the test fails naming what it waited for.
-wait_for() {
-    local seconds=$1
-    shift
-    poll "$seconds" "$@" || fail "waited ${seconds} s for: $*"
-}
-
-source "$(dirname "$0")/xvfb.sh"
+source "$(dirname "$0")/screen_test_helpers.sh"
 start_xvfb 1600x1000 90 120
 xdotool mousemove 1599 999   # keep the pointer off the window: hover highlights would differ
-
-# pixel X Y: the colour on the screen there, as rrggbb. The XWD header gives where the pixels start
-# (after itself and the colour map) and the bytes a row; each pixel is 4 bytes, blue first.
-screen=$work/screen/Xvfb_screen0
-read -r header_size row_bytes colours < <(od -An -tu4 --endian=big -N80 "$screen" | xargs | awk '{print $1, $13, $20}')
-pixel() { od -An -tx1 -j $((header_size + 12 * colours + $2 * row_bytes + 4 * $1)) -N3 "$screen" | awk '{print $3 $2 $1}'; }
-pixel_is() { [[ $(pixel "$1" "$2") == "$3" ]]; }
-pixel_is_not() { [[ $(pixel "$1" "$2") != "$3" ]]; }
+read_screen
 
 state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gouraud --set tessellation=24
        --set show.lobe_plot=on)
