@@ -95,7 +95,7 @@ TEST_F(Options, UnknownOptionIsNamedWithTheAcceptedOnes) {
 TEST_F(Options, UnknownCommandListsTheCommands) {
     EXPECT_BAD_INPUT(shadelab({"draw", "--out", "a.png"}),
                      "shadelab: unknown command 'draw' (accepted: render, params, check-lesson, shots, script, "
-                     "handout, record, --help, --version)");
+                     "handout, record, new-lesson, --help, --version)");
 }
 
 }  // namespace

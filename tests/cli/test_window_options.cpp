@@ -52,7 +52,7 @@ TEST_F(WindowOptions, AMonitorIsNamedOnlyForFullscreen) {
 TEST_F(WindowOptions, ALessonFileWithoutTheOptionSaysHowToOpenIt) {
     EXPECT_BAD_INPUT(shadelab({"welcome.toml"}),
                      "shadelab: unknown command 'welcome.toml' (a lesson opens with --lesson welcome.toml; accepted: "
-                     "render, params, check-lesson, shots, script, handout, record, --help, --version)");
+                     "render, params, check-lesson, shots, script, handout, record, new-lesson, --help, --version)");
 }
 
 }  // namespace
