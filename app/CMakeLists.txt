@@ -9,6 +9,7 @@ set(CORE_SOURCES
   core/atomic_file.cpp
   core/camera_control.cpp
   core/colormap.cpp
+  core/compare.cpp
   core/culling.cpp
   core/export_paths.cpp
   core/framing.cpp

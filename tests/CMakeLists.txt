@@ -29,6 +29,7 @@ shadelab_test_binary(core_tests core
     test_animation.cpp
     test_atomic_file.cpp
     test_camera_control.cpp
+    test_compare.cpp
     test_culling.cpp
     test_export_paths.cpp
     test_gif_file.cpp

@@ -3,6 +3,7 @@
 #include "cli/exit_codes.h"
 #include "cli/report_json.h"
 #include "core/camera_control.h"
+#include "core/compare.h"
 #include "core/framing.h"
 #include "core/mesh_loading.h"
 #include "core/message_text.h"
@@ -136,8 +137,8 @@ struct Rendered {
 bool needs_lab_frame(const RenderOptions& o) {
     const Overlays& show = o.lab.state.show;
     const bool picked = o.pick || (o.lab.state.pick.active && show.gizmos);
-    return !o.plain && (o.ui || picked || show.normals || show.view_vectors || show.heatmap || show.split ||
-                        show.lobe_plot || show.observer);
+    return !o.plain && (o.ui || picked || show.normals || show.view_vectors || show.heatmap ||
+                        o.lab.state.compare.what != Compare::Off || show.lobe_plot || show.observer);
 }
 
 // The lit surface only: the renderer alone, the readout over the whole image. Without overlays
@@ -161,7 +162,8 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
         if (const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewer, o.size, glm::vec2(*o.pick)))) {
-            r.readout = make_readout(state, mesh, o.size, *hit);
+            const bool left = float(o.pick->x) + 0.5f < compare_divider_x(state, Viewport{{0, 0}, o.size});
+            r.readout = make_readout(half_state(state, left ? Half::Left : Half::Right), mesh, o.size, *hit);
             r.pixel_color = r.image.color(o.pick->x, o.pick->y);
         }
         r.readout.pixel = *o.pick;

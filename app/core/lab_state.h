@@ -60,14 +60,12 @@ struct Camera {
 
 // What is drawn over the lit surface (none of it with `render --plain`).
 struct Overlays {
-    bool gizmos = true;           // n, l, v, r, h arrows at the pick, with labels and legend
-    bool normals = false;         // hedgehog of the normals in use (and the correct ones if they differ)
-    bool view_vectors = false;    // hedgehog of v: parallel (infinite viewer) or converging (local)
-    bool heatmap = false;         // per pixel, the angle between the normal in use and the correct one
-    bool split = false;           // left: correct normal transform, right: the chosen one
-    float split_position = 0.5f;  // where the divider is, 0 (left edge) .. 1 (right edge)
-    bool lobe_plot = false;       // specular factor against angle, Phong and Blinn-Phong
-    bool observer = false;        // look from the side: lighting keeps camera.eye, which is drawn
+    bool gizmos = true;         // n, l, v, r, h arrows at the pick, with labels and legend
+    bool normals = false;       // hedgehog of the normals in use (and the correct ones if they differ)
+    bool view_vectors = false;  // hedgehog of v: parallel (infinite viewer) or converging (local)
+    bool heatmap = false;       // per pixel, the angle between the normal in use and the correct one
+    bool lobe_plot = false;     // specular factor against angle, Phong and Blinn-Phong
+    bool observer = false;      // look from the side: lighting keeps camera.eye, which is drawn
     bool operator==(const Overlays&) const = default;
 };
 
@@ -83,6 +81,35 @@ struct Pick {
     bool active = false;
     glm::vec3 position{0.0f};
     bool operator==(const Pick&) const = default;
+};
+
+// The compare view (core/compare.h): the view is split at a divider, and its two halves differ in
+// one parameter. The right half is the state as it is; the left half takes that parameter from
+// CompareView::left (with Lighting, both exponents too: "Phong, and Blinn-Phong with a higher
+// exponent").
+enum class Compare { Off, Shading, Lighting, Viewer, Space, NormalTransform, Exponent, BlinnExponent, Ka, Kd, Ks };
+
+// The left half's own values, one for each parameter it can differ in; each default differs from
+// the state's, except the normal transform: M⁻ᵀ, beside whatever the state chose.
+struct CompareSide {
+    Shading shading = Shading::Gouraud;
+    Lighting lighting = Lighting::BlinnPhong;
+    float exponent = 8.0f;
+    float blinn_exponent = 32.0f;
+    Viewer viewer = Viewer::Infinite;
+    Space space = Space::Clip;
+    NormalTransform normal_transform = NormalTransform::InverseTranspose;  // the correct one: the split view of old
+    float ka = 0.3f;
+    float kd = 0.35f;
+    float ks = 1.0f;
+    bool operator==(const CompareSide&) const = default;
+};
+
+struct CompareView {
+    Compare what = Compare::Off;
+    float divider = 0.5f;  // where the halves meet, 0 (left edge) .. 1 (right edge)
+    CompareSide left;
+    bool operator==(const CompareView&) const = default;
 };
 
 struct LabState {
@@ -111,6 +138,7 @@ struct LabState {
 
     Pick pick;
     Overlays show;
+    CompareView compare;
     Mistakes mistake;
 
     bool operator==(const LabState&) const = default;

@@ -1,10 +1,12 @@
 // The parameter table and the text form of every value.
 #include "core/params.h"
 
+#include "core/compare.h"
 #include "core/mesh.h"
 #include "core/message_text.h"
 #include "core/overloaded.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -174,12 +176,17 @@ std::optional<std::string> Param::parse(LabState& state, std::string_view text) 
 // --- the table ----------------------------------------------------------------------------------
 
 template <class Enum, class Field>
-static Param one_of(std::string name, std::string meaning, std::vector<std::string> words, Field field) {
-    EnumAccess access{
+static EnumAccess enum_access(Field field) {
+    return EnumAccess{
         [field](const LabState& s) { return int(field(const_cast<LabState&>(s))); },
         [field](LabState& s, int i) { field(s) = Enum(i); },
     };
-    return Param{std::move(name), ParamType::Enum, std::move(meaning), std::move(words), 0, 0, access};
+}
+
+template <class Enum, class Field>
+static Param one_of(std::string name, std::string meaning, std::vector<std::string> words, Field field) {
+    return Param{std::move(name),         ParamType::Enum, std::move(meaning), std::move(words), 0, 0,
+                 enum_access<Enum>(field)};
 }
 
 static Param number(std::string name, std::string meaning, float min, float max, FloatAccess field) {
@@ -234,6 +241,42 @@ static std::vector<Param> light_params() {
                               [i](S& s) -> glm::vec3& { return s.lights[i].color; }));
     }
     return table;
+}
+
+// compare.left.KEY: the left half's value of KEY, accepted as KEY is (its words, its range).
+static Param left_value(const std::vector<Param>& table, const std::string& key, ParamAccess access) {
+    Param p = *std::find_if(table.begin(), table.end(), [&](const Param& q) { return q.name == key; });
+    p.name = "compare.left." + key;
+    p.meaning = "the compare view's left half: " + p.meaning;
+    p.access = std::move(access);
+    return p;
+}
+
+// compare, compare.divider, then compare.left.* in the order of the parameters they stand for.
+static std::vector<Param> compare_params(const std::vector<Param>& table) {
+    using S = LabState;
+    std::vector<std::string> words;
+    for (int i = 0; i <= int(Compare::Ks); ++i) words.push_back(i == 0 ? "off" : compared_key(Compare(i)));
+    const auto left = [](S& s) -> CompareSide& { return s.compare.left; };
+    return {
+        one_of<Compare>("compare",
+                        "compare view: the left half takes this parameter from compare.left.*, the right half is the "
+                        "state as it is (lighting: with both exponents)",
+                        std::move(words), [](S& s) -> Compare& { return s.compare.what; }),
+        number("compare.divider", "where the compare view's halves meet, 0 = left edge, 1 = right edge", 0, 1,
+               [](S& s) -> float& { return s.compare.divider; }),
+        left_value(table, "shading", enum_access<Shading>([left](S& s) -> Shading& { return left(s).shading; })),
+        left_value(table, "lighting", enum_access<Lighting>([left](S& s) -> Lighting& { return left(s).lighting; })),
+        left_value(table, "exponent", FloatAccess([left](S& s) -> float& { return left(s).exponent; })),
+        left_value(table, "blinn_exponent", FloatAccess([left](S& s) -> float& { return left(s).blinn_exponent; })),
+        left_value(table, "viewer", enum_access<Viewer>([left](S& s) -> Viewer& { return left(s).viewer; })),
+        left_value(table, "space", enum_access<Space>([left](S& s) -> Space& { return left(s).space; })),
+        left_value(table, "normal_transform",
+                   enum_access<NormalTransform>([left](S& s) -> NormalTransform& { return left(s).normal_transform; })),
+        left_value(table, "material.ka", FloatAccess([left](S& s) -> float& { return left(s).ka; })),
+        left_value(table, "material.kd", FloatAccess([left](S& s) -> float& { return left(s).kd; })),
+        left_value(table, "material.ks", FloatAccess([left](S& s) -> float& { return left(s).ks; })),
+    };
 }
 
 static std::vector<Param> make_params() {
@@ -303,10 +346,6 @@ static std::vector<Param> make_params() {
              [](S& s) -> bool& { return s.show.view_vectors; }),
         flag("show.heatmap", "colour each pixel by the angle between the normal in use and the correct one",
              [](S& s) -> bool& { return s.show.heatmap; }),
-        flag("show.split", "split view: correct normal transform on the left, the chosen one on the right",
-             [](S& s) -> bool& { return s.show.split; }),
-        number("show.split_position", "where the split view's divider is, 0 = left edge, 1 = right edge", 0, 1,
-               [](S& s) -> float& { return s.show.split_position; }),
         flag("show.observer",
              "watch from the side: the lighting still uses camera.eye, drawn as a marker (see the v hedgehog converge)",
              [](S& s) -> bool& { return s.show.observer; }),
@@ -319,6 +358,7 @@ static std::vector<Param> make_params() {
              [](S& s) -> bool& { return s.mistake.no_renormalize; }),
     };
     for (Param& p : rest) table.push_back(std::move(p));
+    for (Param& p : compare_params(table)) table.push_back(std::move(p));
     return table;
 }
 
@@ -340,6 +380,10 @@ std::vector<std::string> param_names() {
 }
 
 std::optional<std::string> renamed_key(std::string_view name) {
+    if (name == "show.split")
+        return "the split view is one case of the compare view now: compare=normal_transform, with M⁻ᵀ on the left "
+               "(compare.left.normal_transform) and normal_transform on the right";
+    if (name == "show.split_position") return "it is compare.divider now";
     for (const char* field : {"position", "attach", "color"})
         if (name == std::string("light.") + field)
             return "the lights are numbered since there can be " + std::to_string(kMaxLights) + ": it is light1." +

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "core/colormap.h"
+#include "core/compare.h"
 #include "core/culling.h"
 #include "core/lighting.h"
 #include "core/transforms.h"
@@ -10,8 +11,8 @@
 
 namespace shadelab {
 
-float split_divider_x(const LabState& state, Viewport viewport) {
-    return float(viewport.origin.x) + state.show.split_position * float(viewport.size.x);
+float compare_divider_x(const LabState& state, Viewport viewport) {
+    return float(viewport.origin.x) + state.compare.divider * float(viewport.size.x);
 }
 
 Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
@@ -97,28 +98,29 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     glFrontFace(GL_CCW);
 }
 
-void Renderer::draw_surface(const LabState& state, Viewport viewport, const Camera& viewer) {
-    const Coloring coloring = state.show.heatmap ? Coloring::Heatmap : Coloring::Lit;
-    if (!state.show.split) {
+void Renderer::draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring) {
+    if (state.compare.what == Compare::Off) {
         draw_mesh(state, viewport, viewer, coloring);
         return;
     }
-    // Both parts share the camera and the viewport; the scissor decides who draws where.
-    const int divider = int(std::lround(split_divider_x(state, viewport)));
-    LabState correct = state;
-    correct.normal_transform = NormalTransform::InverseTranspose;
+    // Both halves share the camera and the viewport; the scissor decides who draws where.
+    const int divider = int(std::lround(compare_divider_x(state, viewport)));
     glEnable(GL_SCISSOR_TEST);
     glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
-    draw_mesh(correct, viewport, viewer, coloring);
+    draw_mesh(half_state(state, Half::Left), viewport, viewer, coloring);
     glScissor(divider, viewport.origin.y, viewport.origin.x + viewport.size.x - divider, viewport.size.y);
-    draw_mesh(state, viewport, viewer, coloring);
+    draw_mesh(half_state(state, Half::Right), viewport, viewer, coloring);
     glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw_surface(const LabState& state, Viewport viewport, const Camera& viewer) {
+    draw_halves(state, viewport, viewer, state.show.heatmap ? Coloring::Heatmap : Coloring::Lit);
 }
 
 void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer,
                               glm::vec3 background) {
     clear(background, framebuffer_size);
-    draw_mesh(state, Viewport{{0, 0}, framebuffer_size}, viewer, Coloring::Lit);
+    draw_halves(state, Viewport{{0, 0}, framebuffer_size}, viewer, Coloring::Lit);
 }
 
 std::vector<std::string> Renderer::undeclared_uniforms() const {

@@ -20,9 +20,9 @@ struct Viewport {
     float aspect() const { return float(size.x) / float(size.y); }
 };
 
-// The split view's divider in a viewport: the framebuffer x where the left part (the correct
-// normal transform) ends and the right part (the chosen one) begins.
-float split_divider_x(const LabState& state, Viewport viewport);
+// The compare view's divider in a viewport: the framebuffer x where the left half ends and the
+// right half begins (core/compare.h).
+float compare_divider_x(const LabState& state, Viewport viewport);
 
 class Renderer {
 public:
@@ -34,12 +34,12 @@ public:
     static void clear(glm::vec3 background, glm::ivec2 framebuffer_size);
 
     // The surface in a viewport, seen from viewer (the lighting keeps state.camera), as the state's
-    // overlays ask: lit, or coloured by the angle-error heatmap; in split view the left part with
-    // the correct normal transform, the right part as chosen.
+    // overlays ask: lit, or coloured by the angle-error heatmap; in the compare view each half as
+    // its half_state.
     void draw_surface(const LabState& state, Viewport viewport, const Camera& viewer);
 
-    // clear, then the lit surface over the whole framebuffer (no heatmap, no split): what
-    // `render --plain` shows.
+    // clear, then the lit surface over the whole framebuffer (no heatmap; a compare view's halves
+    // each as its half_state): what `render --plain` shows.
     void draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer, glm::vec3 background);
 
     // The pixels of the current framebuffer, top row first.
@@ -60,6 +60,8 @@ private:
     };
     // One program per variant, compiled when first needed.
     ShaderProgram& surface_program(const Variant& variant);
+    // The mesh into viewport: once, or each half of a compare view with its half_state.
+    void draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
     // The mesh once, into viewport, with the state's normal transform.
     void draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
 

@@ -2,6 +2,7 @@
 // colour the GPU drew there), warnings, the mesh error (if an OBJ failed to load), and how the
 // view was framed and labelled.
 #pragma once
+#include "core/compare.h"
 #include "core/picking.h"
 #include "core/rect.h"
 #include "render/renderer.h"
@@ -27,8 +28,12 @@ struct ViewLayout {
 };
 
 struct FrameInfo {
-    Readout readout;                    // hit == false when nothing is picked; with the GPU's pixel there
-    Readout world_readout;              // the same point lit in world space (how the arrows are drawn)
+    Readout readout;        // hit == false when nothing is picked; with the GPU's pixel there
+    Readout world_readout;  // the same point lit in world space (how the arrows are drawn)
+    // The compare view (core/compare.h): the half the pick is in, whose state readout, world_readout
+    // and the arrows show, and the other half's readout at the same point (hit == false without it).
+    Half pick_half = Half::Right;
+    Readout other_readout;
     std::vector<std::string> warnings;  // e.g. a singular model matrix
     std::string mesh_error;             // the last mesh that failed to load, and why
     Viewport view;                      // the 3D view in framebuffer pixels (GL coordinates)

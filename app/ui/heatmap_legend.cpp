@@ -93,30 +93,27 @@ void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
     list->AddText(font, font->FontSize, at, view_box_text_color(), text);
 }
 
-// The split view's captions: where each goes (ImGui points), or nothing when it does not fit.
+// The compare view's captions, one over each half: where each goes (ImGui points), or nothing
+// when it does not fit.
 constexpr float kGripHalfWidth = 5.0f;  // design points: the divider's grip, the widest part of it
 
-struct SplitCaption {
-    const char* text;
+struct HalfCaption {
+    std::string text;
     ImVec2 at;
 };
 
-std::vector<SplitCaption> split_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+std::vector<HalfCaption> half_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     const ViewRect view = view_rect(info);
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = split_divider_x(state, info.view) * points;
-    const char* chosen = state.normal_transform == NormalTransform::Model      ? "chosen: M"
-                         : state.normal_transform == NormalTransform::Cofactor ? "chosen: cof(M)"
-                                                                               : "chosen: M⁻ᵀ (the same)";
-    const char* correct = "correct: M⁻ᵀ";
+    const float x = compare_divider_x(state, info.view) * points;
+    const std::string left = half_caption(state, Half::Left), right = half_caption(state, Half::Right);
     ImFont* font = fonts.text;
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
-    const float correct_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, correct).x;
-    const float chosen_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, chosen).x;
-    std::vector<SplitCaption> captions;
-    if (x - gap - correct_width >= view.left + 4.0f * ui)
-        captions.push_back({correct, ImVec2(x - gap - correct_width, y)});
-    if (x + gap + chosen_width <= view.right - 4.0f * ui) captions.push_back({chosen, ImVec2(x + gap, y)});
+    const float left_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, left.c_str()).x;
+    const float right_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, right.c_str()).x;
+    std::vector<HalfCaption> captions;
+    if (x - gap - left_width >= view.left + 4.0f * ui) captions.push_back({left, ImVec2(x - gap - left_width, y)});
+    if (x + gap + right_width <= view.right - 4.0f * ui) captions.push_back({right, ImVec2(x + gap, y)});
     return captions;
 }
 
@@ -158,34 +155,34 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
     }
 }
 
-std::vector<Rect> split_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     std::vector<Rect> rects;
-    if (!state.show.split) return rects;
+    if (state.compare.what == Compare::Off) return rects;
     const float ui = design_scale(fonts.text->FontSize);
     const ViewRect view = view_rect(info);
-    const float x = split_divider_x(state, info.view) / info.pixels_per_point;
+    const float x = compare_divider_x(state, info.view) / info.pixels_per_point;
     rects.push_back(
         to_pixels(ImVec2(x - kGripHalfWidth * ui, view.top), ImVec2(x + kGripHalfWidth * ui, view.bottom), info));
-    for (const SplitCaption& c : split_captions(state, info, fonts)) {
-        const ImVec2 size = fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, c.text);
+    for (const HalfCaption& c : half_captions(state, info, fonts)) {
+        const ImVec2 size = fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, c.text.c_str());
         rects.push_back(to_pixels(ImVec2(c.at.x - 5 * ui, c.at.y - 3 * ui),
                                   ImVec2(c.at.x + size.x + 5 * ui, c.at.y + size.y + 3 * ui), info));
     }
     return rects;
 }
 
-void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+void draw_compare_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const ViewRect view = view_rect(info);
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = split_divider_x(state, info.view) * points;
+    const float x = compare_divider_x(state, info.view) * points;
     const ImU32 halo = to_imu32(palette().view.label_halo), line = to_imu32(palette().view.divider);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);
     const float middle = (view.top + view.bottom) * 0.5f;
     list->AddRectFilled(ImVec2(x - kGripHalfWidth * ui, middle - 18.0f * ui),
                         ImVec2(x + kGripHalfWidth * ui, middle + 18.0f * ui), line, 3.0f * ui);  // the grip: drag it
-    for (const SplitCaption& c : split_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text);
+    for (const HalfCaption& c : half_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text.c_str());
 }
 
 }  // namespace shadelab

@@ -1,6 +1,6 @@
 // What the panel draws over the 3D view itself, in ImGui's background draw list: the heatmap's
 // colour bar (heat_color from 0 to kHeatmapMaxDegrees, along the bottom of the view, clear of
-// the arrow legend, with as many tick labels as fit) and the split view's divider with its
+// the arrow legend, with as many tick labels as fit) and the compare view's divider with its
 // "correct" / "chosen" captions.
 #pragma once
 #include "ui/frame_info.h"
@@ -12,9 +12,9 @@ namespace shadelab {
 std::optional<Rect> heatmap_legend_rect(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
-// Where the split view's divider (its line and grip) and its captions are, for the labels to keep
-// off (framebuffer pixels); none without the split view.
-std::vector<Rect> split_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
-void draw_split_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
+// Where the compare view's divider (its line and grip) and its captions (what each half shows of
+// the compared parameter) are, for the labels to keep off (framebuffer pixels); none without it.
+std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
+void draw_compare_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
 }  // namespace shadelab

@@ -41,7 +41,8 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::letter('s'))) next_word(s, "space");
     if (pressed(keys::letter('n'))) next_word(s, "normal_transform");
     if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
-    if (pressed(keys::letter('d'))) s.show.split = !s.show.split;
+    if (s.compare.what != Compare::Off) ui.last_compare = s.compare.what;
+    if (pressed(keys::letter('d'))) s.compare.what = s.compare.what == Compare::Off ? ui.last_compare : Compare::Off;
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
     if (pressed(keys::letter('r'))) {
         s.camera = Camera{};
@@ -83,7 +84,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"S", "next lighting space"},
         {"N", "next normal transform"},
         {"H", "angle-error heatmap"},
-        {"D", "split view"},
+        {"D", "compare view on / off (the last comparison; the Compare group picks it)"},
         {"O", "watch from the side: see the eye and where v points"},
         {"R", "reset the view"},
         {"→  ←  PgDn  PgUp", "next / previous lesson step (a presenter remote)"},
@@ -112,8 +113,9 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
                          ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (left && io.KeyShift);
         if (pan) {
             ui.drag = Drag::Pan;
-        } else if (left && s.show.split && std::abs(mouse.x - split_divider_x(s, info.view)) <= kDividerGrabPixels) {
-            ui.drag = Drag::SplitDivider;
+        } else if (left && s.compare.what != Compare::Off &&
+                   std::abs(mouse.x - compare_divider_x(s, info.view)) <= kDividerGrabPixels) {
+            ui.drag = Drag::CompareDivider;
         } else if (left) {
             ui.drag = pick_at(mouse) ? Drag::MovePick : Drag::Orbit;
         }
@@ -141,9 +143,8 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
         case Drag::MovePick:
             if (const auto hit = pick_at(mouse)) s.pick = Pick{true, hit->object_position};
             break;
-        case Drag::SplitDivider:
-            s.show.split_position = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f,
-                                               1.0f);
+        case Drag::CompareDivider:
+            s.compare.divider = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f, 1.0f);
             break;
         case Drag::None: break;
     }

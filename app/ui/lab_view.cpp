@@ -54,10 +54,23 @@ void LabView::sync_mesh(LabState& state) {
 }
 
 void LabView::update_readout(const LabState& state) {
-    info_.readout = readout_at_pick(state, mesh_, info_.view.size);
-    LabState world = state;
+    const LabState half = half_state(state, info_.pick_half);
+    info_.readout = readout_at_pick(half, mesh_, info_.view.size);
+    LabState world = half;
     world.space = Space::World;
     info_.world_readout = readout_at_pick(world, mesh_, info_.view.size);
+    const Half other = info_.pick_half == Half::Left ? Half::Right : Half::Left;
+    info_.other_readout = state.compare.what == Compare::Off
+                              ? Readout{}
+                              : readout_at_pick(half_state(state, other), mesh_, info_.view.size);
+}
+
+// The half of the compare view that the pick is in, as the view is drawn from info.viewer.
+static Half pick_half(const LabState& state, const FrameInfo& info) {
+    if (state.compare.what == Compare::Off || !state.pick.active) return Half::Right;
+    const glm::vec3 world = glm::vec3(model_matrix(state) * glm::vec4(state.pick.position, 1.0f));
+    const auto pixel = project_to_pixel(info, world);
+    return pixel && pixel->x < compare_divider_x(state, info.view) ? Half::Left : Half::Right;
 }
 
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
@@ -111,15 +124,21 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     ui.step_request = 0;
     if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
     remember_camera(state, ui);
-    sync_mesh(state);  // a shortcut or the side pane may have changed it
-    info_.warnings = make_lighting_frame(state, info_.view.aspect()).warnings;
-    update_readout(state);
-
-    const Gizmos gizmos = build_gizmos(state, info_, mesh_);
+    sync_mesh(state);                           // a shortcut or the side pane may have changed it
+    info_.pick_half = pick_half(state, info_);  // as the last frame was drawn: the lens comes from the gizmos
+    LabState half;  // the pick's half: what the readout, the arrows, their labels and the legend show
+    Gizmos gizmos;
+    const auto look_at_pick = [&] {
+        half = half_state(state, info_.pick_half);
+        info_.warnings = make_lighting_frame(half, info_.view.aspect()).warnings;
+        update_readout(state);
+        gizmos = build_gizmos(half, info_, mesh_);
+    };
+    look_at_pick();
     std::vector<Rect> legends;
     std::vector<PlacedLabel> named_legends;
     const std::pair<const char*, std::optional<Rect>> legend_boxes[] = {
-        {"the arrow legend", legend_rect(state, info_, fonts)},
+        {"the arrow legend", legend_rect(half, info_, fonts)},
         {"the heatmap legend", heatmap_legend_rect(state, info_, fonts)}};
     for (const auto& [name, rect] : legend_boxes)
         if (rect) {
@@ -128,16 +147,20 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
         }
     const float lens = frame_view(state, ui, info_, gizmos, mesh_, fonts, legends);
     info_.viewer = with_lens(viewing_camera(state, info_.view.aspect()), lens);
+    if (const Half now = pick_half(state, info_); now != info_.pick_half) {
+        info_.pick_half = now;
+        look_at_pick();
+    }
     draw_view(state, gizmos, destination);
     if (side_pane) side_pane->observe(state, info_);  // a task may ask for the GPU pixel too
 
     std::vector<Rect> obstacles = legends;
-    for (const Rect& r : split_divider_rects(state, info_, fonts)) obstacles.push_back(r);
-    const std::vector<ViewLabel> labels = place_view_labels(state, info_, gizmos, fonts, obstacles);
+    for (const Rect& r : compare_divider_rects(state, info_, fonts)) obstacles.push_back(r);
+    const std::vector<ViewLabel> labels = place_view_labels(half, info_, gizmos, fonts, obstacles);
     info_.layout = view_layout(labels, std::move(named_legends), info_, gizmos);
     draw_view_labels(labels, info_, fonts);
-    draw_legend(state, info_, fonts);
-    if (state.show.split) draw_split_divider(state, info_, fonts);
+    draw_legend(half, info_, fonts);
+    if (state.compare.what != Compare::Off) draw_compare_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
     const PanelWidths widths = panel_widths(ui, side_pane);
     const LabState before_panel = state;

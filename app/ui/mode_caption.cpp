@@ -88,9 +88,11 @@ std::string mode_caption(const LabState& a, const LabState& b) {
     if (x.normals != y.normals) changes.push_back(on_off("Normal hedgehog", y.normals));
     if (x.view_vectors != y.view_vectors) changes.push_back(on_off("v hedgehog", y.view_vectors));
     if (x.heatmap != y.heatmap) changes.push_back(on_off("Angle-error heatmap", y.heatmap));
-    if (x.split != y.split)
-        changes.push_back(y.split ? "Split view: M⁻ᵀ on the left, the chosen transform on the right"
-                                  : "Split view off");
+    if (a.compare.what != b.compare.what)
+        changes.push_back(b.compare.what == Compare::Off
+                              ? std::string("Compare view off")
+                              : "Compare view: " + half_caption(b, Half::Left) + " on the left, " +
+                                    half_caption(b, Half::Right) + " on the right");
     if (x.observer != y.observer)
         changes.push_back(y.observer ? "Watching from the side: the eye is drawn" : "Back to the eye's own view");
     if (x.lobe_plot != y.lobe_plot) changes.push_back(on_off("Specular lobe plot", y.lobe_plot));

@@ -7,6 +7,7 @@
 // do not fit the panel's width go on their own line (fitted_widgets).
 #include "ui/panel.h"
 
+#include "core/compare.h"
 #include "core/lighting.h"
 #include "core/mesh.h"
 #include "core/space_costs.h"
@@ -337,11 +338,44 @@ void overlays_group(LabState& s, PanelState& panel) {
     if (s.show.heatmap)
         note_text("Each pixel coloured by the angle between the normal used and the correct one (M⁻ᵀ): "
                   "dark violet is 0°, yellow 90° or more. All violet when the transform is correct.");
-    param_widget(s, panel, "show.split", "split view");
-    if (s.show.split) {
-        note_text("left: M⁻ᵀ (correct) | right: the chosen transform; drag the divider");
-        param_widget(s, panel, "show.split_position", "Divider");
+}
+
+// The keys each half has its own value of: compare.left.KEY on the left, KEY on the right.
+std::vector<std::string> compared_keys(Compare what) {
+    if (what == Compare::Lighting) return {"lighting", "exponent", "blinn_exponent"};
+    if (what == Compare::Off) return {};
+    return {compared_key(what)};
+}
+
+void compare_group(LabState& s, PanelState& panel) {
+    param_widget(s, panel, "compare", "Halves differ in");
+    if (s.compare.what == Compare::Off) {
+        note_text("Pick a parameter: the left half gets its own value of it, the right half keeps the lab's. D "
+                  "turns the last comparison on and off.");
+        return;
     }
+    note_text(("left: " + half_caption(s, Half::Left) + " | right: " + half_caption(s, Half::Right) +
+               "; drag the divider. The readout and the arrows are the pick's half's.")
+                  .c_str());
+    param_widget(s, panel, "compare.divider", "Divider");
+    for (const auto& [heading, prefix] : {std::pair("Left half", "compare.left."), std::pair("Right half", "")}) {
+        ImGui::Separator();
+        ImGui::TextDisabled("%s", heading);
+        for (const std::string& key : compared_keys(s.compare.what)) {
+            const std::string name = prefix + key;
+            param_widget(s, panel, name.c_str(), find_param(key)->name.c_str());
+        }
+    }
+}
+
+const std::vector<std::string>& compare_keys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const std::string& name : param_names())
+            if (name.rfind("compare", 0) == 0) k.push_back(name);
+        return k;
+    }();
+    return keys;
 }
 
 // A switch with its one-line explanation of what goes wrong; returns the new value.
@@ -516,10 +550,9 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
          [](LabState& s, UiState& ui, const FrameInfo& info, const UiFonts&) { mesh_group(s, ui, info); }},
         {{"Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { camera_group(s, ui.panel); }},
-        {{"Overlays",
-          {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap", "show.split",
-           "show.split_position"},
-          false},
+        {{"Compare view", compare_keys(), false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { compare_group(s, ui.panel); }},
+        {{"Overlays", {"show.gizmos", "show.normals", "show.view_vectors", "show.observer", "show.heatmap"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
         {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { mistakes_group(s, ui.panel); }},

@@ -4,6 +4,7 @@
 // lights, colours (CPU against GPU), what the shading model did.
 #include "ui/readout_view.h"
 
+#include "core/compare.h"
 #include "core/lighting.h"
 #include "ui/gizmos.h"
 #include "ui/fitted_widgets.h"
@@ -218,13 +219,43 @@ void swatch(const char* id, glm::vec3 color) {
 }
 
 // Which pixel the GPU colour is, when it is not the lit surface as chosen at the pick.
-std::optional<std::string> gpu_caveat(const LabState& state, const FrameInfo& info) {
+std::optional<std::string> gpu_caveat(const LabState& state) {
     if (state.show.heatmap) return "The view shows the heatmap, so the GPU pixel is its colour, not the lit one.";
-    if (!state.show.split || state.normal_transform == NormalTransform::InverseTranspose) return std::nullopt;
-    const auto pixel = project_to_pixel(info, info.readout.at.world_position);
-    if (pixel && pixel->x < split_divider_x(state, info.view))
-        return "The pick is in the left half of the split view, where the GPU uses M⁻ᵀ, not the chosen transform.";
     return std::nullopt;
+}
+
+// The compare view: both halves lit at the pick, side by side; everything below is the pick's half.
+void both_halves(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    if (state.compare.what == Compare::Off || !info.other_readout.hit) return;
+    const bool left_picked = info.pick_half == Half::Left;
+    const Readout& left = left_picked ? info.readout : info.other_readout;
+    const Readout& right = left_picked ? info.other_readout : info.readout;
+    ImGui::TextWrapped("Compare view: both halves at the pick; below, the %s half's readout (the pick is in it).",
+                       left_picked ? "left" : "right");
+    if (!begin_table("halves", 3)) return;
+    const std::string left_caption = half_caption(state, Half::Left), right_caption = half_caption(state, Half::Right);
+    const char* const names[] = {left_caption.c_str(), right_caption.c_str()};
+    right_aligned_header(fonts, names, 2);
+    const auto row = [&](const char* name, float a, float b) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(name);
+        ImGui::PushFont(fonts.mono);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(fixed(a, 3, 6).c_str());
+        ImGui::TableSetColumnIndex(2);
+        ImGui::TextUnformatted(fixed(b, 3, 6).c_str());
+        ImGui::PopFont();
+    };
+    const LightingTerms &l = left.selected_light().terms, &r = right.selected_light().terms;
+    row("n·l", l.n_dot_l, r.n_dot_l);
+    row("r·v", l.r_dot_v, r.r_dot_v);
+    row("n·h", l.n_dot_h, r.n_dot_h);
+    row("S", l.specular_factor, r.specular_factor);
+    const char* const channels[] = {"colour R", "colour G", "colour B"};
+    for (int c = 0; c < 3; ++c) row(channels[c], left.sample.color[c], right.sample.color[c]);
+    ImGui::EndTable();
+    ImGui::Spacing();
 }
 
 void colours(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
@@ -242,7 +273,7 @@ void colours(const LabState& state, const FrameInfo& info, const UiFonts& fonts)
     ImGui::SameLine();
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("GPU pixel");
-    if (const auto caveat = gpu_caveat(state, info)) {
+    if (const auto caveat = gpu_caveat(state)) {
         note_text(caveat->c_str());
         return;
     }
@@ -294,12 +325,14 @@ void shading_notes(const LabState& state, const Readout& r, const UiFonts& fonts
 
 }  // namespace
 
-void draw_readout(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+void draw_readout(const LabState& lab_state, const FrameInfo& info, const UiFonts& fonts) {
     const Readout& r = info.readout;
     if (!r.hit) {
         note_text("Click the surface to pick a point");
         return;
     }
+    both_halves(lab_state, info, fonts);
+    const LabState state = half_state(lab_state, info.pick_half);  // what the readout was lit with
     where(state, r);
     status(r);
     vectors(r, fonts);

@@ -20,7 +20,7 @@ struct KeyPress {
     bool ctrl = false;
 };
 
-enum class Drag { None, Orbit, Pan, MovePick, SplitDivider };
+enum class Drag { None, Orbit, Pan, MovePick, CompareDivider };
 
 // What the panel remembers between frames.
 struct PanelState {
@@ -74,9 +74,10 @@ struct UiState {
     bool presenter_notes_request = false;  // T: the window opens or closes the teacher notes window
     float panel_width = 380.0f;            // in points (before the UI scale)
     Drag drag = Drag::None;
-    glm::vec2 drag_last{0.0f};           // framebuffer pixels
-    std::string obj_path_field;          // the mesh path being typed in the panel
-    std::vector<KeyPress> keys_pressed;  // filled by the platform, used and cleared by each frame
+    Compare last_compare = Compare::NormalTransform;  // what D turns the compare view on with: the last one shown
+    glm::vec2 drag_last{0.0f};                        // framebuffer pixels
+    std::string obj_path_field;                       // the mesh path being typed in the panel
+    std::vector<KeyPress> keys_pressed;               // filled by the platform, used and cleared by each frame
     int step_request = 0;                // lesson steps to move by (arrows, page up/down); the pane clears it
     std::vector<std::string> highlight;  // parameter names the panel draws attention to (a lesson step's)
     std::vector<std::string> task_keys;  // what the step's task checks: framed too, and scrolled into view

@@ -37,7 +37,7 @@ TEST(Params, FlagWordsAreReadAndWrittenInOnePlace) {
     for (const char* word : {"", "On", "2", "onn"}) EXPECT_EQ(parse_flag(word), std::nullopt) << word;
     EXPECT_EQ(format_flag(true), "on");
     EXPECT_EQ(format_flag(false), "off");
-    EXPECT_EQ(find_param("show.split")->accepted(), flag_accepted());
+    EXPECT_EQ(find_param("show.heatmap")->accepted(), flag_accepted());
     EXPECT_EQ(flag_accepted(), "on or off (also true/false, yes/no, 1/0)");
 }
 

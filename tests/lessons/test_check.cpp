@@ -206,7 +206,7 @@ TEST(CheckKeys, CostTotalsNeedNoPick) {
 }
 
 TEST(CheckKeys, TextFormsFollowTheParameter) {
-    EXPECT_EQ(CheckKey::find("show.split")->text_form("true"), "on");
+    EXPECT_EQ(CheckKey::find("show.heatmap")->text_form("true"), "on");
     EXPECT_EQ(CheckKey::find("readout.hit")->text_form("no"), "off");
     EXPECT_EQ(CheckKey::find("scale")->text_form("1, 2, 3"), "1,2,3");
     EXPECT_EQ(CheckKey::find("lighting")->text_form("blinn"), std::nullopt);

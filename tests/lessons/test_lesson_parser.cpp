@@ -210,7 +210,7 @@ text = "x"
 [step.state]
 tessellation = 12
 material.kd = 0.25
-show.split = false
+show.heatmap = false
 scale = [1, -2.5, 3]
 "light1.color" = "1, 0.5, 0"
 [step.state.camera]
@@ -219,7 +219,7 @@ fov = 60
                                                  "lesson.toml");
     ASSERT_TRUE(result.lesson) << result.errors.front();
     const std::vector<Assignment> expected{{"tessellation", "12"},        {"material.kd", "0.25"},
-                                           {"show.split", "false"},       {"scale", "1,-2.5,3"},
+                                           {"show.heatmap", "false"},     {"scale", "1,-2.5,3"},
                                            {"light1.color", "1, 0.5, 0"}, {"camera.fov", "60"}};
     EXPECT_EQ(result.lesson->steps[0].state, expected);
 }

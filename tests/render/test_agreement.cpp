@@ -8,6 +8,10 @@
 // formulas in single precision; the 8-bit quantisation alone accounts for 0.5/255. Pixels whose
 // centre lies within a small margin of a triangle edge are skipped: there the ray cast and the
 // rasteriser may pick different triangles, which for flat shading means a different colour.
+//
+// The compare view (CompareAgreement) draws each half with its own state: every pixel is compared
+// with the CPU reference of the half it lies in, and the halves must differ where they are compared.
+#include "core/compare.h"
 #include "core/mesh.h"
 #include "core/params.h"
 #include "core/picking.h"
@@ -15,6 +19,8 @@
 #include "headless_gl.h"
 
 #include <gtest/gtest.h>
+
+#include <tuple>
 
 using namespace shadelab;
 
@@ -116,6 +122,48 @@ std::vector<Combination> all_combinations() {
     return all;
 }
 
+// How far the GPU's pixels are from the CPU reference, where each pixel is compared with the state
+// that state_at(x) says drew it.
+struct Comparison {
+    int compared = 0;
+    float worst = 0.0f;
+    glm::ivec2 worst_pixel{0};
+    // Pixels where the two states' CPU colours differ by more than the tolerance, left and right of
+    // the divider.
+    int differ_left = 0, differ_right = 0;
+};
+
+template <class StateAt>
+Comparison compare_with_cpu(const Image& image, const Mesh& mesh, const LabState& s, StateAt state_at) {
+    const glm::mat4 model = model_matrix(s);
+    Comparison c;
+    for (int y = 0; y < kSize.y; y += kStride)
+        for (int x = 0; x < kSize.x; x += kStride) {
+            const auto hit = pick(mesh, model, pixel_ray(s.camera, kSize, glm::vec2(x, y)));
+            if (!hit) continue;
+            const glm::vec3 b = hit->barycentric;
+            if (std::min({b.x, b.y, b.z}) < kEdgeMargin) continue;
+            const auto [drawn_by, other, left] = state_at(x);
+            if (!drawn_by) continue;
+            const glm::vec3 cpu = make_readout(*drawn_by, mesh, kSize, *hit).sample.color;
+            const glm::vec3 delta = glm::abs(cpu - image.color(x, y));
+            const float largest = std::max({delta.x, delta.y, delta.z});
+            if (largest > c.worst) {
+                c.worst = largest;
+                c.worst_pixel = {x, y};
+            }
+            const glm::vec3 between = glm::abs(cpu - make_readout(*other, mesh, kSize, *hit).sample.color);
+            if (std::max({between.x, between.y, between.z}) > kTolerance) ++(left ? c.differ_left : c.differ_right);
+            ++c.compared;
+        }
+    return c;
+}
+
+std::string worst_text(const Comparison& c) {
+    return "worst pixel (" + std::to_string(c.worst_pixel.x) + "," + std::to_string(c.worst_pixel.y) + ") differs by " +
+           std::to_string(c.worst * 255.0f) + "/255";
+}
+
 }  // namespace
 
 class Agreement : public ::testing::TestWithParam<Combination> {};
@@ -128,30 +176,70 @@ TEST_P(Agreement, GpuPixelsMatchTheCpuReference) {
     gl.renderer->set_mesh(mesh);
     gl.renderer->draw_lit_frame(s, kSize, s.camera, s.background);
     const Image image = Renderer::read_pixels(kSize);
-
-    const glm::mat4 model = model_matrix(s);
-    int compared = 0, worst_x = 0, worst_y = 0;
-    float worst = 0.0f;
-    for (int y = 0; y < kSize.y; y += kStride)
-        for (int x = 0; x < kSize.x; x += kStride) {
-            const auto hit = pick(mesh, model, pixel_ray(s.camera, kSize, glm::vec2(x, y)));
-            if (!hit) continue;
-            const glm::vec3 b = hit->barycentric;
-            if (std::min({b.x, b.y, b.z}) < kEdgeMargin) continue;
-            const glm::vec3 cpu = make_readout(s, mesh, kSize, *hit).sample.color;
-            const glm::vec3 gpu = image.color(x, y);
-            const glm::vec3 delta = glm::abs(cpu - gpu);
-            const float largest = std::max({delta.x, delta.y, delta.z});
-            if (largest > worst) {
-                worst = largest;
-                worst_x = x;
-                worst_y = y;
-            }
-            ++compared;
-        }
-    EXPECT_GT(compared, 300) << "too few pixels compared for the test to mean anything";
-    EXPECT_LE(worst, kTolerance) << "worst pixel (" << worst_x << "," << worst_y << ") differs by " << worst * 255.0f
-                                 << "/255";
+    const Comparison c = compare_with_cpu(image, mesh, s, [&](int) { return std::tuple(&s, &s, false); });
+    EXPECT_GT(c.compared, 300) << "too few pixels compared for the test to mean anything";
+    EXPECT_LE(c.worst, kTolerance) << worst_text(c);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCombination, Agreement, ::testing::ValuesIn(all_combinations()), name_of);
+
+// The compare view: each half of the frame that draw_surface draws agrees with the CPU reference of
+// its own half_state, for every parameter the halves can differ in, with each shading model. The
+// divider goes right of the highlight, then left of it, and there the halves must really differ:
+// so drawing either half with the other's state fails.
+struct CompareCombination {
+    Compare what;
+    Shading shading;
+};
+
+class CompareAgreement : public ::testing::TestWithParam<CompareCombination> {};
+
+TEST_P(CompareAgreement, EachHalfMatchesItsOwnCpuReference) {
+    LabState s = state_of({GetParam().shading, Lighting::Phong, Viewer::Local, Space::Eye,
+                           NormalTransform::Model});  // the left half's M⁻ᵀ differs from it
+    s.compare.what = GetParam().what;
+    if (s.compare.what == Compare::BlinnExponent) s.lighting = Lighting::BlinnPhong;  // else α′ is not used
+    if (s.compare.what == Compare::Shading && s.shading == Shading::Gouraud) s.compare.left.shading = Shading::Flat;
+    const Mesh mesh = make_builtin_mesh(s.mesh, s.tessellation);
+    auto& gl = test::headless_gl(kSize);
+    ASSERT_TRUE(gl.renderer);
+    gl.renderer->set_mesh(mesh);
+    const LabState left = half_state(s, Half::Left), right = half_state(s, Half::Right);
+    for (const float divider_position : {0.75f, 0.35f}) {
+        SCOPED_TRACE("compare.divider=" + std::to_string(divider_position));
+        s.compare.divider = divider_position;
+        Renderer::clear(s.background, kSize);
+        gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
+        const Image image = Renderer::read_pixels(kSize);
+        const float divider = compare_divider_x(s, Viewport{{0, 0}, kSize});
+        const Comparison c = compare_with_cpu(image, mesh, s, [&](int x) {
+            const float centre = float(x) + 0.5f;
+            if (std::abs(centre - divider) < 1.0f)
+                return std::tuple<const LabState*, const LabState*, bool>(nullptr, nullptr, false);
+            return centre < divider ? std::tuple(&left, &right, true) : std::tuple(&right, &left, false);
+        });
+        EXPECT_GT(c.compared, 300) << "too few pixels compared for the test to mean anything";
+        const int differ = divider_position > 0.5f ? c.differ_left : c.differ_right;
+        EXPECT_GT(differ, 10) << "the halves hardly differ: the test could not tell them apart";
+        EXPECT_LE(c.worst, kTolerance) << worst_text(c);
+    }
+}
+
+std::vector<CompareCombination> compare_combinations() {
+    std::vector<CompareCombination> all;
+    for (int what = 1; what <= int(Compare::Ks); ++what)
+        for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) all.push_back({Compare(what), sh});
+    return all;
+}
+
+std::string compare_name(const ::testing::TestParamInfo<CompareCombination>& info) {
+    LabState s;
+    s.compare.what = info.param.what;
+    s.shading = info.param.shading;
+    std::string name = find_param("compare")->format(s) + "_" + find_param("shading")->format(s);
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryComparison, CompareAgreement, ::testing::ValuesIn(compare_combinations()), compare_name);

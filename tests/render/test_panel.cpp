@@ -23,7 +23,8 @@ LabState busy_state() {
     s.scale = {1.5f, 0.5f, 1.0f};
     s.normal_transform = NormalTransform::Model;
     s.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f))};
-    s.show.lobe_plot = s.show.heatmap = s.show.split = s.show.normals = true;
+    s.show.lobe_plot = s.show.heatmap = s.show.normals = true;
+    s.compare.what = Compare::Lighting;  // the Compare group with both halves' widgets
     s.mistake.unnormalized_halfway = true;
     s.light_count = 3;  // the light group shows light 2, directional, and the buttons to choose another
     s.selected_light = 2;

@@ -37,11 +37,11 @@ TEST(Uniforms, EveryProgramAndEveryOverlaySetsOnlyDeclaredUniforms) {
     const Viewport view{{0, 0}, kSize};
     for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
         for (const bool heatmap : {false, true})
-            for (const bool split : {false, true}) {
+            for (const Compare compare : {Compare::Off, Compare::NormalTransform}) {
                 LabState state;
                 state.shading = shading;
                 state.show.heatmap = heatmap;
-                state.show.split = split;
+                state.compare.what = compare;
                 state.normal_transform = NormalTransform::Model;
                 state.light_count = kMaxLights;  // every element of the light arrays is set
                 Renderer::clear(state.background, kSize);

@@ -1,0 +1,90 @@
+#include "core/compare.h"
+
+#include "core/lighting.h"
+#include "core/params.h"
+#include "core/spaces.h"
+
+namespace shadelab {
+
+LabState half_state(const LabState& state, Half half) {
+    LabState s = state;
+    s.compare.what = Compare::Off;
+    if (half == Half::Right) return s;
+    const CompareSide& left = state.compare.left;
+    switch (state.compare.what) {
+        case Compare::Off: break;
+        case Compare::Shading: s.shading = left.shading; break;
+        case Compare::Lighting:
+            s.lighting = left.lighting;
+            s.exponent = left.exponent;
+            s.blinn_exponent = left.blinn_exponent;
+            break;
+        case Compare::Viewer: s.viewer = left.viewer; break;
+        case Compare::Space: s.space = left.space; break;
+        case Compare::NormalTransform: s.normal_transform = left.normal_transform; break;
+        case Compare::Exponent: s.exponent = left.exponent; break;
+        case Compare::BlinnExponent: s.blinn_exponent = left.blinn_exponent; break;
+        case Compare::Ka: s.material.ka = left.ka; break;
+        case Compare::Kd: s.material.kd = left.kd; break;
+        case Compare::Ks: s.material.ks = left.ks; break;
+    }
+    return s;
+}
+
+std::string compared_key(Compare what) {
+    switch (what) {
+        case Compare::Off: return "";
+        case Compare::Shading: return "shading";
+        case Compare::Lighting: return "lighting";
+        case Compare::Viewer: return "viewer";
+        case Compare::Space: return "space";
+        case Compare::NormalTransform: return "normal_transform";
+        case Compare::Exponent: return "exponent";
+        case Compare::BlinnExponent: return "blinn_exponent";
+        case Compare::Ka: return "material.ka";
+        case Compare::Kd: return "material.kd";
+        case Compare::Ks: return "material.ks";
+    }
+    return "";
+}
+
+static const char* shading_name(Shading shading) {
+    switch (shading) {
+        case Shading::Flat: return "flat";
+        case Shading::Gouraud: return "Gouraud";
+        case Shading::Phong: return "Phong shading";
+    }
+    return "";
+}
+
+static const char* transform_name(NormalTransform transform) {
+    switch (transform) {
+        case NormalTransform::InverseTranspose: return "M⁻ᵀ (correct)";
+        case NormalTransform::Model: return "M";
+        case NormalTransform::Cofactor: return "cof(M)";
+    }
+    return "";
+}
+
+std::string half_caption(const LabState& state, Half half) {
+    const LabState s = half_state(state, half);
+    const LightingInputs in = lighting_inputs(s);
+    switch (state.compare.what) {
+        case Compare::Off: return "";
+        case Compare::Shading: return shading_name(s.shading);
+        case Compare::Lighting:
+            return s.lighting == Lighting::Phong ? "Phong, α = " + format_float(in.exponent)
+                                                 : "Blinn-Phong, α′ = " + format_float(in.exponent);
+        case Compare::Viewer: return s.viewer == Viewer::Infinite ? "infinite viewer" : "local viewer";
+        case Compare::Space: return std::string(space_name(s.space)) + " space";
+        case Compare::NormalTransform: return transform_name(s.normal_transform);
+        case Compare::Exponent: return "α = " + format_float(s.exponent);
+        case Compare::BlinnExponent: return "α′ = " + format_float(blinn_exponent(s));
+        case Compare::Ka: return "ka = " + format_float(s.material.ka);
+        case Compare::Kd: return "kd = " + format_float(s.material.kd);
+        case Compare::Ks: return "ks = " + format_float(s.material.ks);
+    }
+    return "";
+}
+
+}  // namespace shadelab

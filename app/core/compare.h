@@ -1,0 +1,26 @@
+// The compare view: two halves of the view that differ in one parameter (LabState::compare).
+// The right half is the state as it is; the left half is the state with the compared parameter
+// taken from compare.left. Everything that draws or reads out a half works on half_state(), an
+// ordinary LabState with the compare view off, so a half is lit, picked and checked exactly as a
+// whole view would be.
+#pragma once
+#include "core/lab_state.h"
+
+#include <string>
+
+namespace shadelab {
+
+enum class Half { Left, Right };
+
+// The state one half shows (compare.what = Off in it). With the compare view off, both are the state.
+LabState half_state(const LabState& state, Half half);
+
+// The compared parameter's key ("lighting", "material.ks"), or "" for Off; compare.left.KEY is its
+// left value.
+std::string compared_key(Compare what);
+
+// What a half shows of the compared parameter, for its caption: "Blinn-Phong, α′ = 32", "α = 8",
+// "M⁻ᵀ", "clip space".
+std::string half_caption(const LabState& state, Half half);
+
+}  // namespace shadelab
