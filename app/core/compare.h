@@ -12,6 +12,8 @@ namespace shadelab {
 
 enum class Half { Left, Right };
 
+constexpr int kComparisons = int(Compare::Ks) + 1;  // the values of Compare, Off included
+
 // The state one half shows (compare.what = Off in it). With the compare view off, both are the state.
 LabState half_state(const LabState& state, Half half);
 

@@ -256,7 +256,7 @@ static Param left_value(const std::vector<Param>& table, const std::string& key,
 static std::vector<Param> compare_params(const std::vector<Param>& table) {
     using S = LabState;
     std::vector<std::string> words;
-    for (int i = 0; i <= int(Compare::Ks); ++i) words.push_back(i == 0 ? "off" : compared_key(Compare(i)));
+    for (int i = 0; i < kComparisons; ++i) words.push_back(i == 0 ? "off" : compared_key(Compare(i)));
     const auto left = [](S& s) -> CompareSide& { return s.compare.left; };
     return {
         one_of<Compare>("compare",

@@ -45,7 +45,7 @@ TEST(Compare, LightingComparesTheModelsWithTheirOwnExponents) {
 }
 
 TEST(Compare, EveryComparisonHasItsKeyAndALeftValueThatDiffersByDefault) {
-    for (int i = 1; i <= int(Compare::Ks); ++i) {
+    for (int i = 1; i < kComparisons; ++i) {
         LabState s;
         const std::string key = compared_key(Compare(i));
         ASSERT_FALSE(apply_assignment(s, "compare=" + key)) << key;

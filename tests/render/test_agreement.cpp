@@ -227,7 +227,7 @@ TEST_P(CompareAgreement, EachHalfMatchesItsOwnCpuReference) {
 
 std::vector<CompareCombination> compare_combinations() {
     std::vector<CompareCombination> all;
-    for (int what = 1; what <= int(Compare::Ks); ++what)
+    for (int what = 1; what < kComparisons; ++what)
         for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong}) all.push_back({Compare(what), sh});
     return all;
 }

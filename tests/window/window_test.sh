@@ -4,7 +4,8 @@
 # server and GLFW: a drag on empty space orbits the camera, a click on the sphere picks it, a key
 # switches the shading, Ctrl+Q quits and the state is saved; (3) a lesson: arrow and page keys
 # change steps, progress is saved, and the next session resumes where the student left off; (4) F12
-# saves a picture of the window's size into the XDG pictures folder. Every
+# saves a picture of the window's size into the XDG pictures folder; (5) the compare view: parity,
+# the D key and a drag of its divider. Every
 # step waits on a condition (the window's pixels on the X server's screen, the progress file), for
 # a bounded time; none sleeps.
 # Usage: window_test.sh SHADELAB_EXE COMPARE_EXE WORK_DIR
@@ -161,3 +162,33 @@ size=$(od -An -tu4 --endian=big -j16 -N8 "$picture" | xargs)
 [[ $size == "1000 700" ]] || fail "F12's picture is $size, not the window's 1000 700"
 grep -qF "Saved $picture (1000x700)" "$work/export.log" || fail "shadelab did not say where F12 saved: $(cat "$work/export.log")"
 echo "export: F12 saved $(basename "$picture") (1000x700) into the XDG pictures folder"
+
+# --- 5. the compare view: the window equals `render --ui`; D turns it on, its divider drags ------
+parity compare-lighting "${state[@]}" --set compare=lighting --set compare.left.blinn_exponent=128
+timeout 60 "$shadelab" --size 1000x700 --set background=1,0,1 --set normal_transform=model \
+    --save-state "$work/compare.state" &
+app=$!
+window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+xdotool windowmove --sync "$window" 0 0
+xdotool windowfocus --sync "$window"
+wait_for 60 pixel_is 5 5 $magenta
+# The divider halves the 620-pixel view: x 310, drawn from the top of the view to its bottom.
+pixel_is 310 650 $magenta || fail "a divider is drawn before D"
+xdotool key d
+wait_for 30 pixel_is_not 310 650 $magenta
+# A press on the divider drags it (within its grip, 8 pixels, even if the press is read a move late).
+xdotool mousemove 310 650 mousedown 1
+xdotool mousemove 316 650
+wait_for 30 pixel_is_not 317 650 $magenta
+for x in 340 370 400; do
+    xdotool mousemove "$x" 650
+    wait_for 30 pixel_is_not "$x" 650 $magenta
+done
+xdotool mouseup 1
+all_events_read
+xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
+wait $app || fail "shadelab exited with status $? after the compare view"
+grep -qx 'compare=normal_transform' "$work/compare.state" || fail "D did not turn on the normal transforms' comparison"
+divider=$(sed -n 's/^compare.divider=//p' "$work/compare.state")
+awk -v d="$divider" 'BEGIN { exit !(d > 0.62 && d < 0.67) }' || fail "the divider went to $divider, not 400/620"
+echo "compare: window and headless agree, D turned the compare view on, the divider was dragged to $divider"
