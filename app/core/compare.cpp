@@ -50,8 +50,8 @@ std::string compared_key(Compare what) {
 
 static const char* shading_name(Shading shading) {
     switch (shading) {
-        case Shading::Flat: return "flat";
-        case Shading::Gouraud: return "Gouraud";
+        case Shading::Flat: return "flat shading";
+        case Shading::Gouraud: return "Gouraud shading";
         case Shading::Phong: return "Phong shading";
     }
     return "";

@@ -347,6 +347,23 @@ std::vector<std::string> compared_keys(Compare what) {
     return {compared_key(what)};
 }
 
+// The label of a compared parameter's widget, as its own group words it.
+const char* compared_label(const std::string& key) {
+    static const std::pair<const char*, const char*> labels[] = {{"shading", "Shading"},
+                                                                 {"lighting", "Lighting"},
+                                                                 {"exponent", "α (Phong)"},
+                                                                 {"blinn_exponent", "α′ (Blinn-Phong)"},
+                                                                 {"viewer", "Viewer"},
+                                                                 {"space", "Space"},
+                                                                 {"normal_transform", "Normals by"},
+                                                                 {"material.ka", "ka"},
+                                                                 {"material.kd", "kd"},
+                                                                 {"material.ks", "ks"}};
+    for (const auto& [name, label] : labels)
+        if (key == name) return label;
+    return key.c_str();
+}
+
 void compare_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "compare", "Halves differ in");
     if (s.compare.what == Compare::Off) {
@@ -363,7 +380,7 @@ void compare_group(LabState& s, PanelState& panel) {
         ImGui::TextDisabled("%s", heading);
         for (const std::string& key : compared_keys(s.compare.what)) {
             const std::string name = prefix + key;
-            param_widget(s, panel, name.c_str(), find_param(key)->name.c_str());
+            param_widget(s, panel, name.c_str(), compared_label(key));
         }
     }
 }
