@@ -1,6 +1,7 @@
 #include "cli/check_lesson_command.h"
 
 #include "cli/exit_codes.h"
+#include "core/compare.h"
 #include "core/mesh_loading.h"
 #include "lessons/claims.h"
 #include "core/message_text.h"
@@ -48,8 +49,12 @@ public:
                     std::to_string(claims.front().column) + ": the claims of step " + std::to_string(step + 1) +
                     " cannot be judged: " + mesh.errors.front()};
         const bool gpu = std::any_of(claims.begin(), claims.end(), [](const Claim& c) { return needs_gpu(c); });
-        const Readout readout = gpu && gl_lab() ? drawn_readout(state, *mesh.mesh)
-                                                : readout_at_pick(state, *mesh.mesh, kClaimViewSize);
+        const Readout readout = gpu && gl_lab()
+                                    ? drawn_readout(state, *mesh.mesh)
+                                    : readout_at_pick(
+                                          half_state(state, half_at(state, state.pick.position, kClaimViewSize)),
+                                          *mesh.mesh,
+                                          kClaimViewSize);  // the pick's half in a compare view
         std::vector<std::string> lines;
         for (const Claim& claim : claims) {
             if (needs_gpu(claim) && !lab_) {

@@ -1,8 +1,10 @@
 #include "core/compare.h"
 
+#include "core/camera_control.h"
 #include "core/lighting.h"
 #include "core/params.h"
 #include "core/spaces.h"
+#include "core/transforms.h"
 
 namespace shadelab {
 
@@ -29,6 +31,17 @@ LabState half_state(const LabState& state, Half half) {
         case Compare::Ks: s.material.ks = left.ks; break;
     }
     return s;
+}
+
+Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size) {
+    if (state.compare.what == Compare::Off) return Half::Right;
+    const float aspect = float(view_size.x) / float(view_size.y);
+    const Camera camera = viewing_camera(state, aspect);
+    const glm::vec4 clip = projection_matrix(camera, aspect) * view_matrix(camera) * model_matrix(state) *
+                           glm::vec4(object_point, 1.0f);
+    if (clip.w <= 0.0f) return Half::Right;  // behind the eye: drawn in neither
+    const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(view_size.x);
+    return x < state.compare.divider * float(view_size.x) ? Half::Left : Half::Right;
 }
 
 std::string compared_key(Compare what) {

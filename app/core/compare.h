@@ -17,6 +17,12 @@ constexpr int kComparisons = int(Compare::Ks) + 1;  // the values of Compare, Of
 // The state one half shows (compare.what = Off in it). With the compare view off, both are the state.
 LabState half_state(const LabState& state, Half half);
 
+// The half a point of the model (object coordinates) is drawn in, in a view of view_size seen
+// from the state's camera: where the pick's readout comes from without a drawn frame (check-lesson).
+// The window's lens, which widens the view about its centre, can only move a point near an
+// off-centre divider across it; the window decides on the frame it draws.
+Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
+
 // The compared parameter's key ("lighting", "material.ks"), or "" for Off; compare.left.KEY is its
 // left value.
 std::string compared_key(Compare what);

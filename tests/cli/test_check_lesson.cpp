@@ -58,6 +58,13 @@ TEST_F(CliTest, CheckLessonReportsEachFalseClaimWithItsPlaceAndValue) {
                      lesson + ":24:1: claim readout.n_dot_l <= 1 is false: it is undefined (nothing picked)");
 }
 
+// In a compare view the readout a claim is judged against is that of the half the pick is in.
+TEST_F(CliTest, CheckLessonJudgesAClaimInThePicksHalfOfACompareView) {
+    const auto r = shadelab({"check-lesson", kClaims + "compare_claims.toml"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(": ok, 2 steps, 2 claims"), std::string::npos) << r.out;
+}
+
 TEST_F(CliTest, CheckLessonJudgesTheGpuPixelWithGl) {
     const auto r = shadelab({"check-lesson", kClaims + "gpu_claims.toml"});
     EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -74,3 +74,18 @@ TEST(Compare, TheSplitViewsOldKeysSayWhatTheyAreNow) {
               "compare: 'split' is not accepted: expected one of off, shading, lighting, viewer, space, "
               "normal_transform, exponent, blinn_exponent, material.ka, material.kd, material.ks");
 }
+
+TEST(Compare, APointIsInTheHalfItIsDrawnIn) {
+    LabState s;
+    const glm::ivec2 view{400, 300};
+    const glm::vec3 left_point{-0.5f, 0.0f, 0.8f}, right_point{0.5f, 0.0f, 0.8f};
+    EXPECT_EQ(half_at(s, left_point, view), Half::Right) << "without the compare view all is the right half";
+    s.compare.what = Compare::Lighting;
+    EXPECT_EQ(half_at(s, left_point, view), Half::Left);
+    EXPECT_EQ(half_at(s, right_point, view), Half::Right);
+    s.compare.divider = 0.9f;  // x = 0.5 is drawn left of 0.9 of the width
+    EXPECT_EQ(half_at(s, right_point, view), Half::Left);
+    s.rotate = {0, 180, 0};  // turned about y: the point at x = -0.5 comes to the right
+    s.compare.divider = 0.5f;
+    EXPECT_EQ(half_at(s, left_point, view), Half::Right);
+}
