@@ -33,7 +33,8 @@ LabState busy_state() {
     s.material.color = {0.1f, 0.9f, 0.3f};
     s.camera.eye = {1.5f, 2.0f, 2.5f};
     s.camera.fov = 30.0f;
-    s.show.heatmap = s.show.split = s.show.normals = true;
+    s.show.heatmap = s.show.normals = true;
+    s.compare.what = Compare::NormalTransform;
     s.show.gizmos = false;
     s.mistake.no_renormalize = true;
     s.pick = Pick{true, {0.125f, 0.75f, 0.5f}};
