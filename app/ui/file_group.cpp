@@ -65,7 +65,9 @@ void obj_file_choices(LabState& s, UiState& ui) {
             choices.push_back(f);
     if (choices.empty()) return;
     ImGui::SetNextItemWidth(-FLT_MIN);
-    if (!ImGui::BeginCombo("##obj files", "an OBJ file beside the lesson or recent")) return;
+    const bool open = ImGui::BeginCombo("##obj files", "choose an OBJ file");  // short: it fits at UI scale 2
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the OBJ files beside the lesson, and the recent ones");
+    if (!open) return;
     for (std::size_t i = 0; i < choices.size(); ++i) {
         const std::string label = choices[i].filename().string() + "##obj" + std::to_string(i);
         if (ImGui::Selectable(label.c_str(), s.mesh == choices[i].string())) open_file(choices[i], s, files, {});
