@@ -252,14 +252,14 @@ static Param left_value(const std::vector<Param>& table, const std::string& key,
     return p;
 }
 
-// compare, compare.divider, then compare.left.* in the order of the parameters they stand for.
+// compare.what, compare.divider, then compare.left.* in the order of the parameters they stand for.
 static std::vector<Param> compare_params(const std::vector<Param>& table) {
     using S = LabState;
     std::vector<std::string> words;
     for (int i = 0; i < kComparisons; ++i) words.push_back(i == 0 ? "off" : compared_key(Compare(i)));
     const auto left = [](S& s) -> CompareSide& { return s.compare.left; };
     return {
-        one_of<Compare>("compare",
+        one_of<Compare>("compare.what",
                         "compare view: the left half takes this parameter from compare.left.*, the right half is the "
                         "state as it is (lighting: with both exponents)",
                         std::move(words), [](S& s) -> Compare& { return s.compare.what; }),
@@ -385,7 +385,8 @@ std::vector<std::string> param_names() {
 
 std::optional<std::string> renamed_key(std::string_view name) {
     if (name == "show.split")
-        return "the split view is one case of the compare view now: compare=normal_transform, with M⁻ᵀ on the left "
+        return "the split view is one case of the compare view now: compare.what=normal_transform, with M⁻ᵀ on the "
+               "left "
                "(compare.left.normal_transform) and normal_transform on the right";
     if (name == "show.split_position") return "it is compare.divider now";
     for (const char* field : {"position", "attach", "color"})

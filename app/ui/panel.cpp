@@ -368,7 +368,7 @@ const char* compared_label(const std::string& key) {
 }
 
 void compare_group(LabState& s, PanelState& panel) {
-    param_widget(s, panel, "compare", "Halves differ in");
+    param_widget(s, panel, "compare.what", "Halves differ in");
     if (s.compare.what == Compare::Off) {
         note_text("Pick a parameter: the left half gets its own value of it, the right half keeps the lab's. D "
                   "turns the last comparison on and off.");

@@ -32,7 +32,7 @@ TEST(Compare, TheLeftHalfTakesOnlyTheComparedParameter) {
 
 TEST(Compare, LightingComparesTheModelsWithTheirOwnExponents) {
     LabState s;
-    ASSERT_TRUE(!apply_assignment(s, "compare=lighting"));
+    ASSERT_TRUE(!apply_assignment(s, "compare.what=lighting"));
     ASSERT_TRUE(!apply_assignment(s, "compare.left.lighting=blinn-phong"));
     ASSERT_TRUE(!apply_assignment(s, "compare.left.blinn_exponent=128"));
     ASSERT_TRUE(!apply_assignment(s, "exponent=32"));
@@ -48,7 +48,7 @@ TEST(Compare, EveryComparisonHasItsKeyAndALeftValueThatDiffersByDefault) {
     for (int i = 1; i < kComparisons; ++i) {
         LabState s;
         const std::string key = compared_key(Compare(i));
-        ASSERT_FALSE(apply_assignment(s, "compare=" + key)) << key;
+        ASSERT_FALSE(apply_assignment(s, "compare.what=" + key)) << key;
         EXPECT_EQ(s.compare.what, Compare(i));
         const Param* left = find_param("compare.left." + key);
         ASSERT_TRUE(left) << key;
@@ -64,14 +64,15 @@ TEST(Compare, EveryComparisonHasItsKeyAndALeftValueThatDiffersByDefault) {
 
 TEST(Compare, TheSplitViewsOldKeysSayWhatTheyAreNow) {
     LabState s;
-    EXPECT_EQ(apply_assignment(s, "show.split=on").value(),
-              "unknown key 'show.split' (the split view is one case of the compare view now: "
-              "compare=normal_transform, with M⁻ᵀ on the left (compare.left.normal_transform) and normal_transform "
-              "on the right)");
+    EXPECT_EQ(
+        apply_assignment(s, "show.split=on").value(),
+        "unknown key 'show.split' (the split view is one case of the compare view now: "
+        "compare.what=normal_transform, with M⁻ᵀ on the left (compare.left.normal_transform) and normal_transform "
+        "on the right)");
     EXPECT_EQ(apply_assignment(s, "show.split_position=0.3").value(),
               "unknown key 'show.split_position' (it is compare.divider now)");
-    EXPECT_EQ(apply_assignment(s, "compare=split").value(),
-              "compare: 'split' is not accepted: expected one of off, shading, lighting, viewer, space, "
+    EXPECT_EQ(apply_assignment(s, "compare.what=split").value(),
+              "compare.what: 'split' is not accepted: expected one of off, shading, lighting, viewer, space, "
               "normal_transform, exponent, blinn_exponent, material.ka, material.kd, material.ks");
 }
 

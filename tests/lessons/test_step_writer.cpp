@@ -34,7 +34,8 @@ LabState busy_state() {
     s.camera.eye = {1.5f, 2.0f, 2.5f};
     s.camera.fov = 30.0f;
     s.show.heatmap = s.show.normals = true;
-    s.compare.what = Compare::NormalTransform;
+    s.compare.what = Compare::Lighting;  // with a left value: TOML must take compare.what and compare.left.* together
+    s.compare.left.exponent = 12.0f;
     s.show.gizmos = false;
     s.mistake.no_renormalize = true;
     s.pick = Pick{true, {0.125f, 0.75f, 0.5f}};

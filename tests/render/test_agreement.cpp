@@ -236,7 +236,7 @@ std::string compare_name(const ::testing::TestParamInfo<CompareCombination>& inf
     LabState s;
     s.compare.what = info.param.what;
     s.shading = info.param.shading;
-    std::string name = find_param("compare")->format(s) + "_" + find_param("shading")->format(s);
+    std::string name = find_param("compare.what")->format(s) + "_" + find_param("shading")->format(s);
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;

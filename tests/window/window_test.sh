@@ -135,7 +135,7 @@ grep -qF "Saved $picture (1000x700)" "$work/export.log" || fail "shadelab did no
 echo "export: F12 saved $(basename "$picture") (1000x700) into the XDG pictures folder"
 
 # --- 5. the compare view: the window equals `render --ui`; D turns it on, its divider drags ------
-parity compare-lighting "${state[@]}" --set compare=lighting --set compare.left.blinn_exponent=128
+parity compare-lighting "${state[@]}" --set compare.what=lighting --set compare.left.blinn_exponent=128
 timeout 60 "$shadelab" --size 1000x700 --set background=1,0,1 --set normal_transform=model \
     --save-state "$work/compare.state" &
 app=$!
@@ -159,7 +159,7 @@ xdotool mouseup 1
 all_events_read
 xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab exited with status $? after the compare view"
-grep -qx 'compare=normal_transform' "$work/compare.state" || fail "D did not turn on the normal transforms' comparison"
+grep -qx 'compare.what=normal_transform' "$work/compare.state" || fail "D did not turn on the normal transforms' comparison"
 divider=$(sed -n 's/^compare.divider=//p' "$work/compare.state")
 awk -v d="$divider" 'BEGIN { exit !(d > 0.62 && d < 0.67) }' || fail "the divider went to $divider, not 400/620"
 echo "compare: window and headless agree, D turned the compare view on, the divider was dragged to $divider"
