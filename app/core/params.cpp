@@ -386,9 +386,10 @@ std::vector<std::string> param_names() {
 std::optional<std::string> renamed_key(std::string_view name) {
     if (name == "show.split")
         return "the split view is one case of the compare view now: compare.what=normal_transform, with M⁻ᵀ on the "
-               "left "
-               "(compare.left.normal_transform) and normal_transform on the right";
+               "left (compare.left.normal_transform) and normal_transform on the right";
     if (name == "show.split_position") return "it is compare.divider now";
+    if (name == "compare")
+        return "the compare view's keys all start with compare.: compare.what picks what the halves differ in";
     for (const char* field : {"position", "attach", "color"})
         if (name == std::string("light.") + field)
             return "the lights are numbered since there can be " + std::to_string(kMaxLights) + ": it is light1." +

@@ -74,6 +74,9 @@ TEST(Compare, TheSplitViewsOldKeysSayWhatTheyAreNow) {
     EXPECT_EQ(apply_assignment(s, "compare.what=split").value(),
               "compare.what: 'split' is not accepted: expected one of off, shading, lighting, viewer, space, "
               "normal_transform, exponent, blinn_exponent, material.ka, material.kd, material.ks");
+    EXPECT_EQ(apply_assignment(s, "compare=lighting").value(),
+              "unknown key 'compare' (the compare view's keys all start with compare.: compare.what picks what the "
+              "halves differ in)");
 }
 
 TEST(Compare, APointIsInTheHalfItIsDrawnIn) {
