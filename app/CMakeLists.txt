@@ -34,7 +34,8 @@ set(CORE_SOURCES
   core/teapot.cpp
   core/teapot_patches.cpp
   core/transforms.cpp
-  core/undo_history.cpp)
+  core/undo_history.cpp
+  core/xdg_paths.cpp)
 add_library(shadelab_core STATIC ${CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -2,9 +2,9 @@
 
 #include "core/atomic_file.h"
 #include "core/read_file.h"
+#include "core/xdg_paths.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <sstream>
 
 namespace shadelab {
@@ -16,16 +16,11 @@ constexpr InputKind kRecentFilesList{"the list of recent files", kMiB};
 }
 
 std::optional<fs::path> recent_files_path(std::string_view xdg_state_home, std::string_view home) {
-    const fs::path xdg(xdg_state_home);
-    if (xdg.is_absolute()) return xdg / "shadelab" / "recent-files";
-    if (home.empty()) return std::nullopt;
-    return fs::path(home) / ".local" / "state" / "shadelab" / "recent-files";
+    return xdg_file(xdg_state_home, home, ".local/state", "recent-files");
 }
 
 std::optional<fs::path> default_recent_files_path() {
-    const char* xdg = std::getenv("XDG_STATE_HOME");
-    const char* home = std::getenv("HOME");
-    return recent_files_path(xdg ? xdg : "", home ? home : "");
+    return xdg_file_from_environment("XDG_STATE_HOME", ".local/state", "recent-files");
 }
 
 RecentFiles read_recent_files(const fs::path& list_file) {

@@ -3,10 +3,10 @@
 #include "core/atomic_file.h"
 #include "core/message_text.h"
 #include "core/read_file.h"
+#include "core/xdg_paths.h"
 #include "lessons/toml_input.h"
 
 #include <ctime>
-#include <cstdlib>
 #include <sstream>
 
 namespace shadelab {
@@ -147,16 +147,11 @@ std::string lesson_key(const fs::path& lesson_file) {
 }
 
 std::optional<fs::path> progress_file(std::string_view xdg_data_home, std::string_view home) {
-    const fs::path xdg(xdg_data_home);
-    if (xdg.is_absolute()) return xdg / "shadelab" / "progress.toml";
-    if (home.empty()) return std::nullopt;
-    return fs::path(home) / ".local" / "share" / "shadelab" / "progress.toml";
+    return xdg_file(xdg_data_home, home, ".local/share", "progress.toml");
 }
 
 std::optional<fs::path> default_progress_file() {
-    const char* xdg = std::getenv("XDG_DATA_HOME");
-    const char* home = std::getenv("HOME");
-    return progress_file(xdg ? xdg : "", home ? home : "");
+    return xdg_file_from_environment("XDG_DATA_HOME", ".local/share", "progress.toml");
 }
 
 ProgressLoadResult load_progress(const fs::path& file) {
