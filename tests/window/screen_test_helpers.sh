@@ -21,7 +21,7 @@ poll() {
 wait_for() {
     local seconds=$1
     shift
-    poll "$seconds" "$@" || fail "waited ${seconds} s for: $*"
+    poll "$seconds" "$@" || fail "line ${BASH_LINENO[0]}: waited ${seconds} s for: $*"
 }
 
 source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
