@@ -1,4 +1,4 @@
-# Sourced by the tests that watch the window's pixels under Xvfb (window_test.sh, undo_test.sh),
+# Sourced by the tests that watch the window's pixels under Xvfb (window_test.sh, reload_test.sh),
 # with $work set: fail, poll and wait_for; start_xvfb (xvfb.sh); and, once Xvfb runs, read_screen
 # for pixel X Y, pixel_is and pixel_is_not.
 
