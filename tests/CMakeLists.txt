@@ -139,6 +139,10 @@ add_test(NAME presenter_under_xvfb
           ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
 set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
+add_test(NAME undo_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/undo_test.sh $<TARGET_FILE:shadelab>
+          ${CMAKE_CURRENT_BINARY_DIR}/undo-output)
+set_tests_properties(undo_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 add_test(NAME reload_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/reload_test.sh $<TARGET_FILE:shadelab>
           ${CMAKE_CURRENT_BINARY_DIR}/reload-output)

@@ -121,6 +121,9 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     caption_changes(before_input, state, ui);  // a key changed a mode
     const Camera after_input = state.camera;
     if (side_pane) side_pane->update(state, ui);
+    // The input was read against the layout on screen; a key (Tab, L) or a step may have shown or
+    // hidden a panel since, and this frame is drawn for the new one (not a frame late).
+    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
     ui.step_request = 0;
     if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
     remember_camera(state, ui);

@@ -2,6 +2,7 @@
 // why; a pick made on the screen stays glued to the surface when the model changes.
 #include "core/transforms.h"
 #include "platform/headless_lab.h"
+#include "ui/keys.h"
 
 #include <gtest/gtest.h>
 
@@ -68,4 +69,23 @@ TEST(LabView, AZeroScaleWarnsAndTheReadoutStaysFinite) {
                             info.readout.sample.color.x, info.readout.sample.n.x})
             EXPECT_TRUE(std::isfinite(value));
     }
+}
+
+// The frame in which Tab hides or shows the panel is laid out for it already: drawn a frame late,
+// the view and the panel overlapped for one frame (and the undo test under Xvfb read that frame).
+TEST(LabView, TheFrameOfTabIsLaidOutWithoutOrWithThePanel) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    LabState state;
+    lab->view().ui.show_panel = true;
+    lab->settled_frame(state);
+    const int with_panel = lab->view().info().view.size.x;
+    ASSERT_LT(with_panel, 400);
+    lab->view().ui.keys_pressed.push_back({keys::kTab, false, false});
+    lab->frame(state);
+    EXPECT_FALSE(lab->view().ui.show_panel);
+    EXPECT_EQ(lab->view().info().view.size.x, 400);
+    lab->view().ui.keys_pressed.push_back({keys::kTab, false, false});
+    lab->frame(state);
+    EXPECT_EQ(lab->view().info().view.size.x, with_panel);
 }
