@@ -57,7 +57,8 @@ private:
 };
 
 int new_lesson(const NewLessonOptions& options) {
-    if (auto error = write_file_atomically(options.file, new_lesson_toml(options.title))) {
+    // Keep: a file made since the check above is not overwritten either.
+    if (auto error = write_file_atomically(options.file, new_lesson_toml(options.title), IfExists::Keep)) {
         std::cerr << "shadelab new-lesson: " << escape_controls(*error) << "\n";
         return kExitBadInput;
     }

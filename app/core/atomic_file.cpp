@@ -113,11 +113,12 @@ std::optional<std::string> unwritable_name(const fs::path& file) {
     return std::nullopt;
 }
 
-std::optional<std::string> write_file_atomically(const fs::path& requested, std::string_view contents) {
+std::optional<std::string> write_file_atomically(const fs::path& requested, std::string_view contents,
+                                                 IfExists if_exists) {
     // A symbolic link is written through, as a shell would: its target is replaced, the link stays.
     fs::path file = requested;
     std::error_code error_code;
-    if (fs::is_symlink(requested, error_code)) {
+    if (if_exists == IfExists::Replace && fs::is_symlink(requested, error_code)) {
         file = fs::weakly_canonical(fs::absolute(requested), error_code);
         if (error_code) return name_of(requested) + ": cannot write: " + error_code.message();
     }
@@ -142,11 +143,10 @@ std::optional<std::string> write_file_atomically(const fs::path& requested, std:
     if (!write_all(fd, contents)) fail("write");
     else if (::fsync(fd) != 0) fail("flush to disk");
     if (::close(fd) != 0) fail("close");
-    if (!failed && ::rename(temp.c_str(), file.c_str()) != 0) fail("replace");
-    if (failed) {
-        ::unlink(temp.c_str());
-        return failure(file, failed, error);
-    }
+    if (!failed && if_exists == IfExists::Replace && ::rename(temp.c_str(), file.c_str()) != 0) fail("replace");
+    if (!failed && if_exists == IfExists::Keep && ::link(temp.c_str(), file.c_str()) != 0) fail("create");
+    if (failed || if_exists == IfExists::Keep) ::unlink(temp.c_str());  // linked: the file has it now
+    if (failed) return failure(file, failed, error);
     if (!sync_folder(folder)) return failure(file, "flush its folder to disk", errno);
     return std::nullopt;
 }

@@ -17,11 +17,17 @@
 
 namespace shadelab {
 
+// What a write does where a file already is: replace it, or keep it and fail ("FILE: cannot write
+// (create): File exists"). Keep is decided by link(2), atomically: nothing made between a check and
+// the write can be overwritten.
+enum class IfExists { Replace, Keep };
+
 // nullopt on success, else "FILE: cannot write (STEP): reason" (the old file is then as it was, unless
 // only the final folder flush failed), "FILE: cannot write: it is a character device, not a regular
 // file (...)" or "FILE: cannot write: the folder F does not exist" (or "F is not a folder"). The
 // new file gets the permissions of any new file (0666 less the umask).
-std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents);
+std::optional<std::string> write_file_atomically(const std::filesystem::path& file, std::string_view contents,
+                                                 IfExists if_exists = IfExists::Replace);
 
 // Removes the temporary files of earlier writes of file whose writer process no longer exists
 // (killed mid-write). A live writer's is left alone, and so is one whose PID was since reused,

@@ -34,6 +34,22 @@ TEST(AtomicFile, WritesANewFileAndReplacesARegularOne) {
     EXPECT_EQ(file_names_in(folder.path()), std::vector<std::string>{"a.txt"});
 }
 
+// Keep (new-lesson): a new name is written, a file already there, or a link to one, is kept as it
+// was, and no temporary file is left either way.
+TEST(AtomicFile, KeepWritesANewFileButNeverOneThatExists) {
+    TempFolder folder;
+    const fs::path file = folder.path() / "a.txt", link = folder.path() / "b.txt";
+    EXPECT_EQ(write_file_atomically(file, "one", IfExists::Keep), std::nullopt);
+    EXPECT_EQ(contents(file), "one");
+    const auto refused = write_file_atomically(file, "two", IfExists::Keep);
+    ASSERT_TRUE(refused);
+    EXPECT_NE(refused->find("cannot write (create): File exists"), std::string::npos) << *refused;
+    fs::create_symlink(file, link);
+    EXPECT_TRUE(write_file_atomically(link, "three", IfExists::Keep));
+    EXPECT_EQ(contents(file), "one");
+    EXPECT_EQ(file_names_in(folder.path()), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
 TEST(AtomicFile, ADeviceNodeIsRefusedAndStaysADevice) {
     TempFolder folder;
     const fs::path node = folder.path() / "null.png";
