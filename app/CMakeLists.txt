@@ -18,6 +18,7 @@ set(CORE_SOURCES
   core/lobe.cpp
   core/mesh.cpp
   core/mesh_loading.cpp
+  core/normal_map.cpp
   core/message_text.cpp
   core/obj_loader.cpp
   core/output_files.cpp
@@ -48,6 +49,7 @@ set(RENDER_SOURCES
   render/gpu_mesh.cpp
   render/multisample_target.cpp
   render/offscreen_framebuffer.cpp
+  render/normal_map_texture.cpp
   render/overlay_renderer.cpp
   render/renderer.cpp
   render/shader_defines.cpp

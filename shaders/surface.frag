@@ -1,6 +1,7 @@
 #version 330 core
 // Colours the lit surface: the flat or Gouraud colour as it comes, or Phong shading per pixel;
-// with HEATMAP defined, the angle between the normal in use and the correct one instead.
+// with HEATMAP defined, the angle between the normal in use and the correct one instead. With
+// NORMAL_MAP the normal comes from the map; with TANGENT_SPACE l and v come in tangent coordinates.
 #include "lighting.glsl"
 
 #if SHADING == SHADING_FLAT
@@ -11,6 +12,26 @@ in vec3 v_color;
 in vec3 v_position;
 in vec3 v_normal;
 uniform bool u_renormalize;
+#endif
+#ifdef NORMAL_MAP
+in vec2 v_texcoord;
+uniform sampler2D u_normal_map;  // bilinear, repeat: app/render/normal_map_texture.h
+uniform float u_map_strength;
+uniform float u_map_tiling;
+uniform bool u_map_without_tbn;  // the classic mistake: the map's normal as if in the lighting space
+
+// As app/core/normal_map.cpp's mapped_normal: the tilt scaled by the strength, made unit.
+vec3 mapped_normal() {
+    vec3 m = texture(u_normal_map, v_texcoord * u_map_tiling).xyz;
+    return safe_normalize(vec3(m.xy * u_map_strength, m.z));
+}
+#endif
+#ifdef TANGENT_SPACE
+in vec3 v_light_tangent[LIGHTS];
+in vec3 v_view_tangent;
+#elif defined(NORMAL_MAP)
+in vec3 v_tangent;
+in vec3 v_bitangent;
 #endif
 
 out vec4 frag_color;
@@ -40,8 +61,24 @@ void main() {
 }
 #else
 void main() {
-#if SHADING == SHADING_PHONG
-    vec3 n = u_renormalize ? safe_normalize(v_normal) : v_normal;
+#if SHADING == SHADING_PHONG && defined(TANGENT_SPACE)
+#ifdef NORMAL_MAP
+    vec3 n = mapped_normal();
+#else
+    vec3 n = vec3(0.0, 0.0, 1.0);
+#endif
+    vec3 v = safe_normalize(v_view_tangent);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < LIGHTS; ++i) sum += light_share(n, safe_normalize(v_light_tangent[i]), v, u_light_color[i]);
+    vec3 color = clamp(sum, 0.0, 1.0);
+#elif SHADING == SHADING_PHONG
+#ifdef NORMAL_MAP
+    vec3 m = mapped_normal();
+    vec3 normal = u_map_without_tbn ? m : v_tangent * m.x + v_bitangent * m.y + v_normal * m.z;
+#else
+    vec3 normal = v_normal;
+#endif
+    vec3 n = u_renormalize ? safe_normalize(normal) : normal;
     vec3 color = lighting(n, v_position, view_vector(v_position));
 #else
     vec3 color = v_color;

@@ -36,6 +36,7 @@ shadelab_test_binary(core_tests core
     test_lighting.cpp
     test_lobe.cpp
     test_mesh.cpp
+    test_normal_map.cpp
     test_message_text.cpp
     test_obj_loader.cpp
     test_output_files.cpp
@@ -81,6 +82,7 @@ shadelab_test_binary(cli_tests cli
     test_lesson_options.cpp
     test_messages.cpp
     test_new_lesson.cpp
+    test_normal_map_files.cpp
     test_obj_errors.cpp
     test_options.cpp
     test_record.cpp

@@ -11,7 +11,7 @@ namespace shadelab {
 enum class Shading { Flat, Gouraud, Phong };
 enum class Lighting { Phong, BlinnPhong };
 enum class Viewer { Infinite, Local };
-enum class Space { Object, World, Eye, Clip };
+enum class Space { Object, World, Eye, Clip, Tangent };
 enum class NormalTransform { InverseTranspose, Model, Cofactor };
 enum class LightAttach { World, Object, Camera };
 enum class LightType { Point, Directional };
@@ -74,7 +74,18 @@ struct Overlays {
 struct Mistakes {
     bool unnormalized_halfway = false;  // h = (l + v) / 2 instead of normalised
     bool no_renormalize = false;        // normal used as the normal matrix and the interpolation leave it
+    bool map_without_tbn = false;       // the normal map's normal used as if it were in the lighting space
     bool operator==(const Mistakes&) const = default;
+};
+
+// A normal map (core/normal_map.h): per pixel, the normal in the tangent frame (T, B, N) of the
+// surface, read from an image at the texture coordinates (u, v) times tiling; strength scales its
+// tilt (x and y) before it is made unit again: 0 gives the mesh's own normal, 1 the map as it is.
+struct NormalMapSettings {
+    std::string source = "none";  // none, a built-in map (bumps, bricks, waves) or a path to a PNG
+    float strength = 1.0f;
+    float tiling = 4.0f;  // how many times the map repeats across the texture's unit square
+    bool operator==(const NormalMapSettings&) const = default;
 };
 
 // A picked point, kept in object coordinates so it stays glued to the surface.
@@ -134,6 +145,7 @@ struct LabState {
     int selected_light = 1;  // 1-based: the light whose l, r, h the gizmos and the readout show
     std::array<Light, kMaxLights> lights = kDefaultLights;
     Material material;
+    NormalMapSettings normal_map;
     Camera camera;
     glm::vec3 background{0.12f, 0.13f, 0.15f};
 

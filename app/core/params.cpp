@@ -3,6 +3,7 @@
 
 #include "core/compare.h"
 #include "core/mesh.h"
+#include "core/normal_map.h"
 #include "core/message_text.h"
 #include "core/overloaded.h"
 
@@ -108,7 +109,8 @@ std::string Param::type_name() const {
         case ParamType::Int: return "integer";
         case ParamType::Vec3: return "x,y,z";
         case ParamType::Color: return "r,g,b";
-        case ParamType::Mesh: return "text";
+        case ParamType::Mesh:
+        case ParamType::NormalMap: return "text";
     }
     return "";
 }
@@ -123,6 +125,7 @@ std::string Param::accepted() const {
         case ParamType::Vec3: return "three numbers x,y,z, each in " + format_range(min, max);
         case ParamType::Color: return "three numbers r,g,b, each in " + format_range(min, max);
         case ParamType::Mesh: return comma_list(builtin_mesh_names()) + " or a path to an .obj file";
+        case ParamType::NormalMap: return comma_list(builtin_normal_map_names()) + " or a path to a .png normal map";
     }
     return "";
 }
@@ -293,8 +296,8 @@ static std::vector<Param> make_params() {
              [](S& s) -> bool& { return s.blinn_match; }),
         one_of<Viewer>("viewer", "infinite: one v = −look for the frame; local: v = (e − p)/‖e − p‖",
                        {"infinite", "local"}, [](S& s) -> Viewer& { return s.viewer; }),
-        one_of<Space>("space", "coordinate system the lighting is computed in", {"object", "world", "eye", "clip"},
-                      [](S& s) -> Space& { return s.space; }),
+        one_of<Space>("space", "coordinate system the lighting is computed in",
+                      {"object", "world", "eye", "clip", "tangent"}, [](S& s) -> Space& { return s.space; }),
         one_of<NormalTransform>(
             "normal_transform",
             "how normals are transformed: inverse-transpose (correct), model (the classic bug), cofactor",
@@ -325,6 +328,17 @@ static std::vector<Param> make_params() {
         number("material.ka", "ambient coefficient ka", 0, 1, [](S& s) -> float& { return s.material.ka; }),
         number("material.kd", "diffuse coefficient kd", 0, 1, [](S& s) -> float& { return s.material.kd; }),
         number("material.ks", "specular coefficient ks", 0, 1, [](S& s) -> float& { return s.material.ks; }),
+        Param{"normal_map",
+              ParamType::NormalMap,
+              "per-pixel normals from a map in the tangent frame T, B, N (Phong shading; the mesh needs uv)",
+              {},
+              0,
+              0,
+              MeshAccess([](S& s) -> std::string& { return s.normal_map.source; })},
+        number("normal_map.strength", "how far the map tilts the normal: 0 none, 1 as the map has it", 0, 4,
+               [](S& s) -> float& { return s.normal_map.strength; }),
+        number("normal_map.tiling", "how many times the map repeats across the texture's unit square (u and v)", 0.25f,
+               64, [](S& s) -> float& { return s.normal_map.tiling; }),
         vec3("camera.eye", "camera position e in world coordinates", -100, 100,
              [](S& s) -> glm::vec3& { return s.camera.eye; }),
         vec3("camera.target", "point the camera looks at", -100, 100,
@@ -360,6 +374,9 @@ static std::vector<Param> make_params() {
         flag("mistake.no_renormalize",
              "classic mistake: the normal is never renormalised (not after the normal matrix, not per pixel)",
              [](S& s) -> bool& { return s.mistake.no_renormalize; }),
+        flag("mistake.map_without_tbn",
+             "classic mistake: the normal map's normal is used as if it were already in the lighting space (no TBN)",
+             [](S& s) -> bool& { return s.mistake.map_without_tbn; }),
     };
     for (Param& p : rest) table.push_back(std::move(p));
     for (Param& p : compare_params(table)) table.push_back(std::move(p));

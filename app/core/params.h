@@ -13,8 +13,9 @@
 
 namespace shadelab {
 
-// Enum: one of a list of words (an enum of LabState); Mesh: a built-in mesh name or an OBJ path.
-enum class ParamType { Enum, Bool, Float, Int, Vec3, Color, Mesh };
+// Enum: one of a list of words (an enum of LabState); Mesh: a built-in mesh name or an OBJ path;
+// NormalMap: a built-in normal map's name or a PNG path (both read through a MeshAccess: text).
+enum class ParamType { Enum, Bool, Float, Int, Vec3, Color, Mesh, NormalMap };
 
 struct EnumAccess {
     std::function<int(const LabState&)> get;

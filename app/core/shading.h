@@ -5,7 +5,11 @@
 //   gouraud: lit at each corner with the vertex normal, colours clamped, then interpolated
 //   phong:   position and normal interpolated, normal renormalised, lit at the point
 //            (with mistake.no_renormalize: the transformed normals interpolated and used as they
-//            are, so a scale in the normal matrix and the interpolation both change their length)
+//            are, so a scale in the normal matrix and the interpolation both change their length);
+//            with a normal map (core/normal_map.h), n = T m.x + B m.y + N m.z, T, B, N taken into the
+//            space by the normal matrix and interpolated, m the map's normal at the point's (u, v);
+//            in tangent space, l and v moved into each corner's frame (eye_tangent_frame),
+//            interpolated and made unit, and n = m (or (0,0,1) without a map)
 #pragma once
 #include "core/lighting.h"
 #include "core/mesh.h"
@@ -34,6 +38,10 @@ SurfaceSample shade_surface(const LabState& state, const LightingFrame& frame, c
 
 // The point of a triangle at barycentric coordinates, in object coordinates.
 glm::vec3 surface_point(const Mesh& mesh, std::size_t triangle, glm::vec3 barycentric);
+
+// A vertex's frame [T B N] in eye space (the frame of space=tangent): N by the normal matrix, T by
+// VM and made perpendicular to N (Gram-Schmidt), B = s N x T. Precondition: mesh.has_tangent_frame().
+glm::mat3 eye_tangent_frame(const LightingFrame& frame, const Mesh& mesh, std::size_t vertex);
 
 // The light and view vectors at a point of the space (v from the frame's viewer model).
 glm::vec3 light_vector(const FrameLight& light, glm::vec3 position);

@@ -17,12 +17,13 @@ int SpaceCost::frame_total() const { return total(per_frame); }
 static CostItem light_cost(Space space, LightAttach light, const std::string& name) {
     const bool native = (space == Space::Object && light == LightAttach::Object) ||
                         (space == Space::World && light == LightAttach::World) ||
-                        (space == Space::Eye && light == LightAttach::Camera);
+                        ((space == Space::Eye || space == Space::Tangent) && light == LightAttach::Camera);
     if (native) return {name + " given in this space", 0};
     switch (space) {
         case Space::Object: return {name + "_m = M^-1 " + name, 1};
         case Space::World: return {name + "_w = M " + name + " or V^-1 " + name, 1};
-        case Space::Eye: return {name + "_e = V " + name + "_w or VM " + name + "_m", 1};
+        case Space::Eye:
+        case Space::Tangent: return {name + "_e = V " + name + "_w or VM " + name + "_m", 1};
         case Space::Clip: return {name + "_c = P V " + name + "_w", 1};
     }
     return {"", 0};
@@ -33,7 +34,9 @@ static CostItem viewer_cost(Space space, Viewer viewer) {
     switch (space) {
         case Space::Object: return local ? CostItem{"e_m = (VM)^-1 [0,0,0,1]", 1} : CostItem{"v_m = M^-1 (-look)", 1};
         case Space::World: return local ? CostItem{"e_w = V^-1 [0,0,0,1]", 1} : CostItem{"v_w = V^-1 [0,0,1,0]", 1};
-        case Space::Eye: return local ? CostItem{"e_e = 0: the eye is the origin", 0} : CostItem{"v_e = (0,0,1)", 0};
+        case Space::Eye:
+        case Space::Tangent:
+            return local ? CostItem{"e_e = 0: the eye is the origin", 0} : CostItem{"v_e = (0,0,1)", 0};
         case Space::Clip: return {"v_c = (0,0,-1): the eye is at infinity", 0};
     }
     return {"", 0};
@@ -55,8 +58,24 @@ SpaceCost space_cost(const LabState& state) {
         case Space::Clip:
             c.per_vertex = {{"p_c = PVM p_m (also gl_Position)", 1}, {"n_c = N n_m (N: the normal matrix of PVM)", 1}};
             break;
+        case Space::Tangent:
+            // Eye space's three, the tangent, then l and v into the frame (B = s n x T is a cross
+            // product, no matrix).
+            c.per_vertex = {{"p_e = VM p_m", 1},
+                            {"gl_Position = P p_e", 1},
+                            {"n_e = N n_m (N: the normal matrix of VM)", 1},
+                            {"T_e = VM T_m", 1}};
+            break;
     }
     const int lights = std::clamp(state.light_count, 1, kMaxLights);
+    if (space == Space::Tangent) {
+        for (int i = 0; i < lights; ++i)
+            c.per_vertex.push_back(
+                {lights == 1 ? "l_t = [T B n]^T l_e"
+                             : "l" + std::to_string(i + 1) + "_t = [T B n]^T l" + std::to_string(i + 1) + "_e",
+                 1});
+        c.per_vertex.push_back({"v_t = [T B n]^T v_e", 1});
+    }
     for (int i = 0; i < lights; ++i) {
         const std::string name = lights == 1 ? "L" : "L" + std::to_string(i + 1);
         c.per_frame.push_back(light_cost(space, state.lights[std::size_t(i)].attach, name));

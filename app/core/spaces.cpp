@@ -14,6 +14,7 @@ const char* space_name(Space space) {
         case Space::World: return "world";
         case Space::Eye: return "eye";
         case Space::Clip: return "clip";
+        case Space::Tangent: return "tangent";
     }
     return "";
 }
@@ -80,6 +81,7 @@ LightingFrame make_lighting_frame(const LabState& state, float aspect) {
             f.view_dir = -look;
             break;
         case Space::Eye:
+        case Space::Tangent:  // from eye space, each vertex's T, B, N take l and v on (core/shading.h)
             to_space_matrix = view * model;
             f.eye = glm::vec3(0.0f);
             f.view_dir = glm::vec3(0.0f, 0.0f, 1.0f);

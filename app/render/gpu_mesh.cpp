@@ -10,6 +10,8 @@ namespace {
 struct SmoothVertex {
     glm::vec3 position;
     glm::vec3 normal;
+    glm::vec2 texcoord;  // (0, 0) and
+    glm::vec4 tangent;   // (0, 0, 0, 0) for a mesh without a tangent frame (never read then)
 };
 
 struct FlatVertex {
@@ -18,9 +20,9 @@ struct FlatVertex {
     glm::vec3 centroid;
 };
 
-void attribute(GLuint index, GLsizei stride, std::size_t offset) {
+void attribute(GLuint index, GLsizei stride, std::size_t offset, GLint components = 3) {
     glEnableVertexAttribArray(index);
-    glVertexAttribPointer(index, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+    glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
 }
 
 template <class Vertex>
@@ -34,7 +36,10 @@ void upload(GLenum target, GLuint buffer, const std::vector<Vertex>& data) {
 GpuMesh::GpuMesh(const Mesh& mesh) {
     std::vector<SmoothVertex> smooth;
     smooth.reserve(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) smooth.push_back({mesh.positions[i], mesh.normals[i]});
+    const bool framed = mesh.has_tangent_frame();
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        smooth.push_back({mesh.positions[i], mesh.normals[i], framed ? mesh.texcoords[i] : glm::vec2(0.0f),
+                          framed ? mesh.tangents[i] : glm::vec4(0.0f)});
     std::vector<FlatVertex> flat;
     flat.reserve(mesh.triangles.size() * 3);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -53,6 +58,8 @@ GpuMesh::GpuMesh(const Mesh& mesh) {
     upload(GL_ELEMENT_ARRAY_BUFFER, buffers_[1], mesh.triangles);
     attribute(0, sizeof(SmoothVertex), offsetof(SmoothVertex, position));
     attribute(1, sizeof(SmoothVertex), offsetof(SmoothVertex, normal));
+    attribute(3, sizeof(SmoothVertex), offsetof(SmoothVertex, texcoord), 2);
+    attribute(4, sizeof(SmoothVertex), offsetof(SmoothVertex, tangent), 4);
 
     glGenVertexArrays(1, &flat_vertex_array_);
     glBindVertexArray(flat_vertex_array_);

@@ -16,7 +16,8 @@ public:
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    // Attributes: 0 position, 1 normal (the face normal for flat shading), 2 triangle centroid.
+    // Attributes: 0 position, 1 normal (the face normal for flat shading), 2 triangle centroid (flat),
+    // 3 texture coordinates and 4 tangent (T, s) (Gouraud and Phong).
     void draw(Shading shading) const;
 
 private:

@@ -24,7 +24,9 @@ ShaderProgram& Renderer::surface_program(const Variant& variant) {
     if (!program) {
         const std::string defines = "#define SHADING " + std::to_string(int(variant.shading)) + "\n" +
                                     "#define LIGHTS " + std::to_string(variant.lights) + "\n" +
-                                    (variant.coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "");
+                                    (variant.coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "") +
+                                    (variant.normal_map ? "#define NORMAL_MAP 1\n" : "") +
+                                    (variant.tangent_space ? "#define TANGENT_SPACE 1\n" : "");
         program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
     }
     return *program;
@@ -32,6 +34,7 @@ ShaderProgram& Renderer::surface_program(const Variant& variant) {
 
 void Renderer::set_mesh(const Mesh& mesh) {
     mesh_ = std::make_unique<GpuMesh>(mesh);
+    mesh_has_tangent_frame_ = mesh.has_tangent_frame();
     closed_mesh_radius_ = is_closed_outward(mesh) ? std::optional(mesh.bounding_radius()) : std::nullopt;
 }
 
@@ -83,8 +86,20 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     glDisable(GL_BLEND);
     const LightingFrame frame = make_lighting_frame(state, viewport.aspect());
     const int lights = coloring == Coloring::Lit ? int(frame.lights.size()) : 1;  // the heatmap lights nothing
-    ShaderProgram& surface = surface_program({state.shading, coloring, lights});
+    const NormalMapping mapping = coloring == Coloring::Lit ? normal_mapping(state, mesh_has_tangent_frame_)
+                                                            : NormalMapping{};
+    ShaderProgram& surface = surface_program(
+        {state.shading, coloring, lights, mapping.map != nullptr, mapping.tangent_space});
     surface.use();
+    if (mapping.map) {
+        if (!normal_map_ || normal_map_->map() != mapping.map.get())
+            normal_map_ = std::make_unique<NormalMapTexture>(mapping.map);
+        normal_map_->bind(GL_TEXTURE0);
+        surface.set("u_normal_map", 0);
+        surface.set("u_map_strength", state.normal_map.strength);
+        surface.set("u_map_tiling", state.normal_map.tiling);
+        surface.set("u_map_without_tbn", mapping.without_tbn);
+    }
     surface.set("u_model_view_projection", model_view_projection);
     surface.set("u_renormalize", !state.mistake.no_renormalize);
     if (coloring == Coloring::Heatmap) {

@@ -5,6 +5,7 @@
 #include "core/lab_state.h"
 #include "core/spaces.h"
 #include "render/gpu_mesh.h"
+#include "render/normal_map_texture.h"
 #include "render/shader_program.h"
 
 #include <map>
@@ -55,7 +56,9 @@ private:
     struct Variant {
         Shading shading;
         Coloring coloring;
-        int lights;  // how many shine: the shaders' LIGHTS
+        int lights;                  // how many shine: the shaders' LIGHTS
+        bool normal_map = false;     // NORMAL_MAP: the normal from the map, per pixel
+        bool tangent_space = false;  // TANGENT_SPACE: l and v moved into T, B, N per vertex
         auto operator<=>(const Variant&) const = default;
     };
     // One program per variant, compiled when first needed.
@@ -68,7 +71,9 @@ private:
     std::filesystem::path shader_directory_;
     std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
-    std::optional<float> closed_mesh_radius_;  // the mesh's bounding radius when back faces may be culled
+    bool mesh_has_tangent_frame_ = false;
+    std::unique_ptr<NormalMapTexture> normal_map_;  // the last map drawn with, kept until another is
+    std::optional<float> closed_mesh_radius_;       // the mesh's bounding radius when back faces may be culled
 };
 
 }  // namespace shadelab

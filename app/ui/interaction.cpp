@@ -43,7 +43,10 @@ void handle_keys(LabState& s, UiState& ui) {
     if (pressed(keys::digit('3'))) s.shading = Shading::Phong;
     if (pressed(keys::letter('b'))) next_word(s, "lighting");
     if (pressed(keys::letter('v'))) next_word(s, "viewer");
-    if (pressed(keys::letter('s'))) next_word(s, "space");
+    if (pressed(keys::letter('s'))) {  // object, world, eye, clip: the spaces lessons 07 and 08 step through
+        next_word(s, "space");
+        if (s.space == Space::Tangent) next_word(s, "space");  // picked in the panel (it needs a map to show)
+    }
     if (pressed(keys::letter('n'))) next_word(s, "normal_transform");
     if (pressed(keys::letter('h'))) s.show.heatmap = !s.show.heatmap;
     if (s.compare.what != Compare::Off) ui.last_compare = s.compare.what;

@@ -3,6 +3,7 @@
 #include "core/camera_control.h"
 #include "core/framing.h"
 #include "core/mesh_loading.h"
+#include "core/normal_map.h"
 #include "core/transforms.h"
 #include "ui/gizmos.h"
 #include "ui/heatmap_legend.h"
@@ -131,6 +132,8 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     const auto look_at_pick = [&] {
         half = half_state(state, info_.pick_half);
         info_.warnings = make_lighting_frame(half, info_.view.aspect()).warnings;
+        for (std::string& problem : normal_map_errors(half, mesh_))  // the surface is drawn without them
+            info_.warnings.push_back(std::move(problem));
         update_readout(state);
         gizmos = build_gizmos(half, info_, mesh_);
     };

@@ -60,7 +60,7 @@ namespace {
 
 // The normal matrix of the space, named after the matrix it is made from: "(VM)⁻ᵀ", "cof(VM)", ...
 std::string in_use_name(const LabState& s, Space space, bool singular) {
-    const std::string a = space == Space::Eye ? "VM" : "A";  // clip: A = mat3(PVM)
+    const std::string a = space == Space::Eye || space == Space::Tangent ? "VM" : "A";  // clip: A = mat3(PVM)
     switch (s.normal_transform) {
         case NormalTransform::Model: return a;
         case NormalTransform::Cofactor: return "cof(" + a + ")";
@@ -114,8 +114,11 @@ void draw_normal_transform(LabState& s, PanelState& panel, const FrameInfo& info
     const std::string name = in_use_name(s, frame.space, singular);
     matrix_grid(name.c_str(), frame.normal_to_space, fonts, "in use");
     note_text(frame.space == Space::Eye ? "Eye space takes normals by the matrix made from VM, not from M."
-                                        : "Clip space: A = the upper 3×3 of PVM. A projective map has no single 3×3 "
-                                          "normal matrix; this is what a shader that uses PVM's would do.");
+              : frame.space == Space::Tangent
+                  ? "Tangent space builds each vertex's frame in eye space: N by the "
+                    "matrix made from VM, T by VM."
+                  : "Clip space: A = the upper 3×3 of PVM. A projective map has no single 3×3 "
+                    "normal matrix; this is what a shader that uses PVM's would do.");
 }
 
 }  // namespace shadelab

@@ -29,6 +29,7 @@ const char* space_caption(Space s) {
         case Space::World: return "Lighting in world space";
         case Space::Eye: return "Lighting in eye space";
         case Space::Clip: return "Clip space: don't light here";
+        case Space::Tangent: return "Lighting in tangent space";
     }
     return "";
 }

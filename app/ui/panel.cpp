@@ -10,6 +10,7 @@
 #include "core/compare.h"
 #include "core/lighting.h"
 #include "core/mesh.h"
+#include "core/normal_map.h"
 #include "core/space_costs.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <filesystem>
 #include <initializer_list>
 #include <variant>
 
@@ -129,6 +131,10 @@ std::vector<std::string> space_formulas(const LabState& s) {
             return {"p_c = PVM p_m / w", normal("A", "n_c"),
                     "A = the upper 3×3 of PVM: a projective map has no single 3×3 normal matrix", "L_c = PV L_w / w",
                     "v_c = (0,0,−1): the eye is at infinity (both viewers)"};
+        case Space::Tangent:
+            return {"p_e = VM p_m", normal("VM", "n_e"), "T_e = VM T_m made ⟂ n_e, B_e = s n_e × T_e",
+                    "per vertex and light: l_t = [T_e B_e n_e]ᵀ l_e, v_t = [T_e B_e n_e]ᵀ v_e",
+                    "n_t = the normal map's texel as it is ((0,0,1) without a map)"};
     }
     return {};
 }
@@ -145,6 +151,9 @@ const char* space_why(Space space) {
             return "Eye space: the eye is at the origin, so v costs nothing, and a light on the camera "
                    "(flashlight) is free.";
         case Space::Clip: return "Clip space: it looks cheap, but the lighting comes out wrong.";
+        case Space::Tangent:
+            return "Tangent space: each vertex moves l and v into its frame T, B, N, so the normal map's normal "
+                   "is used as it is: no matrix per pixel.";
     }
     return "";
 }
@@ -322,6 +331,26 @@ void mesh_group(LabState& s, UiState& ui, const FrameInfo& info) {
     mesh_error_text(info);
 }
 
+// The map (a built-in one; a PNG is set by its path, with --set or in a lesson), its strength and tiling.
+void normal_map_group(LabState& s, PanelState& panel) {
+    const bool from_file = !is_builtin_normal_map(s.normal_map.source);
+    const std::string shown = from_file ? std::filesystem::path(s.normal_map.source).filename().string()
+                                        : s.normal_map.source;
+    if (ImGui::BeginCombo(fitted_label("Map").c_str(), shown.c_str())) {
+        for (const std::string& name : builtin_normal_map_names())
+            if (ImGui::Selectable(name.c_str(), name == s.normal_map.source)) s.normal_map.source = name;
+        ImGui::EndCombo();
+    }
+    frame_if_highlighted(panel, "normal_map");
+    param_widget(s, panel, "normal_map.strength", "Strength");
+    param_widget(s, panel, "normal_map.tiling", "Tiling");
+    if (s.normal_map.source != "none" && s.shading != Shading::Phong)
+        note_text("The map is read per pixel: it shows with Phong shading.");
+    note_text("Each texel is a normal in the surface's tangent frame: x along T (where u grows), y along B (where v "
+              "grows), z along N. Tangent space lights with it as it is; the other spaces carry it there with T, B, "
+              "N.");
+}
+
 void camera_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "camera.eye", "Eye e");
     param_widget(s, panel, "camera.target", "Target");
@@ -430,6 +459,11 @@ void mistakes_group(LabState& s, PanelState& panel) {
         panel, s.space == Space::Clip, "lighting in clip space",
         "The projection is not a similarity: it distorts angles, so n·l, r·v, n·h and the picture come out wrong.");
     if (in_clip != (s.space == Space::Clip)) s.space = in_clip ? Space::Clip : Space::Eye;
+    s.mistake.map_without_tbn = mistake_switch(
+        panel, s.mistake.map_without_tbn, "normal map without T, B, N",
+        "The map's normal is taken as if it were already in the lighting space: every point of a bumpy sphere is "
+        "lit as if it faced +z, so the shape is lost (with a normal map, outside tangent space).",
+        "mistake.map_without_tbn");
 }
 
 // Radio buttons in a row that wraps where the panel is narrow; chosen is the index of the one on.
@@ -568,6 +602,8 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { light_group(s, ui.panel); }},
         {{"Mesh", {"mesh", "tessellation"}, false},
          [](LabState& s, UiState& ui, const FrameInfo& info, const UiFonts&) { mesh_group(s, ui, info); }},
+        {{"Normal map", {"normal_map", "normal_map.strength", "normal_map.tiling"}, false},
+         [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { normal_map_group(s, ui.panel); }},
         {{"Camera", {"camera.eye", "camera.target", "camera.fov", "camera.near", "camera.far"}, false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { camera_group(s, ui.panel); }},
         {{"Compare view", compare_keys(), false},
@@ -576,7 +612,9 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
           {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap"},
           false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
-        {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},
+        {{"Classic mistakes",
+          {"mistake.unnormalized_halfway", "mistake.no_renormalize", "mistake.map_without_tbn"},
+          false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { mistakes_group(s, ui.panel); }},
         {{"View", {}, false}, [](LabState&, UiState& ui, const FrameInfo&, const UiFonts&) { view_group(ui); }},
         {{"Files", {}, false}, [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { file_group(s, ui); }},

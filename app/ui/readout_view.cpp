@@ -54,6 +54,12 @@ void where(const LabState& state, const Readout& r) {
     if (r.space != state.space) note_text("(object space was asked for, but M is singular: world space is used)");
     if (r.space == Space::Object || r.space == Space::Clip)
         note_text("The arrows in the view are drawn in world space; the numbers below are in this space.");
+    if (r.space == Space::Tangent)
+        note_text(state.shading == Shading::Phong
+                      ? "n, l, v, r, h below are in the tangent frame at the pick: x along T, y along B, z along N "
+                        "(p, L and e in eye space, where the frame is built). The arrows are drawn in world space."
+                      : "Flat and Gouraud shading light with the mesh's own normal, (0,0,1) in tangent space: the "
+                        "numbers below are eye space's.");
 }
 
 void status(const Readout& r) {

@@ -136,7 +136,8 @@ TEST(Params, StateTextReportsFileAndLine) {
     const auto errors = apply_state_text(s, "# a comment\n\nshading=flat  # trailing\nspace=screen\nfoo=1\n",
                                          "my.state");
     ASSERT_EQ(errors.size(), 2u);
-    EXPECT_EQ(errors[0], "my.state:4: space: 'screen' is not accepted: expected one of object, world, eye, clip");
+    EXPECT_EQ(errors[0],
+              "my.state:4: space: 'screen' is not accepted: expected one of object, world, eye, clip, tangent");
     EXPECT_EQ(errors[1], "my.state:5: unknown key 'foo' (see `shadelab params` for the accepted keys)");
     EXPECT_EQ(s.shading, Shading::Flat);
 }

@@ -57,3 +57,25 @@ TEST(SpaceCosts, EachLightIsCountedOnItsOwnAndOnlyTheLightsThatShine) {
     s.light_count = 4;
     EXPECT_EQ(space_cost(s).frame_total(), 3);
 }
+
+// Tangent space pays eye space's three products, T_e = VM T_m, and per vertex one product for each
+// light's l and one for v (app/README.md derives it: 5 + k with k lights); per frame it is eye space.
+TEST(SpaceCosts, TangentSpaceMovesEachLightAndTheViewPerVertex) {
+    LabState s;
+    s.space = Space::Tangent;
+    s.viewer = Viewer::Local;
+    for (int lights = 1; lights <= kMaxLights; ++lights) {
+        s.light_count = lights;
+        const SpaceCost c = space_cost(s);
+        EXPECT_EQ(c.vertex_total(), 5 + lights);
+        EXPECT_EQ(c.per_vertex.size(), std::size_t(4 + lights + 1));
+        LabState eye = s;
+        eye.space = Space::Eye;
+        EXPECT_EQ(c.frame_total(), space_cost(eye).frame_total());
+    }
+    s.light_count = 1;
+    EXPECT_EQ(space_cost(s).per_vertex[4].what, "l_t = [T B n]^T l_e");
+    s.light_count = 2;
+    EXPECT_EQ(space_cost(s).per_vertex[5].what, "l2_t = [T B n]^T l2_e");
+    EXPECT_EQ(space_cost(s).per_vertex.back().what, "v_t = [T B n]^T v_e");
+}

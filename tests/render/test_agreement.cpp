@@ -9,6 +9,10 @@
 // centre lies within a small margin of a triangle edge are skipped: there the ray cast and the
 // rasteriser may pick different triangles, which for flat shading means a different colour.
 //
+// Tangent space (each shading model), and normal maps in all five spaces (with each kind of light,
+// on the sphere, the cube and the torus, and with the mistake of skipping T, B, N): the GPU samples
+// the same texels with a bilinear sampler that core/normal_map's sample_normal_map matches.
+//
 // The compare view (CompareAgreement) draws each half with its own state: every pixel is compared
 // with the CPU reference of the half it lies in, and the halves must differ where they are compared.
 #include "core/compare.h"
@@ -46,6 +50,8 @@ struct Combination {
     bool mistakes = false;  // both classic mistakes on: h = (l+v)/2, normal not renormalised
     Lights lights = Lights::OnePoint;
     const char* mesh = "sphere";
+    const char* normal_map = "none";
+    bool map_without_tbn = false;
 };
 
 void use_lights(LabState& s, Lights lights) {
@@ -72,6 +78,9 @@ LabState state_of(const Combination& c) {
     s.space = c.space;
     s.normal_transform = c.normal_transform;
     s.mistake.unnormalized_halfway = s.mistake.no_renormalize = c.mistakes;
+    s.normal_map.source = c.normal_map;
+    s.normal_map.tiling = 2.0f;  // features a few pixels across at this size, so every filtered texel counts
+    s.mistake.map_without_tbn = c.map_without_tbn;
     s.exponent = 24;
     s.blinn_exponent = 96;
     s.tessellation = 16;  // coarse, so the three shading models really differ
@@ -92,6 +101,8 @@ std::string name_of(const ::testing::TestParamInfo<Combination>& info) {
     if (info.param.lights == Lights::OneDirectional) name += "_directional_light";
     if (info.param.lights == Lights::Four) name += "_four_lights";
     if (s.mesh != "sphere") name += "_" + s.mesh;
+    if (s.normal_map.source != "none") name += "_" + s.normal_map.source;
+    if (s.mistake.map_without_tbn) name += "_without_tbn";
     for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -119,6 +130,24 @@ std::vector<Combination> all_combinations() {
         for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
             all.push_back({sh, Lighting::BlinnPhong, Viewer::Local, Space::Eye, NormalTransform::InverseTranspose,
                            false, Lights::Four, mesh});
+    // Tangent space without a map, with each shading model (flat and Gouraud light as in eye space).
+    for (Shading sh : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+        for (Viewer vi : {Viewer::Infinite, Viewer::Local})
+            all.push_back({sh, Lighting::Phong, vi, Space::Tangent, NormalTransform::InverseTranspose});
+    // Normal maps in every space, with one point light, a directional light and four lights; on the
+    // cube and the torus too; with the mistake of skipping T, B, N.
+    for (const char* map : {"bumps", "bricks", "waves"})
+        for (Space sp : {Space::Object, Space::World, Space::Eye, Space::Clip, Space::Tangent})
+            for (Lights lights : {Lights::OnePoint, Lights::OneDirectional, Lights::Four})
+                all.push_back({Shading::Phong, Lighting::BlinnPhong, Viewer::Local, sp,
+                               NormalTransform::InverseTranspose, false, lights, "sphere", map});
+    for (const char* mesh : {"cube", "torus"})
+        for (Space sp : {Space::Eye, Space::Tangent})
+            all.push_back({Shading::Phong, Lighting::Phong, Viewer::Infinite, sp, NormalTransform::InverseTranspose,
+                           false, Lights::Four, mesh, "bricks"});
+    for (Space sp : {Space::World, Space::Eye})
+        all.push_back({Shading::Phong, Lighting::Phong, Viewer::Local, sp, NormalTransform::Model, false,
+                       Lights::OnePoint, "sphere", "bumps", true});
     return all;
 }
 
@@ -157,6 +186,22 @@ Comparison compare_with_cpu(const Image& image, const Mesh& mesh, const LabState
             ++c.compared;
         }
     return c;
+}
+
+// Draws the compare view s (the mesh uploaded already) and compares each pixel with the CPU reference
+// of the half it lies in; pixels within a pixel of the divider are skipped.
+Comparison draw_and_compare_halves(const LabState& s, const Mesh& mesh) {
+    const LabState left = half_state(s, Half::Left), right = half_state(s, Half::Right);
+    Renderer::clear(s.background, kSize);
+    test::headless_gl(kSize).renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
+    const Image image = Renderer::read_pixels(kSize);
+    const float divider = compare_divider_x(s, Viewport{{0, 0}, kSize});
+    return compare_with_cpu(image, mesh, s, [&](int x) {
+        const float centre = float(x) + 0.5f;
+        if (std::abs(centre - divider) < 1.0f)
+            return std::tuple<const LabState*, const LabState*, bool>(nullptr, nullptr, false);
+        return centre < divider ? std::tuple(&left, &right, true) : std::tuple(&right, &left, false);
+    });
 }
 
 std::string worst_text(const Comparison& c) {
@@ -204,20 +249,10 @@ TEST_P(CompareAgreement, EachHalfMatchesItsOwnCpuReference) {
     auto& gl = test::headless_gl(kSize);
     ASSERT_TRUE(gl.renderer);
     gl.renderer->set_mesh(mesh);
-    const LabState left = half_state(s, Half::Left), right = half_state(s, Half::Right);
     for (const float divider_position : {0.75f, 0.35f}) {
         SCOPED_TRACE("compare.divider=" + std::to_string(divider_position));
         s.compare.divider = divider_position;
-        Renderer::clear(s.background, kSize);
-        gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
-        const Image image = Renderer::read_pixels(kSize);
-        const float divider = compare_divider_x(s, Viewport{{0, 0}, kSize});
-        const Comparison c = compare_with_cpu(image, mesh, s, [&](int x) {
-            const float centre = float(x) + 0.5f;
-            if (std::abs(centre - divider) < 1.0f)
-                return std::tuple<const LabState*, const LabState*, bool>(nullptr, nullptr, false);
-            return centre < divider ? std::tuple(&left, &right, true) : std::tuple(&right, &left, false);
-        });
+        const Comparison c = draw_and_compare_halves(s, mesh);
         EXPECT_GT(c.compared, 300) << "too few pixels compared for the test to mean anything";
         const int differ = divider_position > 0.5f ? c.differ_left : c.differ_right;
         EXPECT_GT(differ, 10) << "the halves hardly differ: the test could not tell them apart";
@@ -243,3 +278,24 @@ std::string compare_name(const ::testing::TestParamInfo<CompareCombination>& inf
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryComparison, CompareAgreement, ::testing::ValuesIn(compare_combinations()), compare_name);
+
+// compare.what=space with tangent space on the left and eye space on the right, with a normal map
+// and four lights: each half matches its own reference. The nonuniform scale makes them differ (the
+// eye-space frame is not orthonormal there, the tangent-space one is).
+TEST(CompareAgreement, TangentSpaceBesideEyeSpaceWithANormalMap) {
+    LabState s = state_of({Shading::Phong, Lighting::Phong, Viewer::Local, Space::Eye,
+                           NormalTransform::InverseTranspose, false, Lights::Four, "sphere", "bumps"});
+    s.scale = {1.6f, 0.6f, 1.0f};
+    s.compare.what = Compare::Space;
+    s.compare.left.space = Space::Tangent;
+    s.compare.divider = 0.5f;
+    const Mesh mesh = make_builtin_mesh(s.mesh, s.tessellation);
+    auto& gl = test::headless_gl(kSize);
+    ASSERT_TRUE(gl.renderer);
+    gl.renderer->set_mesh(mesh);
+    ASSERT_EQ(half_state(s, Half::Left).space, Space::Tangent);
+    const Comparison c = draw_and_compare_halves(s, mesh);
+    EXPECT_GT(c.compared, 300) << "too few pixels compared for the test to mean anything";
+    EXPECT_GT(c.differ_left, 10) << "the halves hardly differ: the test could not tell them apart";
+    EXPECT_LE(c.worst, kTolerance) << worst_text(c);
+}
