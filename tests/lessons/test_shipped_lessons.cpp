@@ -16,5 +16,5 @@ TEST(ShippedLessons, EveryLessonValidates) {
         EXPECT_TRUE(result.lesson) << entry.path();
         for (const std::string& error : result.errors) ADD_FAILURE() << error;
     }
-    EXPECT_GE(lessons, 9) << "the subject takes nine lessons, from the welcome tour to the review quiz";
+    EXPECT_GE(lessons, 10) << "the subject takes ten lessons, from the welcome tour to the review quiz";
 }
