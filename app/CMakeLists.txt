@@ -110,6 +110,7 @@ set(UI_SOURCES
   ui/matrix_view.cpp
   ui/mode_caption.cpp
   ui/panel.cpp
+  ui/panel_cache.cpp
   ui/param_widgets.cpp
   ui/picture_export.cpp
   ui/picture_renderer.cpp

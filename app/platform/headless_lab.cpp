@@ -30,7 +30,7 @@ Image HeadlessLab::frame(LabState& state) {
     io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: frames do not depend on how fast they ran
     imgui_->new_frame();
     view_->frame(state, size, imgui_->fonts());
-    imgui_->render();
+    imgui_->render(view_->panel_backdrop());
     return Renderer::read_pixels(size);
 }
 

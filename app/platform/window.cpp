@@ -172,7 +172,7 @@ void draw_frame(LabWindow& window, ImGuiSession& imgui, LabView& view, LabState&
     const std::vector<KeyPress> presses = window.take_key_presses();
     view.ui.keys_pressed.insert(view.ui.keys_pressed.end(), presses.begin(), presses.end());
     view.frame(state, framebuffer, imgui.fonts());
-    imgui.render();
+    imgui.render(view.panel_backdrop());
 }
 
 void print_frame_rate(int frames, std::chrono::steady_clock::time_point start, glm::ivec2 framebuffer) {

@@ -79,9 +79,9 @@ void ImGuiSession::new_frame() {
     ImGui::NewFrame();
 }
 
-void ImGuiSession::render() {
+void ImGuiSession::render(const PanelBackdrop* backdrop) {
     ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    panel_cache_.render(*ImGui::GetDrawData(), backdrop);
 }
 
 }  // namespace shadelab

@@ -2,6 +2,7 @@
 // lessons use), the style, and the OpenGL3 renderer backend. The platform (window or headless)
 // fills ImGui's IO (display size, time, input) before each new_frame().
 #pragma once
+#include "ui/panel_cache.h"
 #include "ui/theme.h"
 
 #include <imgui.h>
@@ -39,7 +40,9 @@ public:
 
     void make_current() const { ImGui::SetCurrentContext(context_); }
     void new_frame();  // after the platform has set io.DisplaySize, io.DeltaTime and the input
-    void render();     // ImGui::Render and draw it into the current framebuffer
+    // ImGui::Render and draw it into the current framebuffer; with what the frame drew under the
+    // panel (LabView::panel_backdrop), an unchanged panel is copied from its last pixels.
+    void render(const PanelBackdrop* backdrop = nullptr);
 
     const UiFonts& fonts() const { return fonts_; }
     float ui_scale() const { return theme_.ui_scale; }
@@ -48,6 +51,7 @@ private:
     ImGuiContext* context_ = nullptr;
     UiFonts fonts_;
     ThemeInUse theme_;  // found by palette() and switch_theme() through io.UserData
+    PanelCache panel_cache_;
 };
 
 }  // namespace shadelab

@@ -95,7 +95,9 @@ std::optional<glm::vec3> LabView::surface_pixel_at_pick() {
 
 void LabView::draw_view(const LabState& state, const Gizmos& gizmos, GLuint destination) {
     target_.begin(info_.framebuffer_size, ui.antialiasing ? kAntialiasingSamples : 1, destination);
-    Renderer::clear(view_background(state, palette()), info_.framebuffer_size);
+    const glm::vec3 background = view_background(state, palette());
+    Renderer::clear(background, info_.framebuffer_size);
+    backdrop_ = PanelBackdrop{kPanelWindowName, background, info_.view.origin.x + info_.view.size.x};
     renderer_.draw_surface(state, info_.view, info_.viewer);
     info_.readout.gpu_pixel = surface_pixel_at_pick();
     draw_overlay_geometry(info_, gizmos, overlays_);
@@ -165,6 +167,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     const PanelWidths widths = panel_widths(ui, side_pane);
     const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
+    else backdrop_.reset();
     caption_changes(before_panel, state, ui);  // a control changed a mode
     if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
     draw_mode_caption(ui, info_, fonts);

@@ -622,7 +622,7 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
-    ImGui::Begin("ShadeLab", nullptr,
+    ImGui::Begin(kPanelWindowName, nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());

@@ -32,6 +32,9 @@ struct PanelWidths {
 };
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
 
+// The panel's ImGui window.
+constexpr const char* kPanelWindowName = "ShadeLab";
+
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // A side pane docked at the left edge, as tall as the window.

@@ -30,7 +30,7 @@ Image PictureRenderer::render(LabState state, const UiState& ui, SidePane* side_
         io.DeltaTime = 1.0f / 60.0f;
         imgui_.new_frame();
         view_.frame(state, size, imgui_.fonts(), framebuffer_.id());
-        imgui_.render();
+        imgui_.render(view_.panel_backdrop());
     }
     Image image = framebuffer_.read_pixels();
     view_.side_pane = nullptr;
