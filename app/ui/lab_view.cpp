@@ -97,7 +97,7 @@ void LabView::draw_view(const LabState& state, const Gizmos& gizmos, GLuint dest
     target_.begin(info_.framebuffer_size, ui.antialiasing ? kAntialiasingSamples : 1, destination);
     const glm::vec3 background = view_background(state, palette());
     Renderer::clear(background, info_.framebuffer_size);
-    backdrop_ = PanelBackdrop{kPanelWindowName, background, info_.view.origin.x + info_.view.size.x};
+    backdrop_ = PanelBackdrop{background, info_.view.origin.x, info_.view.origin.x + info_.view.size.x};
     renderer_.draw_surface(state, info_.view, info_.viewer);
     info_.readout.gpu_pixel = surface_pixel_at_pick();
     draw_overlay_geometry(info_, gizmos, overlays_);
@@ -167,9 +167,10 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     const PanelWidths widths = panel_widths(ui, side_pane);
     const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
-    else backdrop_.reset();
+    backdrop_.panel = widths.panel > 0.0f ? kPanelWindowName : nullptr;
     caption_changes(before_panel, state, ui);  // a control changed a mode
     if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
+    backdrop_.pane = widths.pane > 0.0f ? kSidePaneWindowName : nullptr;
     draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
     // A drag, or a widget held (a slider), is one step when it ends.

@@ -38,8 +38,8 @@ public:
     SidePane* side_pane = nullptr;  // shown at the left while the panels are (not owned)
     const FrameInfo& info() const { return info_; }
 
-    // What this frame drew under the panel, for ImGuiSession::render; nothing without the panel.
-    const PanelBackdrop* panel_backdrop() const { return backdrop_ ? &*backdrop_ : nullptr; }
+    // What the last frame drew under the panels, for ImGuiSession::render.
+    const PanelBackdrop* panel_backdrop() const { return &backdrop_; }
 
     // The 3D view's rectangle for a framebuffer, between the side pane and the panel when shown.
     Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;
@@ -60,7 +60,7 @@ private:
     std::string mesh_name_;  // what mesh_ was built from
     int mesh_tessellation_ = 0;
     FrameInfo info_;
-    std::optional<PanelBackdrop> backdrop_;
+    PanelBackdrop backdrop_;
 };
 
 }  // namespace shadelab

@@ -537,7 +537,7 @@ void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
-    ImGui::Begin("##side pane", nullptr,
+    ImGui::Begin(kSidePaneWindowName, nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);
     pane.draw(s, ui, info, fonts);

@@ -32,8 +32,9 @@ struct PanelWidths {
 };
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
 
-// The panel's ImGui window.
+// The ImGui windows of the panel and of the side pane.
 constexpr const char* kPanelWindowName = "ShadeLab";
+constexpr const char* kSidePaneWindowName = "##side pane";
 
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 

@@ -91,93 +91,118 @@ void copy_pixels(GLuint from, glm::ivec2 from_origin, GLuint to, glm::ivec2 to_o
 
 }  // namespace
 
-PanelCache::~PanelCache() { release(); }
-
-void PanelCache::release() {
-    glDeleteFramebuffers(1, &framebuffer_);
-    glDeleteRenderbuffers(1, &color_);
-    framebuffer_ = color_ = 0;
-    allocated_ = glm::ivec2(0);
-    key_.clear();
+void PanelCache::Copy::release() {
+    glDeleteFramebuffers(1, &framebuffer);
+    glDeleteRenderbuffers(1, &color);
+    framebuffer = color = 0;
+    allocated = glm::ivec2(0);
+    key.clear();
 }
 
 void PanelCache::render(ImDrawData& data, const PanelBackdrop* backdrop) {
     const int count = data.CmdListsCount;
-    ImGuiWindow* const panel = backdrop ? ImGui::FindWindowByName(backdrop->window) : nullptr;
-    if (!panel) return draw_lists(data, 0, count);
-    // The panel's lists: its window's and its child windows', one run in the draw order.
-    std::vector<const ImDrawList*> own;
-    for (const ImGuiWindow* window : ImGui::GetCurrentContext()->Windows)
-        if (window->RootWindow == panel) own.push_back(window->DrawList);
-    const auto is_own = [&](int i) { return std::find(own.begin(), own.end(), data.CmdLists[i]) != own.end(); };
-    int first = 0;
-    while (first < count && !is_own(first)) ++first;
-    int last = first;
-    while (last < count && is_own(last)) ++last;
-    for (int i = last; i < count; ++i)
-        if (is_own(i)) return draw_lists(data, 0, count);
+    struct Run {
+        int first, last, from, to;  // its lists; the pixel columns it may touch
+        Copy* copy;
+    };
+    std::vector<Run> runs;
+    const auto find_run = [&](const char* name, int from, int to, Copy& copy) {
+        ImGuiWindow* const root = name ? ImGui::FindWindowByName(name) : nullptr;
+        if (!root) return;
+        // Its window's and its child windows' lists, one run in the draw order.
+        std::vector<const ImDrawList*> own;
+        for (const ImGuiWindow* window : ImGui::GetCurrentContext()->Windows)
+            if (window->RootWindow == root) own.push_back(window->DrawList);
+        const auto is_own = [&](int i) { return std::find(own.begin(), own.end(), data.CmdLists[i]) != own.end(); };
+        int first = 0;
+        while (first < count && !is_own(first)) ++first;
+        int last = first;
+        while (last < count && is_own(last)) ++last;
+        for (int i = last; i < count; ++i)
+            if (is_own(i)) return;
+        if (first < last) runs.push_back({first, last, from, to, &copy});
+    };
+    if (backdrop) {
+        const int width = int(data.DisplaySize.x * data.FramebufferScale.x);
+        find_run(backdrop->panel, backdrop->view_end, width, copies_[0]);
+        find_run(backdrop->pane, 0, backdrop->view_begin, copies_[1]);
+    }
+    std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.first < b.first; });
+    int at = 0;
+    for (const Run& run : runs) {
+        draw_lists(data, at, run.first);
+        draw_panel(data, run.first, run.last, run.from, run.to, *backdrop, *run.copy);
+        at = run.last;
+    }
+    draw_lists(data, at, count);
+}
 
+void PanelCache::draw_panel(ImDrawData& data, int first, int last, int from, int to, const PanelBackdrop& backdrop,
+                            Copy& copy) {
     GLint destination = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &destination);
     const glm::ivec2 framebuffer(int(data.DisplaySize.x * data.FramebufferScale.x),
                                  int(data.DisplaySize.y * data.FramebufferScale.y));
-    next_key_.clear();
-    append(next_key_, &destination, 1);
-    append(next_key_, &framebuffer, 1);
-    append(next_key_, &backdrop->background, 1);
-    append(next_key_, &data.DisplayPos, 1);
-    append(next_key_, &data.FramebufferScale, 1);
-    // The panel never draws over the 3D view (its border's antialiased fringe reached a column in).
-    const float view_end = data.DisplayPos.x + float(backdrop->view_end) / data.FramebufferScale.x;
+    std::vector<std::byte>& key = copy.next_key;
+    key.clear();
+    append(key, &destination, 1);
+    append(key, &framebuffer, 1);
+    append(key, &backdrop.background, 1);
+    append(key, &data.DisplayPos, 1);
+    append(key, &data.FramebufferScale, 1);
+    // A panel never draws over the 3D view (a border's antialiased fringe reached a column into it).
+    const float left = data.DisplayPos.x + float(from) / data.FramebufferScale.x,
+                right = data.DisplayPos.x + float(to) / data.FramebufferScale.x;
     Pixels box;
+    bool callback = false;
     for (int i = first; i < last; ++i) {
         ImDrawList& list = *data.CmdLists[i];
         for (ImDrawCmd& cmd : list.CmdBuffer) {
-            cmd.ClipRect.x = std::max(cmd.ClipRect.x, view_end);
-            if (cmd.UserCallback) return draw_lists(data, 0, count);  // it may draw anything
+            cmd.ClipRect.x = std::max(cmd.ClipRect.x, left);
+            cmd.ClipRect.z = std::min(cmd.ClipRect.z, right);
+            callback = callback || cmd.UserCallback;  // it may draw anything
             box.add(scissor(data, cmd, framebuffer.y));
         }
-        append(next_key_, list.VtxBuffer);
-        append(next_key_, list.IdxBuffer);
-        append(next_key_, list.CmdBuffer);
+        append(key, list.VtxBuffer);
+        append(key, list.IdxBuffer);
+        append(key, list.CmdBuffer);
     }
     box = {std::max(box.x0, 0), std::max(box.y0, 0), std::min(box.x1, framebuffer.x), std::min(box.y1, framebuffer.y)};
-    append(next_key_, &box, 1);
-    // Under the box lies only the clear colour: the 3D view ends left of it, no earlier list reaches it.
-    bool alone = !box.empty() && box.x0 >= backdrop->view_end;
+    append(key, &box, 1);
+    // Under the box lies only the clear colour: the 3D view is beside it, no earlier list reaches it.
+    bool alone = !callback && !box.empty() && box.x0 >= from && box.x1 <= to &&
+                 (box.x0 >= backdrop.view_end || box.x1 <= backdrop.view_begin);
     for (int i = 0; i < first && alone; ++i) alone = !vertex_bounds(data, *data.CmdLists[i], framebuffer.y).meets(box);
-    if (!alone) return draw_lists(data, 0, count);
-
-    draw_lists(data, 0, first);
     const glm::ivec2 origin(box.x0, box.y0), size(box.x1 - box.x0, box.y1 - box.y0);
-    if (framebuffer_ && next_key_ == key_) {
-        copy_pixels(framebuffer_, glm::ivec2(0), GLuint(destination), origin, size);
+    if (!alone) {
+        draw_lists(data, first, last);
+    } else if (copy.framebuffer && copy.next_key == copy.key) {
+        copy_pixels(copy.framebuffer, glm::ivec2(0), GLuint(destination), origin, size);
     } else {
         draw_lists(data, first, last);
-        store(GLuint(destination), origin, size);
+        copy.store(GLuint(destination), origin, size);
     }
-    draw_lists(data, last, count);
 }
 
-void PanelCache::store(GLuint destination, glm::ivec2 origin, glm::ivec2 size) {
-    if (!framebuffer_ || size != allocated_) {
+void PanelCache::Copy::store(GLuint destination, glm::ivec2 origin, glm::ivec2 size) {
+    if (!framebuffer || size != allocated) {
         release();
-        glGenRenderbuffers(1, &color_);
-        glBindRenderbuffer(GL_RENDERBUFFER, color_);
+        glGenRenderbuffers(1, &color);
+        glBindRenderbuffer(GL_RENDERBUFFER, color);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
         GLint draw = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
-        glGenFramebuffers(1, &framebuffer_);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
-        glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+        glGenFramebuffers(1, &framebuffer);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+        glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
         const bool complete = glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
         if (!complete) return release();  // the panel is drawn every frame then
-        allocated_ = size;
+        allocated = size;
     }
-    copy_pixels(destination, origin, framebuffer_, glm::ivec2(0), size);
-    std::swap(key_, next_key_);  // both keep their capacity: no allocation per frame
+    copy_pixels(destination, origin, framebuffer, glm::ivec2(0), size);
+    std::swap(key, next_key);  // both keep their capacity: no allocation per frame
 }
 
 }  // namespace shadelab
