@@ -72,7 +72,8 @@ Pixels vertex_bounds(const ImDrawData& data, const ImDrawList& list, int framebu
             int(std::ceil((high.x - off.x) * scale.x)) + 1, int(std::ceil(h - (low.y - off.y) * scale.y)) + 1};
 }
 
-// Blits box of one framebuffer to another at `to`, leaving the bindings and the scissor test as they were.
+// Blits the rectangle at from_origin of `from` to to_origin of `to`, leaving the bindings and the
+// scissor test as they were.
 void copy_pixels(GLuint from, glm::ivec2 from_origin, GLuint to, glm::ivec2 to_origin, glm::ivec2 size) {
     GLint read = 0, draw = 0;
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
