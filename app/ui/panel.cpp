@@ -571,7 +571,7 @@ void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
-    ImGui::Begin("##side pane", nullptr,
+    ImGui::Begin(kSidePaneWindowName, nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);
     pane.draw(s, ui, info, fonts);
@@ -660,7 +660,7 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - width, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
-    ImGui::Begin("ShadeLab", nullptr,
+    ImGui::Begin(kPanelWindowName, nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
     for (const std::string& w : info.warnings) warning_box(sentence(w).c_str());

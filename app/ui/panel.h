@@ -32,6 +32,10 @@ struct PanelWidths {
 };
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
 
+// The ImGui windows of the panel and of the side pane.
+constexpr const char* kPanelWindowName = "ShadeLab";
+constexpr const char* kSidePaneWindowName = "##side pane";
+
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
 // A side pane docked at the left edge, as tall as the window.
