@@ -8,6 +8,7 @@ set(CORE_SOURCES
   core/animation.cpp
   core/atomic_file.cpp
   core/camera_control.cpp
+  core/code_tags.cpp
   core/colormap.cpp
   core/compare.cpp
   core/culling.cpp
@@ -19,6 +20,7 @@ set(CORE_SOURCES
   core/mesh.cpp
   core/mesh_loading.cpp
   core/message_text.cpp
+  core/normal_matrix_code.cpp
   core/obj_loader.cpp
   core/output_files.cpp
   core/params.cpp
@@ -51,6 +53,7 @@ set(RENDER_SOURCES
   render/overlay_renderer.cpp
   render/renderer.cpp
   render/shader_defines.cpp
+  render/shader_listing.cpp
   render/shader_program.cpp
   render/shader_source.cpp)
 add_library(shadelab_render STATIC ${RENDER_SOURCES})
@@ -91,6 +94,8 @@ pkg_check_modules(MD4C_HTML REQUIRED IMPORTED_TARGET md4c-html)
 set(UI_SOURCES
   ui/animation_export.cpp
   ui/axis_ticks.cpp
+  ui/code_pane.cpp
+  ui/code_view.cpp
   ui/file_actions.cpp
   ui/file_group.cpp
   ui/fitted_widgets.cpp

@@ -8,6 +8,9 @@
 // shader loader (app/render/shader_defines.h), before this file; LIGHTS, the number of lights that
 // shine, by the renderer for each program variant (a constant loop bound, so the compiler can
 // unroll the loop, and one light runs the same code as before there were several).
+//
+// A line ending in //@NAME is tagged lighting.glsl:NAME (app/core/code_tags.h): the code pane
+// highlights the branches the state takes, and a lesson step can point at the lines.
 
 uniform int u_lighting_model;
 uniform float u_exponent;            // alpha or alpha', whichever the model uses
@@ -33,28 +36,36 @@ vec3 safe_normalize(vec3 v) {
 
 vec3 to_space(vec3 object_point) {
     vec4 p = u_point_to_space * vec4(object_point, 1.0);
-    if (!u_divide_by_w) return p.xyz;
-    float w = abs(p.w) < 1e-6 ? (p.w < 0.0 ? -1e-6 : 1e-6) : p.w;
-    return p.xyz / w;
+    if (!u_divide_by_w) return p.xyz;                               //@no_divide_by_w
+    float w = abs(p.w) < 1e-6 ? (p.w < 0.0 ? -1e-6 : 1e-6) : p.w;  //@divide_by_w
+    return p.xyz / w;                                               //@divide_by_w
 }
 
 // L - w p: towards a point light (w = 1), the direction itself for a directional one (w = 0).
 vec3 light_vector(int i, vec3 p) { return safe_normalize(u_light_position[i].xyz - u_light_position[i].w * p); }
 
-vec3 view_vector(vec3 p) { return u_local_viewer ? safe_normalize(u_eye - p) : u_view_dir; }
+vec3 view_vector(vec3 p) {
+    return u_local_viewer
+               ? safe_normalize(u_eye - p)  //@local_viewer
+               : u_view_dir;                //@infinite_viewer
+}
 
 // One light's ambient + diffuse + specular, not clamped: the lights add up first.
 vec3 light_share(vec3 n, vec3 l, vec3 v, vec3 light_color) {
     float n_dot_l = dot(n, l);
-    vec3 r = 2.0 * n_dot_l * n - l;
-    vec3 h = u_normalize_halfway ? safe_normalize(l + v) : 0.5 * (l + v);
-    float base = u_lighting_model == LIGHTING_PHONG ? dot(r, v) : dot(n, h);
+    vec3 r = 2.0 * n_dot_l * n - l;                   //@reflection
+    vec3 h = u_normalize_halfway
+                 ? safe_normalize(l + v)  //@halfway
+                 : 0.5 * (l + v);         //@halfway_mistake
+    float base = u_lighting_model == LIGHTING_PHONG
+                     ? dot(r, v)   //@phong
+                     : dot(n, h);  //@blinn_phong
     float specular_factor = pow(max(0.0, base), u_exponent);
 
     vec3 lit = u_material_color * light_color;
-    vec3 ambient = u_ka * lit;
-    vec3 diffuse = u_kd * max(0.0, n_dot_l) * lit;
-    vec3 specular = n_dot_l > 0.0 ? u_ks * specular_factor * light_color : vec3(0.0);
+    vec3 ambient = u_ka * lit;                                                          //@ambient
+    vec3 diffuse = u_kd * max(0.0, n_dot_l) * lit;                                      //@diffuse
+    vec3 specular = n_dot_l > 0.0 ? u_ks * specular_factor * light_color : vec3(0.0);  //@specular
     return ambient + diffuse + specular;
 }
 

@@ -1,6 +1,7 @@
 #version 330 core
 // Colours the lit surface: the flat or Gouraud colour as it comes, or Phong shading per pixel;
 // with HEATMAP defined, the angle between the normal in use and the correct one instead.
+// A line ending in //@NAME is tagged surface.frag:NAME (app/core/code_tags.h).
 #include "lighting.glsl"
 
 #if SHADING == SHADING_FLAT
@@ -41,7 +42,9 @@ void main() {
 #else
 void main() {
 #if SHADING == SHADING_PHONG
-    vec3 n = u_renormalize ? safe_normalize(v_normal) : v_normal;
+    vec3 n = u_renormalize
+                 ? safe_normalize(v_normal)  //@renormalize
+                 : v_normal;                 //@no_renormalize
     vec3 color = lighting(n, v_position, view_vector(v_position));
 #else
     vec3 color = v_color;

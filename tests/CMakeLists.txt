@@ -37,6 +37,7 @@ shadelab_test_binary(core_tests core
     test_lobe.cpp
     test_mesh.cpp
     test_message_text.cpp
+    test_normal_matrix_code.cpp
     test_obj_loader.cpp
     test_output_files.cpp
     test_params.cpp
@@ -53,6 +54,7 @@ shadelab_test_binary(render_tests render
   SOURCES
     test_agreement.cpp
     test_axis_ticks.cpp
+    test_code_listing.cpp
     test_file_actions.cpp
     test_gizmos.cpp
     test_heatmap.cpp
@@ -145,6 +147,11 @@ add_test(NAME reload_under_xvfb
 set_tests_properties(reload_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
+add_test(NAME code_pane_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/code_pane_test.sh $<TARGET_FILE:shadelab>
+          ${CMAKE_CURRENT_BINARY_DIR}/code-pane-output)
+set_tests_properties(code_pane_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+
 add_test(NAME handout_in_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print/handout_print_test.sh $<TARGET_FILE:shadelab>
           ${PROJECT_SOURCE_DIR}/lessons/06-normal-matrix.toml ${CMAKE_CURRENT_BINARY_DIR}/print-output)

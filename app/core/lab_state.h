@@ -67,6 +67,7 @@ struct Overlays {
     bool heatmap = false;        // per pixel, the angle between the normal in use and the correct one
     bool lobe_plot = false;      // specular factor against angle, Phong and Blinn-Phong
     bool observer = false;       // look from the side: lighting keeps camera.eye, which is drawn
+    bool code = false;           // the code pane beside the panel (ui/code_pane.h): the GLSL and C++ that run
     bool operator==(const Overlays&) const = default;
 };
 

@@ -65,11 +65,12 @@ struct Claim {
 // Self-contained: its state is the defaults plus its own assignments, never an earlier step's.
 struct Step {
     std::string title;
-    std::string text;                    // Markdown
-    std::string teacher_notes;           // may be empty
-    std::vector<std::string> highlight;  // parameter names
-    std::optional<glm::vec3> pick;       // object coordinates
-    std::vector<Assignment> state;       // in the order of the file
+    std::string text;                         // Markdown
+    std::string teacher_notes;                // may be empty
+    std::vector<std::string> highlight;       // parameter names
+    std::vector<std::string> code_highlight;  // code.highlight: tags of the code pane's lines (core/code_tags.h)
+    std::optional<glm::vec3> pick;            // object coordinates
+    std::vector<Assignment> state;            // in the order of the file
     std::optional<Check> check;
     std::vector<Claim> claims;  // in the order of the file
     bool operator==(const Step&) const = default;

@@ -1,5 +1,6 @@
 #include "lessons/step_parser.h"
 
+#include "core/code_tags.h"
 #include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/check_parser.h"
@@ -29,6 +30,36 @@ std::vector<std::string> parse_highlight(const toml::node& node, const std::stri
         else names.push_back(name->get());
     }
     return names;
+}
+
+// code.highlight: tags of the code pane's lines (core/code_tags.h).
+std::vector<std::string> parse_code_highlight(const toml::node& node, const std::string& step, ErrorList& errors) {
+    std::vector<std::string> tags;
+    const auto* code = node.as_table();
+    if (!code) {
+        report_type(node, "code", "a table (code.highlight = [...])", "in " + step, errors);
+        return tags;
+    }
+    check_fields(*code, {"highlight"}, "in " + step + " code", errors);
+    const toml::node* highlight = code->get("highlight");
+    if (!highlight) return tags;
+    const auto* list = highlight->as_array();
+    if (!list) {
+        report_type(*highlight, "code.highlight", "a list of code tags", "in " + step, errors);
+        return tags;
+    }
+    for (const toml::node& element : *list) {
+        const auto* tag = element.as_string();
+        if (!tag)
+            errors.add(element.source(),
+                       step + " code.highlight: expected a code tag (got " + type_phrase(element) + ")");
+        else if (!find_code_tag(tag->get()))
+            errors.add(element.source(), step + " code.highlight: unknown code tag " + in_quotes(tag->get()) + " (" +
+                                             key_suggestion(tag->get(), code_tag_names()) +
+                                             "accepted: " + comma_list(code_tag_names()) + ")");
+        else tags.push_back(tag->get());
+    }
+    return tags;
 }
 
 // Also sets scratch's pick, checking its range through the parameter table.
@@ -66,13 +97,14 @@ Step parse_step(const toml::table& table, std::size_t step_number, const std::fi
                 ErrorList& errors) {
     const std::string step = "step " + std::to_string(step_number);
     const std::string where = "in " + step;
-    check_fields(table, {"title", "text", "teacher_notes", "highlight", "pick", "state", "check", "claim"}, where,
-                 errors);
+    check_fields(table, {"title", "text", "teacher_notes", "highlight", "code", "pick", "state", "check", "claim"},
+                 where, errors);
     Step s;
     s.title = string_field(table, "title", true, where, errors).value_or("");
     s.text = string_field(table, "text", true, where, errors).value_or("");
     s.teacher_notes = string_field(table, "teacher_notes", false, where, errors).value_or("");
     if (const toml::node* highlight = table.get("highlight")) s.highlight = parse_highlight(*highlight, step, errors);
+    if (const toml::node* code = table.get("code")) s.code_highlight = parse_code_highlight(*code, step, errors);
 
     LabState scratch;
     if (const toml::node* state = table.get("state")) {

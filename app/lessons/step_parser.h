@@ -1,4 +1,5 @@
-// Reads one [[step]] table: its text fields, highlight (parameter names), pick (three finite
+// Reads one [[step]] table: its text fields, highlight (parameter names), code.highlight (code
+// tags, core/code_tags.h), pick (three finite
 // numbers), state (step_state_parser.h) and check (check_parser.h), and checks the step's state
 // as a whole with core's validate().
 #pragma once

@@ -23,6 +23,14 @@ std::string toml_value(const Param& p, const LabState& state) {
     }
 }
 
+// `key = ["a", "b"]`, or nothing for an empty list.
+std::string toml_list(const std::string& key, const std::vector<std::string>& values) {
+    if (values.empty()) return {};
+    std::string toml = key + " = [";
+    for (std::size_t i = 0; i < values.size(); ++i) toml += (i ? ", " : "") + toml_string(values[i]);
+    return toml + "]\n";
+}
+
 // A picked point is the step's `pick`, not two state keys.
 bool is_pick_key(const LabState& state, const std::string& name) {
     return state.pick.active && (name == "pick.active" || name == "pick.position");
@@ -65,15 +73,12 @@ std::string toml_string(const std::string& text) {
 }
 
 std::string lesson_step_toml(const LabState& lab_state, const std::vector<std::string>& highlight,
+                             const std::vector<std::string>& code_highlight,
                              const std::optional<fs::path>& lesson_file) {
     const LabState state = with_lesson_mesh(lab_state, lesson_file);
     std::string toml =
         "[[step]]\ntitle = \"A view from the lab\"\ntext = \"\"\"\nWhat the student should see here.\n\"\"\"\n";
-    if (!highlight.empty()) {
-        toml += "highlight = [";
-        for (std::size_t i = 0; i < highlight.size(); ++i) toml += (i ? ", " : "") + toml_string(highlight[i]);
-        toml += "]\n";
-    }
+    toml += toml_list("highlight", highlight) + toml_list("code.highlight", code_highlight);
     if (state.pick.active) {
         const glm::vec3 p = state.pick.position;
         toml += "pick = [" + format_float(p.x) + ", " + format_float(p.y) + ", " + format_float(p.z) + "]\n";

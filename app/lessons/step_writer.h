@@ -12,11 +12,13 @@
 
 namespace shadelab {
 
-// One [[step]] table: the title, a text to replace, the highlighted controls, the pick, and in
-// [step.state] every parameter whose value differs from the defaults (the camera and the overlays
-// among them). lesson_file, when given, is where the step goes: an OBJ mesh inside its folder is
-// then written relative to it, as a lesson must name it.
+// One [[step]] table: the title, a text to replace, the highlighted controls, the code pane's
+// highlighted lines (code.highlight, tags of core/code_tags.h), the pick, and in [step.state]
+// every parameter whose value differs from the defaults (the camera and the overlays among them).
+// lesson_file, when given, is where the step goes: an OBJ mesh inside its folder is then written
+// relative to it, as a lesson must name it.
 std::string lesson_step_toml(const LabState& state, const std::vector<std::string>& highlight,
+                             const std::vector<std::string>& code_highlight = {},
                              const std::optional<std::filesystem::path>& lesson_file = std::nullopt);
 
 // A whole lesson: its title and summary, and one step showing the lab's defaults.

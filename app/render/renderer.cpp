@@ -15,18 +15,24 @@ float compare_divider_x(const LabState& state, Viewport viewport) {
     return float(viewport.origin.x) + state.compare.divider * float(viewport.size.x);
 }
 
-Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
-    surface_program({Shading::Phong, Coloring::Lit, 1});  // report shader errors now, not at the first frame
+SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap) {
+    return {state.shading, heatmap, heatmap ? 1 : int(frame.lights.size())};  // the heatmap lights nothing
 }
 
-ShaderProgram& Renderer::surface_program(const Variant& variant) {
+std::string surface_defines(const SurfaceVariant& variant) {
+    return "#define SHADING " + std::to_string(int(variant.shading)) + "\n" + "#define LIGHTS " +
+           std::to_string(variant.lights) + "\n" + (variant.heatmap ? "#define HEATMAP 1\n" : "");
+}
+
+Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
+    surface_program({});  // report shader errors now, not at the first frame
+}
+
+ShaderProgram& Renderer::surface_program(const SurfaceVariant& variant) {
     auto& program = programs_[variant];
-    if (!program) {
-        const std::string defines = "#define SHADING " + std::to_string(int(variant.shading)) + "\n" +
-                                    "#define LIGHTS " + std::to_string(variant.lights) + "\n" +
-                                    (variant.coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "");
-        program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
-    }
+    if (!program)
+        program = std::make_unique<ShaderProgram>(shader_directory_, kSurfaceVertex, kSurfaceFragment,
+                                                  surface_defines(variant));
     return *program;
 }
 
@@ -82,8 +88,7 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     }
     glDisable(GL_BLEND);
     const LightingFrame frame = make_lighting_frame(state, viewport.aspect());
-    const int lights = coloring == Coloring::Lit ? int(frame.lights.size()) : 1;  // the heatmap lights nothing
-    ShaderProgram& surface = surface_program({state.shading, coloring, lights});
+    ShaderProgram& surface = surface_program(surface_variant(state, frame, coloring == Coloring::Heatmap));
     surface.use();
     surface.set("u_model_view_projection", model_view_projection);
     surface.set("u_renormalize", !state.mistake.no_renormalize);

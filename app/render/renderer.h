@@ -24,6 +24,21 @@ struct Viewport {
 // right half begins (core/compare.h).
 float compare_divider_x(const LabState& state, Viewport viewport);
 
+// The program variant that draws a surface: one program is compiled for each.
+struct SurfaceVariant {
+    Shading shading = Shading::Phong;
+    bool heatmap = false;  // coloured by the angle-error heatmap instead of lit
+    int lights = 1;        // how many shine: the shaders' LIGHTS
+    auto operator<=>(const SurfaceVariant&) const = default;
+};
+// The variant that draws a state (frame: its make_lighting_frame).
+SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap);
+// Its "#define ..." lines. The renderer compiles kSurfaceVertex and kSurfaceFragment with them, and
+// the code pane shows load_shader_source(directory, file, surface_defines(variant)): the same text.
+std::string surface_defines(const SurfaceVariant& variant);
+inline constexpr const char* kSurfaceVertex = "surface.vert";
+inline constexpr const char* kSurfaceFragment = "surface.frag";
+
 class Renderer {
 public:
     explicit Renderer(const std::filesystem::path& shader_directory);
@@ -52,21 +67,15 @@ public:
 
 private:
     enum class Coloring { Lit, Heatmap };
-    struct Variant {
-        Shading shading;
-        Coloring coloring;
-        int lights;  // how many shine: the shaders' LIGHTS
-        auto operator<=>(const Variant&) const = default;
-    };
     // One program per variant, compiled when first needed.
-    ShaderProgram& surface_program(const Variant& variant);
+    ShaderProgram& surface_program(const SurfaceVariant& variant);
     // The mesh into viewport: once, or each half of a compare view with its half_state.
     void draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
     // The mesh once, into viewport, with the state's normal transform.
     void draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
 
     std::filesystem::path shader_directory_;
-    std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;
+    std::map<SurfaceVariant, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
     std::optional<float> closed_mesh_radius_;  // the mesh's bounding radius when back faces may be culled
 };

@@ -90,12 +90,13 @@ std::vector<std::filesystem::path> obj_files_beside(const std::filesystem::path&
 }
 
 void append_view_to_lesson(const LabState& state, const std::vector<std::string>& highlight,
-                           const std::filesystem::path& lesson_file, FileSettings& files) {
+                           const std::vector<std::string>& code_highlight, const std::filesystem::path& lesson_file,
+                           FileSettings& files) {
     std::string error;
     const auto text = read_input_file(lesson_file, kLessonFile, error);
     if (!text) return report(files, error, true);
     const std::string appended = *text + (text->empty() || text->back() == '\n' ? "\n" : "\n\n") +
-                                 lesson_step_toml(state, highlight, lesson_file);
+                                 lesson_step_toml(state, highlight, code_highlight, lesson_file);
     const LessonLoadResult check = parse_lesson(appended, lesson_file);
     if (!check.lesson) return report(files, "Not appended: the lesson would not load: " + first_of(check.errors), true);
     if (auto written = write_file_atomically(lesson_file, appended)) return report(files, *written, true);

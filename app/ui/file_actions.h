@@ -31,7 +31,8 @@ std::vector<std::filesystem::path> obj_files_beside(const std::filesystem::path&
 // The view as a lesson step (lessons/step_writer.h), appended to the lesson file: refused, with
 // the message saying why, when the lesson would then not load. The lesson pane reloads it.
 void append_view_to_lesson(const LabState& state, const std::vector<std::string>& highlight,
-                           const std::filesystem::path& lesson_file, FileSettings& files);
+                           const std::vector<std::string>& code_highlight, const std::filesystem::path& lesson_file,
+                           FileSettings& files);
 // The recent files kept at list_file (from an earlier session) become the panel's.
 void load_recent_files(const std::filesystem::path& list_file, FileSettings& files);
 // Puts path first in the recent files and writes their list (when the platform named its place).

@@ -39,7 +39,7 @@ void lesson_step_buttons(const LabState& s, UiState& ui) {
     FileSettings& files = ui.files;
     ImGui::Separator();
     if (ImGui::Button("Copy this view as a lesson step")) {
-        ImGui::SetClipboardText(lesson_step_toml(s, ui.highlight).c_str());
+        ImGui::SetClipboardText(lesson_step_toml(s, ui.highlight, ui.code.highlight).c_str());
         files.message = "Copied the view as a lesson step (TOML) to the clipboard";
         files.failed = false;
     }
@@ -47,7 +47,8 @@ void lesson_step_buttons(const LabState& s, UiState& ui) {
         ImGui::SetTooltip("The state that differs from the defaults, the pick, the camera, the overlays and the "
                           "highlighted controls, as a [[step]] table to paste into a lesson");
     if (files.lesson.empty()) return;
-    if (ImGui::Button("Append this view to the lesson")) append_view_to_lesson(s, ui.highlight, files.lesson, files);
+    if (ImGui::Button("Append this view to the lesson"))
+        append_view_to_lesson(s, ui.highlight, ui.code.highlight, files.lesson, files);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", files.lesson.string().c_str());
 }
 

@@ -49,6 +49,7 @@ void handle_keys(LabState& s, UiState& ui) {
     if (s.compare.what != Compare::Off) ui.last_compare = s.compare.what;
     if (pressed(keys::letter('d'))) s.compare.what = s.compare.what == Compare::Off ? ui.last_compare : Compare::Off;
     if (pressed(keys::letter('o'))) s.show.observer = !s.show.observer;
+    if (pressed(keys::letter('c'))) s.show.code = !s.show.code;
     if (pressed(keys::letter('r'))) {
         s.camera = Camera{};
         ui.framing.follow = true;
@@ -91,6 +92,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"H", "angle-error heatmap"},
         {"D", "compare view on / off (the last comparison; the Compare group picks it)"},
         {"O", "watch from the side: see the eye and where v points"},
+        {"C", "the code behind the picture: the GLSL that runs, term by term, and the C++ normal matrix"},
         {"R", "reset the view"},
         {"→  ←  PgDn  PgUp", "next / previous lesson step (a presenter remote)"},
         {"L", "hide / show the lesson"},

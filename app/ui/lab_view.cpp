@@ -20,11 +20,11 @@
 namespace shadelab {
 
 LabView::LabView(const std::filesystem::path& shader_directory)
-    : renderer_(shader_directory), overlays_(shader_directory) {}
+    : renderer_(shader_directory), code_pane_(shader_directory), overlays_(shader_directory) {}
 
-Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
-    const PanelWidths widths = panel_widths(ui, side_pane);
-    const int panel = int(std::lround(widths.panel * pixels_per_point)),
+Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point, bool code_pane) const {
+    const PanelWidths widths = panel_widths(ui, side_pane, code_pane);
+    const int panel = int(std::lround((widths.panel + widths.code) * pixels_per_point)),
               pane = int(std::lround(widths.pane * pixels_per_point));
     return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
 }
@@ -108,7 +108,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     info_.framebuffer_size = framebuffer_size;
     info_.pixels_per_point = io.DisplaySize.x > 0 ? float(framebuffer_size.x) / io.DisplaySize.x : 1.0f;
     info_.view_scale = design_scale(fonts.text->FontSize) * info_.pixels_per_point;
-    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
+    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point, state.show.code);
     sync_mesh(state);
 
     notice_camera_set(state, ui);
@@ -162,10 +162,13 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     draw_legend(half, info_, fonts);
     if (state.compare.what != Compare::Off) draw_compare_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
-    const PanelWidths widths = panel_widths(ui, side_pane);
+    const PanelWidths widths = panel_widths(ui, side_pane, state.show.code);
     const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
     caption_changes(before_panel, state, ui);  // a control changed a mode
+    if (widths.code > 0.0f)
+        code_pane_.draw(state, ui, info_, fonts, ImGui::GetIO().DisplaySize.x - widths.panel - widths.code,
+                        widths.code);
     if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
     draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);

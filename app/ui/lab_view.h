@@ -7,6 +7,7 @@
 #include "render/multisample_target.h"
 #include "render/overlay_renderer.h"
 #include "render/renderer.h"
+#include "ui/code_pane.h"
 #include "ui/frame_info.h"
 #include "ui/imgui_session.h"
 #include "ui/side_pane.h"
@@ -39,7 +40,8 @@ public:
     const FrameInfo& info() const { return info_; }
 
     // The 3D view's rectangle for a framebuffer, between the side pane and the panel when shown.
-    Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;
+    // code_pane: whether the code pane is shown (state.show.code).
+    Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point, bool code_pane) const;
 
 private:
     void sync_mesh(LabState& state);
@@ -51,6 +53,7 @@ private:
     std::optional<glm::vec3> surface_pixel_at_pick();
 
     Renderer renderer_;
+    CodePane code_pane_;
     OverlayRenderer overlays_;
     MultisampleTarget target_;
     Mesh mesh_;

@@ -200,6 +200,7 @@ void LessonPane::update(LabState& state, UiState& ui) {
 void LessonPane::show_step(UiState& ui) const {
     ui.files.lesson = player_->lesson().source;
     ui.highlight = player_->current().highlight;
+    ui.code.highlight = player_->current().code_highlight;
     ui.task_keys.clear();
     if (const Task* task = player_->current().check ? std::get_if<Task>(&*player_->current().check) : nullptr)
         for (const Requirement& r : task->requirements) ui.task_keys.push_back(r.key);

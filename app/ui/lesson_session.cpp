@@ -6,6 +6,7 @@ LessonSession::LessonSession(LabView& view, Lesson lesson, const LessonOptions& 
     : view_(view), pane_(std::move(lesson), options, state) {
     view_.side_pane = &pane_;
     view_.ui.highlight = player().current().highlight;
+    view_.ui.code.highlight = player().current().code_highlight;
 }
 
 }  // namespace shadelab

@@ -12,7 +12,7 @@
 
 namespace shadelab {
 
-void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, const char* remark) {
+std::array<std::string, 3> matrix_rows(const glm::mat3& m) {
     // The entries as text, row by row (GLM stores columns), right-aligned to the widest one.
     std::string cells[3][3];
     std::size_t widest = 0;
@@ -21,12 +21,17 @@ void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, con
             cells[row][column] = fixed(m[column][row]);
             widest = std::max(widest, cells[row][column].size());
         }
-    std::string lines[3];
+    std::array<std::string, 3> lines;
     for (int row = 0; row < 3; ++row)
         for (int column = 0; column < 3; ++column) {
             const std::string& cell = cells[row][column];
-            lines[row] += (column > 0 ? "  " : "") + std::string(widest - cell.size(), ' ') + cell;
+            lines[std::size_t(row)] += (column > 0 ? "  " : "") + std::string(widest - cell.size(), ' ') + cell;
         }
+    return lines;
+}
+
+void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, const char* remark) {
+    const std::array<std::string, 3> lines = matrix_rows(m);
 
     const float line = fonts.mono->FontSize + 2.0f;
     const float grid_width = fonts.mono->CalcTextSizeA(fonts.mono->FontSize, 1e9f, 0.0f, lines[0].c_str()).x;
@@ -46,7 +51,7 @@ void matrix_grid(const char* name, const glm::mat3& m, const UiFonts& fonts, con
     const float left = top.x + name_width, right = left + 2.0f * gap + grid_width;
     for (int row = 0; row < 3; ++row)
         list->AddText(fonts.mono, fonts.mono->FontSize, ImVec2(left + gap, top.y + 1.0f + float(row) * line), text,
-                      lines[row].c_str());
+                      lines[std::size_t(row)].c_str());
     const ImU32 ink = ImGui::GetColorU32(ImGuiCol_TextDisabled);
     for (const float x : {left, right}) {
         const float tick = x == left ? bracket : -bracket;

@@ -8,7 +8,13 @@
 #include "ui/imgui_session.h"
 #include "ui/ui_state.h"
 
+#include <array>
+#include <string>
+
 namespace shadelab {
+
+// A 3×3 matrix's rows as text: 3 decimals, columns right-aligned (what matrix_grid draws).
+std::array<std::string, 3> matrix_rows(const glm::mat3& m);
 
 // A 3×3 matrix as a bracketed grid (mono font, 3 decimals, columns aligned), its name on the
 // left and an optional remark (e.g. "in use") on the right.

@@ -98,6 +98,7 @@ std::string mode_caption(const LabState& a, const LabState& b) {
     if (x.observer != y.observer)
         changes.push_back(y.observer ? "Watching from the side: the eye is drawn" : "Back to the eye's own view");
     if (x.lobe_plot != y.lobe_plot) changes.push_back(on_off("Specular lobe plot", y.lobe_plot));
+    if (x.code != y.code) changes.push_back(on_off("Code pane", y.code));
     if (a.mistake.unnormalized_halfway != b.mistake.unnormalized_halfway)
         changes.push_back(b.mistake.unnormalized_halfway ? "Mistake: h = ½(l+v), not normalised"
                                                          : "h normalised again");

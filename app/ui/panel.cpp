@@ -14,6 +14,7 @@
 #include "core/spaces.h"
 #include "core/transforms.h"
 #include "ui/animation_export.h"
+#include "ui/code_pane.h"
 #include "ui/file_group.h"
 #include "ui/fitted_widgets.h"
 #include "ui/lobe_plot.h"
@@ -338,6 +339,7 @@ void overlays_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "show.view_vectors", "v hedgehog");
     param_widget(s, panel, "show.observer", "watch from the side (the eye drawn)");
     param_widget(s, panel, "show.heatmap", "angle-error heatmap");
+    param_widget(s, panel, "show.code", "the code behind the picture (C)");
     if (s.show.heatmap)
         note_text("Each pixel coloured by the angle between the normal used and the correct one (M⁻ᵀ): "
                   "dark violet is 0°, yellow 90° or more. All violet when the transform is correct.");
@@ -519,15 +521,17 @@ static float font_growth() {
     return io.Fonts->Fonts.empty() ? 1.0f : design_scale(io.Fonts->Fonts[0]->FontSize);
 }
 
-PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
+PanelWidths panel_widths(const UiState& ui, const SidePane* pane, bool code_pane) {
     const float growth = font_growth();
     PanelWidths w{ui.show_panel ? ui.panel_width * growth : 0.0f,
-                  ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f};
+                  ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f,
+                  ui.show_panel && code_pane ? kCodePaneWidth * growth : 0.0f};
     const float room = kMostOfTheWidthForPanels * ImGui::GetIO().DisplaySize.x;
-    if (room > 0.0f && w.panel + w.pane > room) {  // a small window: both give way, the 3D view stays
-        const float shrink = room / (w.panel + w.pane);
+    if (room > 0.0f && w.panel + w.pane + w.code > room) {  // a small window: all give way, the 3D view stays
+        const float shrink = room / (w.panel + w.pane + w.code);
         w.panel *= shrink;
         w.pane *= shrink;
+        w.code *= shrink;
     }
     return w;
 }
@@ -573,7 +577,8 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
         {{"Compare view", compare_keys(), false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { compare_group(s, ui.panel); }},
         {{"Overlays",
-          {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap"},
+          {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap",
+           "show.code"},
           false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
         {{"Classic mistakes", {"mistake.unnormalized_halfway", "mistake.no_renormalize"}, false},

@@ -29,8 +29,9 @@ bool points_at(const PanelGroup& group, const std::vector<std::string>& highligh
 struct PanelWidths {
     float panel = 0.0f;
     float pane = 0.0f;
+    float code = 0.0f;  // the code pane (ui/code_pane.h), between the 3D view and the panel
 };
-PanelWidths panel_widths(const UiState& ui, const SidePane* pane);
+PanelWidths panel_widths(const UiState& ui, const SidePane* pane, bool code_pane);
 
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 

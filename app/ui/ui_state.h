@@ -84,6 +84,13 @@ struct FileSettings {
     std::vector<std::filesystem::path> models;  // the OBJ files beside it, for the Mesh group
 };
 
+// The code pane (ui/code_pane.h).
+struct CodePaneState {
+    std::vector<std::string> highlight;  // tags a lesson step points at (core/code_tags.h)
+    bool copy_requested = false;         // its Copy button: the pane copies what it shows, then clears it
+    std::string shown;                   // the text the pane drew in the last frame, line by line
+};
+
 struct UiState {
     bool show_panel = true;      // the panels: the controls on the right, a side pane on the left
     bool show_side_pane = true;  // the side pane (the lesson) while the panels are shown
@@ -106,6 +113,7 @@ struct UiState {
     ExportSettings exporting;
     RecordSettings recording;
     FileSettings files;
+    CodePaneState code;
     UndoHistory history;  // Ctrl+Z, Ctrl+Shift+Z: every change to the state, recorded at the end of each frame
 };
 

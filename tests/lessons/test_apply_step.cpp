@@ -69,6 +69,6 @@ TEST(ApplyStep, RejectsStepsPastTheEndAndHandMadeBadAssignments) {
     const Lesson lesson = good_lesson();
     EXPECT_THROW(apply_step(LabState{}, lesson, 3), std::out_of_range);
     Lesson bad;
-    bad.steps.push_back(Step{"S", "x", "", {}, std::nullopt, {{"exponent", "0"}}, std::nullopt, {}});
+    bad.steps.push_back(Step{"S", "x", "", {}, {}, std::nullopt, {{"exponent", "0"}}, std::nullopt, {}});
     EXPECT_THROW(apply_step(LabState{}, bad, 0), std::invalid_argument);
 }

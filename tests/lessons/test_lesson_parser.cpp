@@ -26,7 +26,7 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"unknown_step_field.toml",
      {"7:1: missing field 'text' in step 2 (expected a string)",
       "9:1: unknown field 'txt' in step 2 (did you mean 'text'? accepted: title, text, teacher_notes, highlight, "
-      "pick, state, check, claim)"}},
+      "code, pick, state, check, claim)"}},
     {"missing_step_text.toml", {"3:1: missing field 'text' in step 1 (expected a string)"}},
     {"wrong_type.toml", {"1:9: field 'title' at the top of the lesson must be a string (got an integer)"}},
     {"no_steps.toml", {"1:1: the lesson has no steps (expected at least one [[step]] table with a title and text)"}},
@@ -48,6 +48,13 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"unknown_highlight.toml",
      {"6:26: step 1 highlight: unknown parameter 'blin_exponent' (did you mean 'blinn_exponent'? see `shadelab "
       "params` for the accepted names)"}},
+    {"unknown_code_tag.toml",
+     {"6:45: step 1 code.highlight: unknown code tag 'lighting.glsl:blin_phong' (did you mean "
+      "'lighting.glsl:blinn_phong'? accepted: lighting.glsl:no_divide_by_w, lighting.glsl:divide_by_w, "
+      "lighting.glsl:local_viewer, lighting.glsl:infinite_viewer, lighting.glsl:reflection, lighting.glsl:halfway, "
+      "lighting.glsl:halfway_mistake, lighting.glsl:phong, lighting.glsl:blinn_phong, lighting.glsl:ambient, "
+      "lighting.glsl:diffuse, lighting.glsl:specular, surface.vert:normal_matrix, surface.frag:renormalize, "
+      "surface.frag:no_renormalize)"}},
     {"bad_pick.toml",
      {"6:8: field 'pick' in step 1 must be 3 finite numbers [x, y, z] in object coordinates (got 2 values)"}},
     {"pick_not_finite.toml",

@@ -61,6 +61,20 @@ TEST(StepWriter, AViewCopiedAsAStepLoadsBackAsTheSameState) {
     EXPECT_EQ(lesson.steps[0].pick, state.pick.position);
 }
 
+TEST(StepWriter, TheCodePanesHighlightLoadsBack) {
+    LabState state;
+    state.show.code = true;
+    const std::string step = lesson_step_toml(state, {}, {"lighting.glsl:specular", "surface.frag:renormalize"});
+    EXPECT_NE(step.find("code.highlight = [\"lighting.glsl:specular\", \"surface.frag:renormalize\"]\n"),
+              std::string::npos)
+        << step;
+    const Lesson lesson = parsed(one_step_lesson(step));
+    EXPECT_EQ(apply_step(LabState{}, lesson, 0), state);
+    EXPECT_EQ(lesson.steps[0].code_highlight,
+              (std::vector<std::string>{"lighting.glsl:specular", "surface.frag:renormalize"}));
+    EXPECT_EQ(lesson_step_toml(state, {}).find("code.highlight"), std::string::npos);
+}
+
 TEST(StepWriter, OnlyWhatDiffersFromTheDefaultsIsWritten) {
     LabState state;
     state.exponent = 8.0f;
@@ -85,7 +99,7 @@ TEST(StepWriter, AnObjInsideTheLessonsFolderIsNamedRelativeToIt) {
     LabState state;
     state.mesh = (folder.path() / "models" / "tri.obj").string();
     const fs::path lesson_file = folder.path() / "lesson.toml";
-    const std::string step = lesson_step_toml(state, {}, lesson_file);
+    const std::string step = lesson_step_toml(state, {}, {}, lesson_file);
     EXPECT_NE(step.find("mesh = \"models/tri.obj\""), std::string::npos) << step;
     const Lesson lesson = parsed(one_step_lesson(step), lesson_file);
     EXPECT_EQ(fs::weakly_canonical(apply_step(LabState{}, lesson, 0).mesh), fs::weakly_canonical(state.mesh));

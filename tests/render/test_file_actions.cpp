@@ -127,7 +127,7 @@ TEST(FileActions, AViewAppendedToALessonIsItsNewLastStep) {
     FileSettings files;
     LabState state;
     state.shading = Shading::Gouraud;
-    append_view_to_lesson(state, {"shading"}, lesson, files);
+    append_view_to_lesson(state, {"shading"}, {}, lesson, files);
     EXPECT_FALSE(files.failed) << files.message;
     EXPECT_TRUE(files.show_last_step);
     const LessonLoadResult loaded = load_lesson(lesson);
@@ -139,7 +139,7 @@ TEST(FileActions, AViewAppendedToALessonIsItsNewLastStep) {
     const std::string broken = "title = \"A\"\n[[step]]\ntitel = \"S\"\n";
     const fs::path bad = folder.write("bad.toml", broken);
     FileSettings bad_files;
-    append_view_to_lesson(state, {}, bad, bad_files);
+    append_view_to_lesson(state, {}, {}, bad, bad_files);
     EXPECT_TRUE(bad_files.failed);
     EXPECT_NE(bad_files.message.find(bad.string() + ":2:1: "), std::string::npos) << bad_files.message;
     std::string error;

@@ -10,7 +10,9 @@
 //   the glyphs past the cut, so a cut between two glyphs would leave no trace: the test widens
 //   every glyph's quad (spaces included) to its whole advance, which changes no layout, so that
 //   glyphs touch and any cut goes through one.
-// The windows are drawn as tall as their content, so that nothing is scrolled out of sight.
+// The windows are drawn as tall as their content, so that nothing is scrolled out of sight. A
+// region that scrolls sideways (the code pane's code, ui/code_pane.h) cuts nothing: what is past
+// its edge is scrolled to.
 #include "core/params.h"
 #include "lessons/lesson_parser.h"
 #include "platform/headless_context.h"
@@ -68,7 +70,8 @@ void make_glyphs_touch() {
 std::vector<std::string> clipped_text() {
     std::vector<std::string> problems;
     for (ImGuiWindow* window : GImGui->Windows) {
-        if (!window->Active || (window->Flags & ImGuiWindowFlags_Tooltip)) continue;
+        if (!window->Active || (window->Flags & (ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_HorizontalScrollbar)))
+            continue;
         const float reach = window->DC.CursorMaxPos.x, edge = window->WorkRect.Max.x;
         if (reach > edge + 1.0f) {
             std::ostringstream line;
@@ -84,6 +87,8 @@ std::vector<std::string> clipped_text() {
     const ImDrawData* data = ImGui::GetDrawData();
     for (int l = 0; l < data->CmdListsCount; ++l) {
         const ImDrawList* list = data->CmdLists[l];
+        const ImGuiWindow* owner = ImGui::FindWindowByName(list->_OwnerName);
+        if (owner && (owner->Flags & ImGuiWindowFlags_HorizontalScrollbar)) continue;
         for (const ImDrawCmd& cmd : list->CmdBuffer) {
             const ImDrawIdx* idx = list->IdxBuffer.Data + cmd.IdxOffset;
             for (unsigned i = 0; i + 6 <= cmd.ElemCount; i += 6) {
