@@ -46,8 +46,8 @@ vec3 light_vector(int i, vec3 p) { return safe_normalize(u_light_position[i].xyz
 
 vec3 view_vector(vec3 p) {
     return u_local_viewer
-               ? safe_normalize(u_eye - p)  //@local_viewer
-               : u_view_dir;                //@infinite_viewer
+        ? safe_normalize(u_eye - p)  //@local_viewer
+        : u_view_dir;                //@infinite_viewer
 }
 
 // One light's ambient + diffuse + specular, not clamped: the lights add up first.
@@ -55,11 +55,11 @@ vec3 light_share(vec3 n, vec3 l, vec3 v, vec3 light_color) {
     float n_dot_l = dot(n, l);
     vec3 r = 2.0 * n_dot_l * n - l;                   //@reflection
     vec3 h = u_normalize_halfway
-                 ? safe_normalize(l + v)  //@halfway
-                 : 0.5 * (l + v);         //@halfway_mistake
+        ? safe_normalize(l + v)  //@halfway
+        : 0.5 * (l + v);         //@halfway_mistake
     float base = u_lighting_model == LIGHTING_PHONG
-                     ? dot(r, v)   //@phong
-                     : dot(n, h);  //@blinn_phong
+        ? dot(r, v)   //@phong
+        : dot(n, h);  //@blinn_phong
     float specular_factor = pow(max(0.0, base), u_exponent);
 
     vec3 lit = u_material_color * light_color;

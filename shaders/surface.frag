@@ -43,8 +43,8 @@ void main() {
 void main() {
 #if SHADING == SHADING_PHONG
     vec3 n = u_renormalize
-                 ? safe_normalize(v_normal)  //@renormalize
-                 : v_normal;                 //@no_renormalize
+        ? safe_normalize(v_normal)  //@renormalize
+        : v_normal;                 //@no_renormalize
     vec3 color = lighting(n, v_position, view_vector(v_position));
 #else
     vec3 color = v_color;

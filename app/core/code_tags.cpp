@@ -11,13 +11,13 @@ using F = const LightingFrame&;
 
 const std::vector<CodeTag>& code_tags() {
     static const std::vector<CodeTag> tags{
-        {"lighting.glsl:no_divide_by_w", "the point as the space's matrix gives it", [](S, F f) { return !f.divide_by_w; }},
+        {"lighting.glsl:no_divide_by_w", "the point as the space's matrix gives it",
+         [](S, F f) { return !f.divide_by_w; }},
         {"lighting.glsl:divide_by_w", "clip space: the point divided by w", [](S, F f) { return f.divide_by_w; }},
         {"lighting.glsl:local_viewer", "v = (e - p) / |e - p|, towards the eye", [](S, F f) { return f.local_viewer; }},
         {"lighting.glsl:infinite_viewer", "v the same everywhere", [](S, F f) { return !f.local_viewer; }},
         {"lighting.glsl:reflection", "r = 2 (n.l) n - l"},
-        {"lighting.glsl:halfway", "h = (l + v) / |l + v|",
-         [](S s, F) { return lighting_inputs(s).normalize_halfway; }},
+        {"lighting.glsl:halfway", "h = (l + v) / |l + v|", [](S s, F) { return lighting_inputs(s).normalize_halfway; }},
         {"lighting.glsl:halfway_mistake", "the classic mistake h = (l + v) / 2",
          [](S s, F) { return !lighting_inputs(s).normalize_halfway; }},
         {"lighting.glsl:phong", "Phong: the specular factor from r.v",

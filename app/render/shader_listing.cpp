@@ -134,7 +134,8 @@ std::vector<ListingLine> resolve_listing(const ShaderSource& source) {
     std::istringstream text(source.text);
     for (std::string line; std::getline(text, line);) {
         const std::string file_name = file < source.files.size() ? source.files[file] : "?";
-        const std::string where = (after_version ? source.files.front() : file_name) + ":" + std::to_string(line_number);
+        const std::string where = (after_version ? source.files.front() : file_name) + ":" +
+                                  std::to_string(line_number);
         const bool active = open.empty() || open.back().active;
         std::string word, rest;
         if (directive(line, word, rest)) {

@@ -42,8 +42,8 @@ void draw_line(const CodeLine& line, const UiFonts& fonts, float numbers_margin,
         list->AddRectFilled(start, ImVec2(start.x + size.x, start.y + size.y), ImGui::GetColorU32(fill));
     }
     if (line.pointed)
-        list->AddRect(start, ImVec2(start.x + size.x, start.y + size.y), ImGui::GetColorU32(colors.highlight), 0.0f,
-                      0, 2.0f);
+        list->AddRect(start, ImVec2(start.x + size.x, start.y + size.y), ImGui::GetColorU32(colors.highlight), 0.0f, 0,
+                      2.0f);
     if (line.number > 0) {
         const std::string number = std::to_string(line.number);
         const float width = ImGui::CalcTextSize(number.c_str()).x;
@@ -66,7 +66,7 @@ void draw_line(const CodeLine& line, const UiFonts& fonts, float numbers_margin,
 }  // namespace
 
 std::optional<std::size_t> CodePane::line_to_show(const std::vector<CodeLine>& lines,
-                                                 const std::vector<std::string>& highlight) {
+                                                  const std::vector<std::string>& highlight) {
     std::set<std::string> taken;
     for (const CodeLine& l : lines)
         if (l.style == CodeStyle::Taken) taken.insert(l.tag);

@@ -31,12 +31,13 @@ public:
 private:
     const StageListings& listings(const SurfaceVariant& variant);
     // The line to scroll into view this frame, if any (see draw).
-    std::optional<std::size_t> line_to_show(const std::vector<CodeLine>& lines, const std::vector<std::string>& highlight);
+    std::optional<std::size_t> line_to_show(const std::vector<CodeLine>& lines,
+                                            const std::vector<std::string>& highlight);
 
     std::filesystem::path shader_directory_;
     std::map<SurfaceVariant, StageListings> listings_;  // the shader files are read once per variant
-    std::vector<std::string> highlight_;                 // the lesson's highlight and
-    std::set<std::string> taken_;                        // the tags of the branches taken, in the last frame
+    std::vector<std::string> highlight_;                // the lesson's highlight and
+    std::set<std::string> taken_;                       // the tags of the branches taken, in the last frame
 };
 
 }  // namespace shadelab

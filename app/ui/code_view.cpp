@@ -34,12 +34,14 @@ void add_stage(std::vector<CodeLine>& out, const std::string& title, const std::
     std::string file;  // the file of the last line, to say where an included one starts and ends
     for (const ListingLine& line : stage) {
         if (!line.file.empty() && line.file != file && !file.empty())
-            out.push_back(make_line(line.line == 1 ? "// " + line.file + ", spliced in by the loader where it is included:"
-                                          : "// back in " + line.file + ":",
-                           CodeStyle::Note));
+            out.push_back(make_line(line.line == 1
+                                        ? "// " + line.file + ", spliced in by the loader where it is included:"
+                                        : "// back in " + line.file + ":",
+                                    CodeStyle::Note));
         if (!line.file.empty()) file = line.file;
         const bool pointed = !line.tag.empty() && std::count(highlight.begin(), highlight.end(), line.tag) > 0;
-        out.push_back(make_line(line.text, branch_style(line, state, frame), line.line, pointed, std::nullopt, line.tag));
+        out.push_back(
+            make_line(line.text, branch_style(line, state, frame), line.line, pointed, std::nullopt, line.tag));
     }
 }
 
@@ -54,10 +56,10 @@ void add_lighting_terms(std::vector<CodeLine>& out, const LabState& state, const
     for (std::size_t i = 0; i < readout.sample.lights.size(); ++i) {
         const LightingTerms& t = readout.sample.lights[i].terms;
         const std::string base = phong ? "r.v = " + fixed(t.r_dot_v) : "n.h = " + fixed(t.n_dot_h);
-        out.push_back(make_line("light " + std::to_string(i + 1) + ": n.l = " + fixed(t.n_dot_l) + ", " + base,
-                                CodeStyle::Code));
-        out.push_back(make_line("  S = max(0, " + std::string(phong ? "r.v" : "n.h") + ")^" + format_float(in.exponent) +
-                                    " = " + fixed(t.specular_factor),
+        out.push_back(
+            make_line("light " + std::to_string(i + 1) + ": n.l = " + fixed(t.n_dot_l) + ", " + base, CodeStyle::Code));
+        out.push_back(make_line("  S = max(0, " + std::string(phong ? "r.v" : "n.h") + ")^" +
+                                    format_float(in.exponent) + " = " + fixed(t.specular_factor),
                                 CodeStyle::Code));
         out.push_back(make_line("  ambient  ka C L             = " + rgb(t.ambient), CodeStyle::Code));
         out.push_back(make_line("  diffuse  kd max(0, n.l) C L = " + rgb(t.diffuse), CodeStyle::Code));
@@ -72,7 +74,8 @@ void add_normal_matrix(std::vector<CodeLine>& out, const LabState& state, const 
     const bool fell_back = normal_matrix(a, state.normal_transform).fell_back_to_cofactor;
     const auto line = normal_matrix_code(frame.space, state.normal_transform, fell_back);
     if (!line) {
-        out.push_back(make_line("(no C++ line is recorded for this space in core/normal_matrix_code.cpp)", CodeStyle::Note));
+        out.push_back(
+            make_line("(no C++ line is recorded for this space in core/normal_matrix_code.cpp)", CodeStyle::Note));
         return;
     }
     out.push_back(make_line(*line, CodeStyle::Code));
@@ -99,8 +102,8 @@ std::vector<CodeLine> code_lines(const LabState& state, const LightingFrame& fra
                                 std::to_string(variant.lights) + (variant.heatmap ? ", HEATMAP" : "");
     out.push_back(make_line("GLSL: the program running now", CodeStyle::Heading));
     out.push_back(make_line(std::string(kSurfaceVertex) + " + " + kSurfaceFragment + " (" + defines +
-                       ") as the driver compiles it, the #if branches not taken left out",
-                   CodeStyle::Note));
+                                ") as the driver compiles it, the #if branches not taken left out",
+                            CodeStyle::Note));
     // The stage that lights first: per vertex for flat and Gouraud shading, per pixel for Phong.
     const bool per_pixel = variant.shading == Shading::Phong && !variant.heatmap;
     const std::string vertex = std::string(kSurfaceVertex) + (per_pixel ? "" : " (lights here)");

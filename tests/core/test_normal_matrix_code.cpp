@@ -103,7 +103,8 @@ void check_every_space(glm::vec3 scale) {
         for (const std::string& transform : find_param("normal_transform")->words) {
             const LabState s = state_with(space, transform, scale);
             const LightingFrame frame = make_lighting_frame(s, kAspect);
-            const bool fell_back = normal_matrix(glm::mat3(frame.point_to_space), s.normal_transform).fell_back_to_cofactor;
+            const bool fell_back =
+                normal_matrix(glm::mat3(frame.point_to_space), s.normal_transform).fell_back_to_cofactor;
             const auto line = normal_matrix_code(frame.space, s.normal_transform, fell_back);
             ASSERT_TRUE(line) << "no C++ line for space=" << space << " (add it to core/normal_matrix_code.cpp)";
             expect_near(LineEvaluator(s, *line).evaluate(), frame.normal_to_space,

@@ -93,8 +93,8 @@ TEST(CodeListing, TheListingIsWhatCompilesForEveryVariant) {
         for (const bool heatmap : {false, true})
             for (const int lights : {1, kMaxLights}) {
                 const StageListings stages = stages_of({shading, heatmap, lights});
-                for (const auto& [stage, type] : {std::pair{&stages.vertex, GL_VERTEX_SHADER},
-                                                  std::pair{&stages.fragment, GL_FRAGMENT_SHADER}}) {
+                for (const auto& [stage, type] :
+                     {std::pair{&stages.vertex, GL_VERTEX_SHADER}, std::pair{&stages.fragment, GL_FRAGMENT_SHADER}}) {
                     const std::string text = listing_text(*stage);
                     const char* source = text.c_str();
                     const GLuint shader = glCreateShader(type);
@@ -176,8 +176,7 @@ TEST(CodeListing, TheBranchesTheStateTakesAreMarked) {
 
 TEST(CodeListing, ALessonsHighlightFramesItsLines) {
     const std::vector<CodeLine> lines = pane_lines(LabState{}, {"lighting.glsl:specular"});
-    for (const CodeLine& l : lines)
-        EXPECT_EQ(l.pointed, l.text.find("//@specular") != std::string::npos) << l.text;
+    for (const CodeLine& l : lines) EXPECT_EQ(l.pointed, l.text.find("//@specular") != std::string::npos) << l.text;
 }
 
 TEST(CodePane, CopyCopiesWhatThePaneShows) {
