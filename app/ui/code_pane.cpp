@@ -89,8 +89,8 @@ const StageListings& CodePane::listings(const SurfaceVariant& variant) {
     return listings_.emplace(variant, load_stage_listings(shader_directory_, variant)).first->second;
 }
 
-void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts, float x,
-                    float width) {
+void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts, ImVec2 top_left,
+                    ImVec2 size) {
     const LabState half = half_state(state, info.pick_half);
     const LightingFrame frame = make_lighting_frame(half, info.view.aspect());
     const SurfaceVariant variant = surface_variant(half, frame, half.show.heatmap);
@@ -102,8 +102,8 @@ void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, c
         error = e.what();
     }
 
-    ImGui::SetNextWindowPos(ImVec2(x, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(width, ImGui::GetIO().DisplaySize.y));
+    ImGui::SetNextWindowPos(top_left);
+    ImGui::SetNextWindowSize(size);
     ImGui::Begin("Code behind the picture", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     if (ImGui::Button("Copy")) ui.code.copy_requested = true;

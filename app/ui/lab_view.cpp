@@ -24,7 +24,7 @@ LabView::LabView(const std::filesystem::path& shader_directory)
 
 Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point, bool code_pane) const {
     const PanelWidths widths = panel_widths(ui, side_pane, code_pane);
-    const int panel = int(std::lround((widths.panel + widths.code) * pixels_per_point)),
+    const int panel = int(std::lround(widths.panel * pixels_per_point)),
               pane = int(std::lround(widths.pane * pixels_per_point));
     return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
 }
@@ -166,10 +166,13 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
     caption_changes(before_panel, state, ui);  // a control changed a mode
-    if (widths.code > 0.0f)
-        code_pane_.draw(state, ui, info_, fonts, ImGui::GetIO().DisplaySize.x - widths.panel - widths.code,
-                        widths.code);
-    if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
+    const float height = ImGui::GetIO().DisplaySize.y;
+    const float side_height = widths.code_pane ? std::round(height * kSidePaneShareBesideCode) : height;
+    if (widths.side_pane) draw_side_pane(*side_pane, widths.pane, side_height, state, ui, info_, fonts);
+    if (widths.code_pane) {
+        const float top = widths.side_pane ? side_height : 0.0f;
+        code_pane_.draw(state, ui, info_, fonts, {0.0f, top}, {widths.pane, height - top});
+    }
     draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
     // A drag, or a widget held (a slider), is one step when it ends.

@@ -523,24 +523,25 @@ static float font_growth() {
 
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane, bool code_pane) {
     const float growth = font_growth();
+    const bool side = ui.show_panel && ui.show_side_pane && pane, code = ui.show_panel && code_pane;
     PanelWidths w{ui.show_panel ? ui.panel_width * growth : 0.0f,
-                  ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f,
-                  ui.show_panel && code_pane ? kCodePaneWidth * growth : 0.0f};
+                  side   ? pane->width_in_points() * growth
+                  : code ? kCodePaneWidth * growth
+                         : 0.0f,
+                  side, code};
     const float room = kMostOfTheWidthForPanels * ImGui::GetIO().DisplaySize.x;
-    if (room > 0.0f && w.panel + w.pane + w.code > room) {  // a small window: all give way, the 3D view stays
-        const float shrink = room / (w.panel + w.pane + w.code);
+    if (room > 0.0f && w.panel + w.pane > room) {  // a small window: both give way, the 3D view stays
+        const float shrink = room / (w.panel + w.pane);
         w.panel *= shrink;
         w.pane *= shrink;
-        w.code *= shrink;
     }
     return w;
 }
 
-void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const FrameInfo& info,
+void draw_side_pane(SidePane& pane, float width, float height, LabState& s, UiState& ui, const FrameInfo& info,
                     const UiFonts& fonts) {
-    const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
     ImGui::Begin("##side pane", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);

@@ -28,15 +28,16 @@ bool points_at(const PanelGroup& group, const std::vector<std::string>& highligh
 // design widths grown with the font (UI scale), both narrowed in a window too small for them.
 struct PanelWidths {
     float panel = 0.0f;
-    float pane = 0.0f;
-    float code = 0.0f;  // the code pane (ui/code_pane.h), between the 3D view and the panel
+    float pane = 0.0f;       // the left column: the side pane, the code pane (ui/code_pane.h), or both
+    bool side_pane = false;  // the side pane is in it,
+    bool code_pane = false;  // and the code pane, below it when both are
 };
 PanelWidths panel_widths(const UiState& ui, const SidePane* pane, bool code_pane);
 
 void draw_panel(float width, LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts);
 
-// A side pane docked at the left edge, as tall as the window.
-void draw_side_pane(SidePane& pane, float width, LabState& state, UiState& ui, const FrameInfo& info,
+// A side pane docked at the top left corner, width x height.
+void draw_side_pane(SidePane& pane, float width, float height, LabState& state, UiState& ui, const FrameInfo& info,
                     const UiFonts& fonts);
 
 }  // namespace shadelab

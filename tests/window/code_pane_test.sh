@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The code pane in the real window under Xvfb, with real input through the X server and GLFW: C
-# opens it beside the panel (scrolled to the first branch the state takes), and B (Phong to
+# opens it at the left edge, and B (Phong to
 # Blinn-Phong lighting and back) moves the highlighted branch: the pane's left margin, where each
 # highlighted line's band starts, changes each time. Which lines are highlighted for which state is
 # tested headless (tests/render/test_code_listing.cpp). Every step waits on the window's pixels,
@@ -30,15 +30,11 @@ app=$!
 window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
 xdotool windowmove --sync "$window" 0 0
 xdotool windowfocus --sync "$window"
-wait_for 60 pixel_is 500 60 $magenta   # the first frame: the view reaches x 620 without the pane
+wait_for 60 pixel_is 100 60 $magenta   # the first frame: the view starts at the left edge
 xdotool key c
-wait_for 30 pixel_is_not 500 60 $magenta   # the pane covers that part of the window now
-# The pane's left edge: along the bottom row, right of the legend, the first pixel that is not the
-# view's magenta (the panels take at most 62 % of the width: the pane starts right of x 380).
-x=300
-while pixel_is $x 695 $magenta && ((x < 1000)); do ((x += 1)); done
-((x >= 380 && x < 500)) || fail "the code pane starts at x $x"
-margin=$((x + 12))
+wait_for 30 pixel_is_not 100 60 $magenta   # the pane is docked there now
+wait_for 30 pixel_is 400 60 $magenta       # and the view is right of it
+margin=12                                  # inside the pane, left of its line numbers
 phong=$(column $margin)
 xdotool key b   # Blinn-Phong: its branch is taken now
 wait_for 30 column_is_not $margin "$phong"
