@@ -200,8 +200,8 @@ TEST_F(HandoutTest, AShippedLessonMakesAHandout) {
     const auto r = shadelab({"handout", lesson, "--out", ".", "--size", "64x48"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string html = read_file(path("03-blinn-phong-halfway.html"));
-    EXPECT_EQ(count(html, "<section class=\"step\""), 9u);
-    EXPECT_EQ(count(html, "data:image/png;base64,"), 9u);
+    EXPECT_EQ(count(html, "<section class=\"step\""), 10u);
+    EXPECT_EQ(count(html, "data:image/png;base64,"), 10u);
     EXPECT_NE(html.find("The classic mistake: h = ½(l + v)"), std::string::npos);
     EXPECT_NE(r.out.find("03-blinn-phong-halfway.html"), std::string::npos) << r.out;
 }

@@ -16,8 +16,8 @@ TEST_F(LessonOptions, AMissingLessonIsNamed) {
 }
 
 TEST_F(LessonOptions, AStepPastTheLessonSaysWhichStepsThereAre) {
-    EXPECT_BAD_INPUT(shadelab({"render", "--lesson", kLesson, "--step", "10", "--out", "a.png"}),
-                     "shadelab render: --step 10 is not accepted: " + kLesson + " has steps 1 to 9");
+    EXPECT_BAD_INPUT(shadelab({"render", "--lesson", kLesson, "--step", "11", "--out", "a.png"}),
+                     "shadelab render: --step 11 is not accepted: " + kLesson + " has steps 1 to 10");
     EXPECT_BAD_INPUT(shadelab({"render", "--lesson", kLesson, "--step", "0", "--out", "a.png"}),
                      "--step 0 is not accepted");
 }

@@ -95,7 +95,7 @@ TEST_F(UntrustedFiles, AnOutputOnAnotherOutputOrOnAnInputIsRefused) {
 TEST_F(UntrustedFiles, TheLowestStepIsRefusedWithoutOverflow) {
     // --step -2147483648 overflowed a signed int (UBSan) in render_command.cpp.
     EXPECT_BAD_INPUT(shadelab({"render", "--lesson", kLesson, "--step", "-2147483648", "--out", "a.png"}),
-                     "shadelab render: --step -2147483648 is not accepted: " + kLesson + " has steps 1 to 9");
+                     "shadelab render: --step -2147483648 is not accepted: " + kLesson + " has steps 1 to 10");
     EXPECT_BAD_INPUT(shadelab({"render", "--step", "-2147483648", "--out", "a.png"}),
                      "shadelab render: --step needs a lesson");
 }
