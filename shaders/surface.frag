@@ -2,6 +2,7 @@
 // Colours the lit surface: the flat or Gouraud colour as it comes, or Phong shading per pixel;
 // with HEATMAP defined, the angle between the normal in use and the correct one instead. With
 // NORMAL_MAP the normal comes from the map; with TANGENT_SPACE l and v come in tangent coordinates.
+// A line ending in //@NAME is tagged surface.frag:NAME (app/core/code_tags.h).
 #include "lighting.glsl"
 
 #if SHADING == SHADING_FLAT
@@ -78,7 +79,9 @@ void main() {
 #else
     vec3 normal = v_normal;
 #endif
-    vec3 n = u_renormalize ? safe_normalize(normal) : normal;
+    vec3 n = u_renormalize
+        ? safe_normalize(normal)  //@renormalize
+        : normal;                 //@no_renormalize
     vec3 color = lighting(n, v_position, view_vector(v_position));
 #else
     vec3 color = v_color;

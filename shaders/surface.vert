@@ -3,7 +3,8 @@
 // the angle-error heatmap): flat and Gouraud light here, once per triangle or per vertex; Phong
 // shading hands the position and the normal in the lighting space on to the fragment stage, and
 // with NORMAL_MAP the texture coordinates and T, B, or with TANGENT_SPACE l and v in each vertex's
-// T, B, N (app/core/shading.h).
+// T, B, N (app/core/shading.h). A line ending in //@NAME is tagged surface.vert:NAME
+// (app/core/code_tags.h).
 #include "lighting.glsl"
 
 layout(location = 0) in vec3 a_position;   // object coordinates
@@ -43,15 +44,15 @@ out vec3 v_heat_correct;
 void main() {
     gl_Position = u_model_view_projection * vec4(a_position, 1.0);
 #if SHADING == SHADING_FLAT
-    v_color = light_point(to_space(a_centroid), u_normal_to_space * a_normal);
+    v_color = light_point(to_space(a_centroid), u_normal_to_space * a_normal);  //@normal_matrix
 #elif SHADING == SHADING_GOURAUD
-    v_color = light_point(to_space(a_position), u_normal_to_space * a_normal);
+    v_color = light_point(to_space(a_position), u_normal_to_space * a_normal);  //@normal_matrix
 #else
     v_position = to_space(a_position);
     // The normal goes on as transformed, the same vectors the CPU reference interpolates
     // (app/core/shading.cpp). surface.frag renormalises it per pixel, or, with the classic mistake,
     // lights with it as it comes: scaled by the normal matrix, shorter than that between the vertices.
-    v_normal = u_normal_to_space * a_normal;
+    v_normal = u_normal_to_space * a_normal;  //@normal_matrix
 #endif
 #ifdef NORMAL_MAP
     v_texcoord = a_texcoord;

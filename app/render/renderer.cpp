@@ -15,20 +15,28 @@ float compare_divider_x(const LabState& state, Viewport viewport) {
     return float(viewport.origin.x) + state.compare.divider * float(viewport.size.x);
 }
 
-Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
-    surface_program({Shading::Phong, Coloring::Lit, 1});  // report shader errors now, not at the first frame
+SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap,
+                               const NormalMapping& mapping) {
+    if (heatmap) return {state.shading, true, 1};  // the heatmap lights nothing
+    return {state.shading, false, int(frame.lights.size()), mapping.map != nullptr, mapping.tangent_space};
 }
 
-ShaderProgram& Renderer::surface_program(const Variant& variant) {
+std::string surface_defines(const SurfaceVariant& variant) {
+    return "#define SHADING " + std::to_string(int(variant.shading)) + "\n" + "#define LIGHTS " +
+           std::to_string(variant.lights) + "\n" + (variant.heatmap ? "#define HEATMAP 1\n" : "") +
+           (variant.normal_map ? "#define NORMAL_MAP 1\n" : "") +
+           (variant.tangent_space ? "#define TANGENT_SPACE 1\n" : "");
+}
+
+Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
+    surface_program({});  // report shader errors now, not at the first frame
+}
+
+ShaderProgram& Renderer::surface_program(const SurfaceVariant& variant) {
     auto& program = programs_[variant];
-    if (!program) {
-        const std::string defines = "#define SHADING " + std::to_string(int(variant.shading)) + "\n" +
-                                    "#define LIGHTS " + std::to_string(variant.lights) + "\n" +
-                                    (variant.coloring == Coloring::Heatmap ? "#define HEATMAP 1\n" : "") +
-                                    (variant.normal_map ? "#define NORMAL_MAP 1\n" : "") +
-                                    (variant.tangent_space ? "#define TANGENT_SPACE 1\n" : "");
-        program = std::make_unique<ShaderProgram>(shader_directory_, "surface.vert", "surface.frag", defines);
-    }
+    if (!program)
+        program = std::make_unique<ShaderProgram>(shader_directory_, kSurfaceVertex, kSurfaceFragment,
+                                                  surface_defines(variant));
     return *program;
 }
 
@@ -85,11 +93,9 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     }
     glDisable(GL_BLEND);
     const LightingFrame frame = make_lighting_frame(state, viewport.aspect());
-    const int lights = coloring == Coloring::Lit ? int(frame.lights.size()) : 1;  // the heatmap lights nothing
-    const NormalMapping mapping = coloring == Coloring::Lit ? normal_mapping(state, mesh_has_tangent_frame_)
-                                                            : NormalMapping{};
-    ShaderProgram& surface = surface_program(
-        {state.shading, coloring, lights, mapping.map != nullptr, mapping.tangent_space});
+    const bool heatmap = coloring == Coloring::Heatmap;
+    const NormalMapping mapping = heatmap ? NormalMapping{} : normal_mapping(state, mesh_has_tangent_frame_);
+    ShaderProgram& surface = surface_program(surface_variant(state, frame, heatmap, mapping));
     surface.use();
     if (mapping.map) {
         if (!normal_map_ || normal_map_->map() != mapping.map.get())

@@ -3,6 +3,7 @@
 #pragma once
 #include "core/image.h"
 #include "core/lab_state.h"
+#include "core/normal_map.h"
 #include "core/spaces.h"
 #include "render/gpu_mesh.h"
 #include "render/normal_map_texture.h"
@@ -24,6 +25,24 @@ struct Viewport {
 // The compare view's divider in a viewport: the framebuffer x where the left half ends and the
 // right half begins (core/compare.h).
 float compare_divider_x(const LabState& state, Viewport viewport);
+
+// The program variant that draws a surface: one program is compiled for each.
+struct SurfaceVariant {
+    Shading shading = Shading::Phong;
+    bool heatmap = false;        // coloured by the angle-error heatmap instead of lit
+    int lights = 1;              // how many shine: the shaders' LIGHTS
+    bool normal_map = false;     // NORMAL_MAP: the normal from the map, per pixel
+    bool tangent_space = false;  // TANGENT_SPACE: l and v moved into T, B, N per vertex
+    auto operator<=>(const SurfaceVariant&) const = default;
+};
+// The variant that draws a state (frame: its make_lighting_frame; mapping: its normal_mapping).
+SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap,
+                               const NormalMapping& mapping);
+// Its "#define ..." lines. The renderer compiles kSurfaceVertex and kSurfaceFragment with them, and
+// the code pane shows load_shader_source(directory, file, surface_defines(variant)): the same text.
+std::string surface_defines(const SurfaceVariant& variant);
+inline constexpr const char* kSurfaceVertex = "surface.vert";
+inline constexpr const char* kSurfaceFragment = "surface.frag";
 
 class Renderer {
 public:
@@ -53,23 +72,15 @@ public:
 
 private:
     enum class Coloring { Lit, Heatmap };
-    struct Variant {
-        Shading shading;
-        Coloring coloring;
-        int lights;                  // how many shine: the shaders' LIGHTS
-        bool normal_map = false;     // NORMAL_MAP: the normal from the map, per pixel
-        bool tangent_space = false;  // TANGENT_SPACE: l and v moved into T, B, N per vertex
-        auto operator<=>(const Variant&) const = default;
-    };
     // One program per variant, compiled when first needed.
-    ShaderProgram& surface_program(const Variant& variant);
+    ShaderProgram& surface_program(const SurfaceVariant& variant);
     // The mesh into viewport: once, or each half of a compare view with its half_state.
     void draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
     // The mesh once, into viewport, with the state's normal transform.
     void draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
 
     std::filesystem::path shader_directory_;
-    std::map<Variant, std::unique_ptr<ShaderProgram>> programs_;
+    std::map<SurfaceVariant, std::unique_ptr<ShaderProgram>> programs_;
     std::unique_ptr<GpuMesh> mesh_;
     bool mesh_has_tangent_frame_ = false;
     std::unique_ptr<NormalMapTexture> normal_map_;  // the last map drawn with, kept until another is

@@ -21,10 +21,10 @@
 namespace shadelab {
 
 LabView::LabView(const std::filesystem::path& shader_directory)
-    : renderer_(shader_directory), overlays_(shader_directory) {}
+    : renderer_(shader_directory), code_pane_(shader_directory), overlays_(shader_directory) {}
 
-Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const {
-    const PanelWidths widths = panel_widths(ui, side_pane);
+Viewport LabView::view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point, bool code_pane) const {
+    const PanelWidths widths = panel_widths(ui, side_pane, code_pane);
     const int panel = int(std::lround(widths.panel * pixels_per_point)),
               pane = int(std::lround(widths.pane * pixels_per_point));
     return Viewport{{pane, 0}, {std::max(1, framebuffer_size.x - panel - pane), std::max(1, framebuffer_size.y)}};
@@ -111,7 +111,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     info_.framebuffer_size = framebuffer_size;
     info_.pixels_per_point = io.DisplaySize.x > 0 ? float(framebuffer_size.x) / io.DisplaySize.x : 1.0f;
     info_.view_scale = design_scale(fonts.text->FontSize) * info_.pixels_per_point;
-    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
+    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point, state.show.code);
     sync_mesh(state);
 
     notice_camera_set(state, ui);
@@ -124,9 +124,9 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     caption_changes(before_input, state, ui);  // a key changed a mode
     const Camera after_input = state.camera;
     if (side_pane) side_pane->update(state, ui);
-    // The input was read against the layout on screen; a key (Tab, L) or a step may have shown or
+    // The input was read against the layout on screen; a key (Tab, L, C) or a step may have shown or
     // hidden a panel since, and this frame is drawn for the new one (not a frame late).
-    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point);
+    info_.view = view_viewport(framebuffer_size, info_.pixels_per_point, state.show.code);
     ui.step_request = 0;
     if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
     remember_camera(state, ui);
@@ -170,13 +170,19 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     draw_legend(half, info_, fonts);
     if (state.compare.what != Compare::Off) draw_compare_divider(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
-    const PanelWidths widths = panel_widths(ui, side_pane);
+    const PanelWidths widths = panel_widths(ui, side_pane, state.show.code);
     const LabState before_panel = state;
     if (widths.panel > 0.0f) draw_panel(widths.panel, state, ui, info_, fonts);
     backdrop_.panel = widths.panel > 0.0f ? kPanelWindowName : nullptr;
     caption_changes(before_panel, state, ui);  // a control changed a mode
-    if (widths.pane > 0.0f) draw_side_pane(*side_pane, widths.pane, state, ui, info_, fonts);
-    backdrop_.pane = widths.pane > 0.0f ? kSidePaneWindowName : nullptr;
+    const float height = ImGui::GetIO().DisplaySize.y;
+    const float side_height = widths.code_pane ? std::round(height * kSidePaneShareBesideCode) : height;
+    if (widths.side_pane) draw_side_pane(*side_pane, widths.pane, side_height, state, ui, info_, fonts);
+    backdrop_.pane = widths.side_pane ? kSidePaneWindowName : nullptr;
+    if (widths.code_pane) {
+        const float top = widths.side_pane ? side_height : 0.0f;
+        code_pane_.draw(state, ui, info_, fonts, mesh_.has_tangent_frame(), {0.0f, top}, {widths.pane, height - top});
+    }
     draw_mode_caption(ui, info_, fonts);
     if (ui.show_help) draw_help_overlay(fonts);
     // A drag, or a widget held (a slider), is one step when it ends.

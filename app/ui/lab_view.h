@@ -7,6 +7,7 @@
 #include "render/multisample_target.h"
 #include "render/overlay_renderer.h"
 #include "render/renderer.h"
+#include "ui/code_pane.h"
 #include "ui/frame_info.h"
 #include "ui/imgui_session.h"
 #include "ui/side_pane.h"
@@ -42,7 +43,8 @@ public:
     const PanelBackdrop* panel_backdrop() const { return &backdrop_; }
 
     // The 3D view's rectangle for a framebuffer, between the side pane and the panel when shown.
-    Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point) const;
+    // code_pane: whether the code pane is shown (state.show.code).
+    Viewport view_viewport(glm::ivec2 framebuffer_size, float pixels_per_point, bool code_pane) const;
 
 private:
     void sync_mesh(LabState& state);
@@ -54,6 +56,7 @@ private:
     std::optional<glm::vec3> surface_pixel_at_pick();
 
     Renderer renderer_;
+    CodePane code_pane_;
     OverlayRenderer overlays_;
     MultisampleTarget target_;
     Mesh mesh_;

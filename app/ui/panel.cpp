@@ -15,6 +15,7 @@
 #include "core/spaces.h"
 #include "core/transforms.h"
 #include "ui/animation_export.h"
+#include "ui/code_pane.h"
 #include "ui/file_group.h"
 #include "ui/fitted_widgets.h"
 #include "ui/lobe_plot.h"
@@ -367,6 +368,7 @@ void overlays_group(LabState& s, PanelState& panel) {
     param_widget(s, panel, "show.view_vectors", "v hedgehog");
     param_widget(s, panel, "show.observer", "watch from the side (the eye drawn)");
     param_widget(s, panel, "show.heatmap", "angle-error heatmap");
+    param_widget(s, panel, "show.code", "the code behind the picture (C)");
     if (s.show.heatmap)
         note_text("Each pixel coloured by the angle between the normal used and the correct one (M⁻ᵀ): "
                   "dark violet is 0°, yellow 90° or more. All violet when the transform is correct.");
@@ -553,10 +555,14 @@ static float font_growth() {
     return io.Fonts->Fonts.empty() ? 1.0f : design_scale(io.Fonts->Fonts[0]->FontSize);
 }
 
-PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
+PanelWidths panel_widths(const UiState& ui, const SidePane* pane, bool code_pane) {
     const float growth = font_growth();
+    const bool side = ui.show_panel && ui.show_side_pane && pane, code = ui.show_panel && code_pane;
     PanelWidths w{ui.show_panel ? ui.panel_width * growth : 0.0f,
-                  ui.show_panel && ui.show_side_pane && pane ? pane->width_in_points() * growth : 0.0f};
+                  side   ? pane->width_in_points() * growth
+                  : code ? kCodePaneWidth * growth
+                         : 0.0f,
+                  side, code};
     const float room = kMostOfTheWidthForPanels * ImGui::GetIO().DisplaySize.x;
     if (room > 0.0f && w.panel + w.pane > room) {  // a small window: both give way, the 3D view stays
         const float shrink = room / (w.panel + w.pane);
@@ -566,11 +572,10 @@ PanelWidths panel_widths(const UiState& ui, const SidePane* pane) {
     return w;
 }
 
-void draw_side_pane(SidePane& pane, float width, LabState& s, UiState& ui, const FrameInfo& info,
+void draw_side_pane(SidePane& pane, float width, float height, LabState& s, UiState& ui, const FrameInfo& info,
                     const UiFonts& fonts) {
-    const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(width, io.DisplaySize.y));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
     ImGui::Begin(kSidePaneWindowName, nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoTitleBar);
@@ -609,7 +614,8 @@ const std::vector<std::pair<PanelGroup, GroupBody>>& groups() {
         {{"Compare view", compare_keys(), false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { compare_group(s, ui.panel); }},
         {{"Overlays",
-          {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap"},
+          {"show.gizmos", "show.tangent_frame", "show.normals", "show.view_vectors", "show.observer", "show.heatmap",
+           "show.code"},
           false},
          [](LabState& s, UiState& ui, const FrameInfo&, const UiFonts&) { overlays_group(s, ui.panel); }},
         {{"Classic mistakes",
