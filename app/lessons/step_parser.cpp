@@ -7,59 +7,63 @@
 #include "lessons/step_state_parser.h"
 #include "lessons/suggest.h"
 
+#include <algorithm>
+
 namespace shadelab {
 
 namespace {
 
-std::vector<std::string> parse_highlight(const toml::node& node, const std::string& step, ErrorList& errors) {
+// What a list of names (a step's highlight, its code.highlight) names, for its messages.
+struct NameList {
+    std::string field;               // "highlight"
+    std::string noun;                // "parameter name"
+    std::string unknown;             // "unknown parameter"
+    std::vector<std::string> names;  // the accepted ones
+    std::string accepted;            // what follows the suggestion in a message
+};
+
+std::vector<std::string> parse_names(const toml::node& node, const std::string& step, const NameList& kind,
+                                     ErrorList& errors) {
     std::vector<std::string> names;
     const auto* list = node.as_array();
     if (!list) {
-        report_type(node, "highlight", "a list of parameter names", "in " + step, errors);
+        report_type(node, kind.field, "a list of " + kind.noun + "s", "in " + step, errors);
         return names;
     }
     for (const toml::node& element : *list) {
         const auto* name = element.as_string();
         if (!name)
             errors.add(element.source(),
-                       step + " highlight: expected a parameter name (got " + type_phrase(element) + ")");
-        else if (!find_param(name->get()))
-            errors.add(element.source(), step + " highlight: unknown parameter " + in_quotes(name->get()) + " (" +
-                                             key_suggestion(name->get(), param_names()) +
-                                             "see `shadelab params` for the accepted names)");
+                       step + " " + kind.field + ": expected a " + kind.noun + " (got " + type_phrase(element) + ")");
+        else if (std::find(kind.names.begin(), kind.names.end(), name->get()) == kind.names.end())
+            errors.add(element.source(), step + " " + kind.field + ": " + kind.unknown + " " + in_quotes(name->get()) +
+                                             " (" + key_suggestion(name->get(), kind.names) + kind.accepted + ")");
         else names.push_back(name->get());
     }
     return names;
 }
 
+std::vector<std::string> parse_highlight(const toml::node& node, const std::string& step, ErrorList& errors) {
+    return parse_names(node, step,
+                       {"highlight", "parameter name", "unknown parameter", param_names(),
+                        "see `shadelab params` for the accepted names"},
+                       errors);
+}
+
 // code.highlight: tags of the code pane's lines (core/code_tags.h).
 std::vector<std::string> parse_code_highlight(const toml::node& node, const std::string& step, ErrorList& errors) {
-    std::vector<std::string> tags;
     const auto* code = node.as_table();
     if (!code) {
         report_type(node, "code", "a table (code.highlight = [...])", "in " + step, errors);
-        return tags;
+        return {};
     }
     check_fields(*code, {"highlight"}, "in " + step + " code", errors);
     const toml::node* highlight = code->get("highlight");
-    if (!highlight) return tags;
-    const auto* list = highlight->as_array();
-    if (!list) {
-        report_type(*highlight, "code.highlight", "a list of code tags", "in " + step, errors);
-        return tags;
-    }
-    for (const toml::node& element : *list) {
-        const auto* tag = element.as_string();
-        if (!tag)
-            errors.add(element.source(),
-                       step + " code.highlight: expected a code tag (got " + type_phrase(element) + ")");
-        else if (!find_code_tag(tag->get()))
-            errors.add(element.source(), step + " code.highlight: unknown code tag " + in_quotes(tag->get()) + " (" +
-                                             key_suggestion(tag->get(), code_tag_names()) +
-                                             "accepted: " + comma_list(code_tag_names()) + ")");
-        else tags.push_back(tag->get());
-    }
-    return tags;
+    if (!highlight) return {};
+    const std::vector<std::string> tags = code_tag_names();
+    return parse_names(*highlight, step,
+                       {"code.highlight", "code tag", "unknown code tag", tags, "accepted: " + comma_list(tags)},
+                       errors);
 }
 
 // Also sets scratch's pick, checking its range through the parameter table.
