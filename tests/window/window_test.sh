@@ -25,6 +25,10 @@ state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gour
 lights=("${state[@]}" --set lights=3 --set light.selected=2 --set light2.type=directional
         --set light2.position=-1,0.5,1 --set light3.attach=camera)
 
+# A normal map lit in tangent space, with the tangent frame at the pick.
+mapped=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set normal_map=bumps --set space=tangent
+        --set show.tangent_frame=on)
+
 # --- 1. parity -------------------------------------------------------------------------------
 parity() {   # NAME STATE...: the window's frame equals `render --ui` of the same state
     local name=$1
@@ -36,7 +40,8 @@ parity() {   # NAME STATE...: the window's frame equals `render --ui` of the sam
 }
 parity one-light "${state[@]}"
 parity three-lights "${lights[@]}"
-echo "parity: window and headless frames match, with one light and with three"
+parity tangent-space "${mapped[@]}"
+echo "parity: window and headless frames match, with one light, with three, and with a normal map in tangent space"
 
 # --- 2. mouse input through the window ---------------------------------------------------------
 # ImGui samples the mouse once a frame, so each step waits until the window shows its effect: a
