@@ -12,9 +12,7 @@ rm -rf "$work" && mkdir -p "$work"
 
 export XDG_STATE_HOME=$work/state   # the recent files of this test, not the user's
 source "$(dirname "$0")/screen_test_helpers.sh"
-start_xvfb 1600x1000 240 249
-xdotool mousemove 1599 999   # off the window: a hovered widget would differ
-read_screen
+open_screen 240 249
 magenta=ff00ff
 
 # The colours down a column of the screen.

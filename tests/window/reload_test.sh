@@ -11,9 +11,7 @@ rm -rf "$work" && mkdir -p "$work"
 
 export XDG_STATE_HOME=$work/state   # the recent files of this test, not the user's
 source "$(dirname "$0")/screen_test_helpers.sh"
-start_xvfb 1600x1000 250 259
-xdotool mousemove 1599 999
-read_screen
+open_screen 250 259
 magenta=ff00ff
 
 # --- 2. hot reload: the lesson file edited while the window shows it -------------------------

@@ -1,6 +1,6 @@
-# Sourced by the tests that watch the window's pixels under Xvfb (window_test.sh, reload_test.sh),
-# with $work set: fail, poll and wait_for; start_xvfb (xvfb.sh); and, once Xvfb runs, read_screen
-# for pixel X Y, pixel_is and pixel_is_not.
+# Sourced by the tests that watch the window's pixels under Xvfb (window_test.sh, undo_test.sh,
+# reload_test.sh, code_pane_test.sh), with $work set: fail, poll and wait_for; start_xvfb (xvfb.sh)
+# and open_screen; and, once Xvfb runs, read_screen for pixel X Y, pixel_is and pixel_is_not.
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -25,6 +25,14 @@ wait_for() {
 }
 
 source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
+
+# open_screen FIRST LAST: a 1600x1000 Xvfb on a free display from FIRST to LAST, the pointer in its
+# far corner (off the windows: a hovered widget would differ) and the screen's pixels readable.
+open_screen() {
+    start_xvfb 1600x1000 "$1" "$2"
+    xdotool mousemove 1599 999
+    read_screen
+}
 
 # pixel X Y: the colour on the screen there, as rrggbb. The XWD header gives where the pixels start
 # (after itself and the colour map) and the bytes a row; each pixel is 4 bytes, blue first.

@@ -12,9 +12,7 @@ rm -rf "$work" && mkdir -p "$work"
 
 export XDG_STATE_HOME=$work/state   # the recent files of this test, not the user's
 source "$(dirname "$0")/screen_test_helpers.sh"
-start_xvfb 1600x1000 270 279
-xdotool mousemove 1599 999
-read_screen
+open_screen 270 279
 # The sphere's centre and a point on its lit side: together they tell the states apart.
 look() { echo "$(pixel 310 350)/$(pixel 350 300)"; }
 looks() { [[ $(look) == "$1" ]]; }

@@ -14,9 +14,7 @@ shadelab=$1 compare=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 
 source "$(dirname "$0")/screen_test_helpers.sh"
-start_xvfb 1600x1000 90 120
-xdotool mousemove 1599 999   # keep the pointer off the window: hover highlights would differ
-read_screen
+open_screen 90 120
 
 state=(--set pick.active=on --set pick.position=0.4,0.5,0.768 --set shading=gouraud --set tessellation=24
        --set show.lobe_plot=on)
