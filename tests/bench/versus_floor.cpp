@@ -9,7 +9,8 @@
 //                floor_headless drawing the same sphere once to a PNG: wall time and peak memory
 //                (the children's maximum resident set); ratio = ShadeLab / floor (1 is the floor).
 //   shots        `shadelab shots lessons/*.toml` at 800x600: the time of the whole process divided
-//                by the shots written (no floor: a warm frame's readback is frame/.../draw+read).
+//                by the shots written, against floor_headless drawing as many pictures (the default
+//                sphere, 4 samples) in one process, each read back and written, one after another.
 //
 // Usage: shadelab_versus_floor [--runs N] [--frames N] [--filter TEXT]   (window figures need DISPLAY)
 #include <algorithm>
@@ -166,22 +167,30 @@ public:
         std::printf("%-44s %9.1f MB  %9.1f MB  %7.2f\n", "cold_render/peak memory", m, fm, m / fm);
     }
 
+    // Shots against the headless floor drawing as many pictures in one process.
     void shots(const std::vector<std::string>& lessons) {
         if (!wanted("shots")) return;
         const fs::path out_dir = scratch_ / "shots";
         std::vector<std::string> shadelab = {SHADELAB_EXE, "shots"};
         shadelab.insert(shadelab.end(), lessons.begin(), lessons.end());
         shadelab.insert(shadelab.end(), {"--out-dir", out_dir.string(), "--size", "800x600"});
-        std::vector<double> per_shot;
+        std::vector<double> per_shot, floor_per_shot;
         for (int i = 0; i < settings_.runs; ++i) {
             fs::remove_all(out_dir);
             const Run a = run(shadelab, scratch_);
             const auto written = std::distance(fs::directory_iterator(out_dir), fs::directory_iterator());
             if (!a.ok || written == 0) return failed("shots");
+            const Run b = run({FLOOR_HEADLESS_EXE, "--size", "800x600", "--tessellation", "64", "--samples", "4",
+                               "--frames", std::to_string(written), "--out", (scratch_ / "floor-shot.png").string()},
+                              scratch_);
+            if (!b.ok) return failed("shots");
             per_shot.push_back(a.seconds * 1000.0 / double(written));
+            floor_per_shot.push_back(b.seconds * 1000.0 / double(written));
+            note_renderer(b.out);
         }
-        std::printf("%-44s %9.1f ms a shot (%zu lessons)\n", "shots lessons/*.toml (800x600)", median(per_shot),
-                    lessons.size());
+        const double o = median(per_shot), f = median(floor_per_shot);
+        std::printf("%-44s %9.1f ms  %9.1f ms  %7.2f  (a shot, %zu lessons)\n", "shots lessons/*.toml (800x600)", o, f,
+                    o / f, lessons.size());
     }
 
     void print_machine() const {
