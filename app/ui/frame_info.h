@@ -42,6 +42,8 @@ struct FrameInfo {
     float pixels_per_point = 1.0f;  // framebuffer pixels per ImGui point (HiDPI)
     float view_scale = 1.0f;        // framebuffer pixels per design point: the UI scale times pixels_per_point
     ViewLayout layout;
+    // T and B exist (the mesh has texture coordinates): show.tangent_frame draws them.
+    bool mesh_has_tangent_frame = false;
 
     // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
     float flip_y(float y) const { return float(framebuffer_size.y) - y; }

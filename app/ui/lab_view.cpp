@@ -35,6 +35,7 @@ void LabView::use_mesh(const LabState& state, Mesh mesh) {
     mesh_name_ = state.mesh;
     mesh_tessellation_ = state.tessellation;
     info_.mesh_error.clear();
+    info_.mesh_has_tangent_frame = mesh_.has_tangent_frame();
     renderer_.set_mesh(mesh_);
 }
 

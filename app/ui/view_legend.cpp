@@ -27,7 +27,8 @@ std::optional<Legend> legend(const LabState& state, const FrameInfo& info, const
     static const char* const kToLight[kMaxLights] = {"to light 1", "to light 2", "to light 3", "to light 4"};
     if (state.light_count > 1) l.styles[1].meaning = kToLight[info.readout.light];  // l, r and h are that light's
     if (state.normal_transform != NormalTransform::InverseTranspose) l.styles.push_back(correct_normal_style());
-    if (state.show.tangent_frame) l.styles.insert(l.styles.end(), tangent_styles().begin(), tangent_styles().end());
+    if (state.show.tangent_frame && info.mesh_has_tangent_frame)  // as the arrows: none without them
+        l.styles.insert(l.styles.end(), tangent_styles().begin(), tangent_styles().end());
     ImFont* font = fonts.text;
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(font->FontSize), pad = 6.0f * ui;
     l.line = font->FontSize * 1.3f;

@@ -89,3 +89,26 @@ TEST(LabView, TheFrameOfTabIsLaidOutWithoutOrWithThePanel) {
     lab->frame(state);
     EXPECT_EQ(lab->view().info().view.size.x, with_panel);
 }
+
+// The legend names T and B only where they are drawn: on a mesh with texture coordinates, not on
+// an OBJ without `vt` lines.
+TEST(LabView, TheLegendNamesTAndBOnlyWhereTheTangentFrameIsDrawn) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    const auto legend_area = [&](const std::string& mesh, bool tangent_frame) {
+        LabState state;
+        state.mesh = mesh;
+        state.show.tangent_frame = tangent_frame;
+        state.rotate = {25, -35, 0};
+        state.pick = Pick{true, glm::vec3(0.2f, 0.3f, 1.0f)};  // on the cube's front face, near the sphere
+        lab->frame(state);
+        for (const PlacedLabel& legend : lab->view().info().layout.legends)
+            if (legend.text == "the arrow legend")
+                return (legend.rect.max.x - legend.rect.min.x) * (legend.rect.max.y - legend.rect.min.y);
+        ADD_FAILURE() << "no arrow legend for " << mesh;
+        return 0.0f;
+    };
+    EXPECT_GT(legend_area("cube", true), legend_area("cube", false)) << "the built-in cube has T and B";
+    const std::string obj = std::string(SHADELAB_SOURCE_DIR) + "/tests/data/obj/cube.obj";
+    EXPECT_EQ(legend_area(obj, true), legend_area(obj, false)) << "an OBJ without vt has no T and B";
+}
