@@ -140,7 +140,8 @@ add_test(NAME window_under_xvfb
 set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME presenter_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/presenter_test.sh $<TARGET_FILE:shadelab>
-          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
+          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/lessons/good/long-teacher-notes.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
 set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 add_test(NAME undo_under_xvfb

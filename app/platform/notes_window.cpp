@@ -57,6 +57,7 @@ NotesWindow::NotesWindow(GLFWwindow* window, GLFWwindow* class_view, const ImGui
     : window_(window), class_view_(class_view), class_imgui_(class_imgui) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, record_key);
+    glfwSetScrollCallback(window_, record_scroll);
 }
 
 NotesWindow::~NotesWindow() {
@@ -81,6 +82,10 @@ void NotesWindow::record_key(GLFWwindow* window, int key, int, int action, int m
         self->step_keys_.push_back({key, false, false});
 }
 
+void NotesWindow::record_scroll(GLFWwindow* window, double, double y) {
+    static_cast<NotesWindow*>(glfwGetWindowUserPointer(window))->wheel_ += float(y);
+}
+
 void NotesWindow::make_class_view_current() const {
     glfwMakeContextCurrent(class_view_);
     class_imgui_.make_current();
@@ -95,6 +100,7 @@ void NotesWindow::draw(const LessonPlayer* player) {
     glfwGetFramebufferSize(window_, &width, &height);
     if (width > 0 && height > 0) {
         ImGui_ImplGlfw_NewFrame();
+        ImGui::GetIO().MouseWheel += std::exchange(wheel_, 0.0f);
         imgui_->new_frame();
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - opened_).count();
         draw_presenter_notes(player, clock_text(), elapsed, imgui_->fonts());

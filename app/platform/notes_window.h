@@ -5,8 +5,9 @@
 // they support. The OpenGL context is not shared with the class view's: ImGui's OpenGL3 backend
 // makes its font texture and buffers per context anyway, and vertex arrays are never shared. The
 // GLFW backend's callbacks would feed whichever ImGui context is current, so this window installs
-// none (ImGui polls its mouse) and takes its keys itself: the step keys are passed on to the class
-// view, where they move the lesson as if pressed there.
+// none (ImGui polls its mouse) and takes its keys and its mouse wheel itself: the step keys are
+// passed on to the class view, where they move the lesson as if pressed there; the wheel scrolls
+// long notes.
 #pragma once
 #include "lessons/lesson_player.h"
 #include "ui/imgui_session.h"
@@ -40,6 +41,7 @@ public:
 private:
     NotesWindow(GLFWwindow* window, GLFWwindow* class_view, const ImGuiSession& class_imgui);
     static void record_key(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void record_scroll(GLFWwindow* window, double x, double y);
     void make_class_view_current() const;
 
     GLFWwindow* window_;
@@ -47,6 +49,7 @@ private:
     const ImGuiSession& class_imgui_;
     std::unique_ptr<ImGuiSession> imgui_;
     std::vector<KeyPress> step_keys_;
+    float wheel_ = 0.0f;  // the wheel's turns since the last frame, for this window's ImGui
     std::chrono::steady_clock::time_point opened_ = std::chrono::steady_clock::now();
     std::string title_;
 };

@@ -2,11 +2,12 @@
 # The teacher notes window under Xvfb, beside a 1920x1080 class view: --presenter-notes opens it at
 # the lesson's step (its title names the step), it shows that step's notes (text on its pixels),
 # it follows a step key pressed in the class view, a step key pressed in it moves the lesson, and
-# T closes it; `--present --monitor 9` lists the monitors GLFW reports and exits 2. Every step waits
-# on a condition (a window title, the screen's pixels), for a bounded time; none sleeps.
-# Usage: presenter_test.sh SHADELAB_EXE LESSON.toml WORK_DIR
+# T closes it; notes longer than the window scroll with the mouse wheel over it; `--present
+# --monitor 9` lists the monitors GLFW reports and exits 2. Every step waits on a condition (a
+# window title, the screen's pixels), for a bounded time; none sleeps.
+# Usage: presenter_test.sh SHADELAB_EXE LESSON.toml LONG_NOTES_LESSON.toml WORK_DIR
 set -euo pipefail
-shadelab=$1 lesson=$2 work=$3
+shadelab=$1 lesson=$2 long_notes=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -43,6 +44,18 @@ background = count.most_common(1)[0][1]
 sys.exit(0 if (w * h - background) >= 0.005 * w * h else 1)
 EOF
 }
+# region_sum X Y W H: a checksum of the screen's rectangle, which changes when what it shows moves.
+region_sum() {
+    python3 - "$work/screen/Xvfb_screen0" "$@" <<'EOF'
+import struct, sys, zlib
+path, x, y, w, h = sys.argv[1], *map(int, sys.argv[2:])
+data = open(path, "rb").read()
+header_size, row_bytes, colours = struct.unpack(">I", data[0:4])[0], struct.unpack(">I", data[48:52])[0], struct.unpack(">I", data[76:80])[0]
+start = header_size + 12 * colours
+print(zlib.crc32(b"".join(data[start + row * row_bytes + 4 * x: start + row * row_bytes + 4 * (x + w)] for row in range(y, y + h))))
+EOF
+}
+region_is_not() { [[ $(region_sum 1930 120 1260 420) != "$1" ]]; }
 title_is() { xdotool search --name "^ShadeLab notes: step $1 of " >/dev/null; }
 
 export XDG_DATA_HOME="$work/data"
@@ -68,9 +81,26 @@ wait_for 30 bash -c '! xdotool search --name "^ShadeLab notes" >/dev/null'
 xdotool windowfocus --sync "$class_view" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab --presenter-notes exited with status $?"
 
+# Forty lines of notes: the wheel over the notes window scrolls them (the step stays the same).
+timeout 60 "$shadelab" --size 1920x1080 --lesson "$long_notes" --presenter-notes &
+app=$!
+class_view=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+notes=$(xdotool search --sync --onlyvisible --name '^ShadeLab notes' | head -1)
+xdotool windowmove --sync "$class_view" 0 0
+xdotool windowmove --sync "$notes" 1920 0
+wait_for 30 title_is 1
+wait_for 30 text_in 1930 120 1260 420
+xdotool windowfocus --sync "$notes" mousemove --sync 2560 360
+before=$(region_sum 1930 120 1260 420)
+xdotool click --repeat 3 5
+wait_for 30 region_is_not "$before"
+title_is 1 || fail "the wheel changed the step"
+xdotool windowfocus --sync "$class_view" key --clearmodifiers ctrl+q
+wait $app || fail "shadelab --presenter-notes (long notes) exited with status $?"
+
 status=0
 timeout 60 "$shadelab" --present --monitor 9 --lesson "$lesson" 2>"$work/monitor.err" || status=$?
 ((status == 2)) || fail "--monitor 9 exited with status $status, not 2"
 grep -q "^shadelab: --monitor '9' is not accepted: expected a number from 1 to 1 or a name; GLFW reports 1 '.*' 3200x1080 (primary)$" \
     "$work/monitor.err" || fail "--monitor 9 said: $(cat "$work/monitor.err")"
-echo "the notes window opened, followed the steps and moved them; --monitor 9: $(cat "$work/monitor.err")"
+echo "the notes window opened, followed the steps and moved them, its long notes scrolled; --monitor 9: $(cat "$work/monitor.err")"
