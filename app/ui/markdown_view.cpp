@@ -29,14 +29,15 @@ struct Metrics {
     float line_spacing;   // line height / font size
     float paragraph_gap;  // between blocks
     float tight_gap;      // between the items of a tight list
-    float list_indent;    // per list level
+    float list_indent;    // per list level, at least (wider markers widen their level)
+    float marker_gap;     // between a list marker and its item's text
     float quote_indent;   // per quote level
     float code_padding;   // inside a code block
 };
 
 Metrics metrics_for(const UiFonts& fonts) {
     const float em = fonts.text ? fonts.text->FontSize : ImGui::GetFontSize();
-    return Metrics{em, 1.3f, 0.65f * em, 0.2f * em, 1.5f * em, 1.1f * em, 0.45f * em};
+    return Metrics{em, 1.3f, 0.65f * em, 0.2f * em, 1.5f * em, 0.45f * em, 1.1f * em, 0.45f * em};
 }
 
 ImFont* or_text(ImFont* font, const UiFonts& fonts) {
@@ -98,7 +99,7 @@ float draw_block(const MarkdownBlock& block, ImVec2 origin, float width, const U
     if (!block.marker.empty()) {
         ImFont* font = or_text(fonts.text, fonts);
         const float marker_width = text_width(font, block.marker);
-        const ImVec2 at(origin.x - 0.45f * m.em - marker_width, origin.y + leading + ascent - font->Ascent);
+        const ImVec2 at(origin.x - m.marker_gap - marker_width, origin.y + leading + ascent - font->Ascent);
         list->AddText(font, font->FontSize, at, kMarkerColor, block.marker.c_str());
     }
     for (std::size_t l = 0; l < lines.size(); ++l) {
@@ -133,6 +134,23 @@ float draw_block(const MarkdownBlock& block, ImVec2 origin, float width, const U
     return height;
 }
 
+// How far the text of each list level starts from the left, levels added up: each level at least
+// list_indent, and wide enough for its widest marker ("12." is wider than "1." or "•") so that
+// no marker reaches past the left edge.
+std::vector<float> list_indents(const std::vector<MarkdownBlock>& blocks, const UiFonts& fonts, const Metrics& m) {
+    std::vector<float> level;
+    for (const MarkdownBlock& block : blocks) {
+        if (block.list_depth <= 0) continue;
+        const std::size_t depth = std::size_t(block.list_depth);
+        if (level.size() < depth) level.resize(depth, m.list_indent);
+        if (!block.marker.empty())
+            level[depth - 1] = std::max(
+                level[depth - 1], text_width(or_text(fonts.text, fonts), block.marker) + m.marker_gap + 0.15f * m.em);
+    }
+    for (std::size_t d = 1; d < level.size(); ++d) level[d] += level[d - 1];
+    return level;
+}
+
 }  // namespace
 
 void draw_markdown(std::string_view markdown, const UiFonts& fonts) {
@@ -142,6 +160,7 @@ void draw_markdown(std::string_view markdown, const UiFonts& fonts) {
     const ImVec2 start = ImGui::GetCursorScreenPos();
     const float width = std::max(ImGui::GetContentRegionAvail().x, 4.0f * m.em);
     ImDrawList* list = ImGui::GetWindowDrawList();
+    const std::vector<float> list_indent = list_indents(blocks, fonts, m);
 
     float y = start.y;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
@@ -160,7 +179,8 @@ void draw_markdown(std::string_view markdown, const UiFonts& fonts) {
             }
             y += std::round(gap);
         }
-        const float indent = float(block.quote_depth) * m.quote_indent + float(block.list_depth) * m.list_indent;
+        const float indent = float(block.quote_depth) * m.quote_indent +
+                             (block.list_depth > 0 ? list_indent[std::size_t(block.list_depth) - 1] : 0.0f);
         const ImVec2 origin(start.x + indent, y);
         const float height = draw_block(block, origin, width - indent, fonts, m);
         for (int q = 0; q < block.quote_depth; ++q) {

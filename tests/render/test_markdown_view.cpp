@@ -1,5 +1,6 @@
 // draw_markdown in a real ImGui frame, headless: it wraps to the window, reserves the height it
-// drew (so the next widget comes below it), and never draws past the content region.
+// drew (so the next widget comes below it), and never draws past the content region, nor a list
+// marker left of it.
 #include "platform/headless_context.h"
 #include "render/renderer.h"
 #include "ui/imgui_session.h"
@@ -22,8 +23,8 @@ struct Drawn {
     Image pixels;
 };
 
-// One frame with a window of the given width at (0, 0), the sample drawn in it.
-Drawn draw_sample(float window_width) {
+// One frame with a window of the given width at (0, 0), the markdown drawn in it.
+Drawn draw_sample(float window_width, const char* markdown = kSample) {
     const glm::ivec2 size{500, 600};
     std::string error;
     auto context = HeadlessContext::create(size, error);
@@ -40,7 +41,7 @@ Drawn draw_sample(float window_width) {
         ImGui::SetNextWindowSize(ImVec2(window_width, float(size.y)));
         ImGui::Begin("markdown", nullptr, ImGuiWindowFlags_NoDecoration);
         const float top = ImGui::GetCursorPosY();
-        draw_markdown(kSample, session.fonts());
+        draw_markdown(markdown, session.fonts());
         drawn.height = ImGui::GetCursorPosY() - top;
         ImGui::End();
         session.render();
@@ -71,4 +72,22 @@ TEST(MarkdownView, NothingIsDrawnPastTheWindow) {
         }
     EXPECT_GT(text_pixels, 2000) << "the text was drawn";
     EXPECT_EQ(outside, 0);
+}
+
+// A two-digit marker ("12.") is wider than a list level's least indent: the level widens, so the
+// markers start inside the content region (left of it, the window's padding clips them).
+TEST(MarkdownView, TwoDigitListMarkersStayInsideTheContentRegion) {
+    std::string list;
+    for (int i = 1; i <= 12; ++i) list += std::to_string(i) + ". item\n";
+    const Drawn drawn = draw_sample(480.0f, list.c_str());
+    ASSERT_EQ(drawn.pixels.width, 500);
+    const float padding = ImGuiStyle().WindowPadding.x;  // where the content region starts
+    int leftmost = drawn.pixels.width;
+    for (int y = 0; y < drawn.pixels.height; ++y)
+        for (int x = 0; x < drawn.pixels.width; ++x) {
+            const unsigned char* p = &drawn.pixels.rgba[std::size_t(4 * (y * drawn.pixels.width + x))];
+            if (p[0] > 100 || p[1] > 100 || p[2] > 100) leftmost = std::min(leftmost, x);
+        }
+    EXPECT_GE(float(leftmost), padding) << "a marker begins left of the content region";
+    EXPECT_LT(leftmost, 40) << "the markers were drawn";
 }
