@@ -13,28 +13,53 @@ namespace shadelab {
 
 namespace {
 
-// A shader's line goes right of the margin that numbers it; the pane's own lines use the width.
-void draw_line(const CodeLine& line, const UiFonts& fonts, float numbers_margin, std::string& shown) {
+// The pane's own line as it fits the width: "  ambient  ka C L   = (0.085, 0.035, 0.025)" that is
+// too wide goes on two lines, its value under it, where that value then fits; else as it is (and
+// ImGui wraps it at its spaces).
+std::string fitted_text(const std::string& text, float width) {
+    const std::size_t equals = text.rfind(" = ");
+    if (ImGui::CalcTextSize(text.c_str()).x <= width || equals == std::string::npos) return text;
+    const std::string value = "    = " + text.substr(equals + 3);
+    if (ImGui::CalcTextSize(value.c_str()).x > width) return text;
+    const std::size_t head_end = text.find_last_not_of(' ', equals);
+    return text.substr(0, head_end + 1) + "\n" + value;
+}
+
+// Text wrapped at `width` from where the cursor is (the pane scrolls sideways, so ImGui's own wrap
+// would follow its widest line).
+void wrapped_text(const std::string& text, float width) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+}
+
+// A shader's line goes right of the margin that numbers it; the pane's own lines wrap to `width`,
+// the pane's visible width.
+void draw_line(const CodeLine& line, const UiFonts& fonts, float numbers_margin, float width, std::string& shown) {
     const Palette& colors = palette();
     const float margin = line.number > 0 || line.style == CodeStyle::Loader ? numbers_margin : 0.0f;
     shown += line.text + "\n";
     if (line.style == CodeStyle::Heading) {
         ImGui::Spacing();
         ImGui::PushFont(fonts.bold);
-        ImGui::TextUnformatted(line.text.c_str());
+        wrapped_text(line.text, width);
         ImGui::PopFont();
         return;
     }
     if (line.style == CodeStyle::Note) {
         ImGui::PushStyleColor(ImGuiCol_Text, colors.note);
-        ImGui::TextUnformatted(line.text.c_str());
+        wrapped_text(line.text, width);
         ImGui::PopStyleColor();
         return;
     }
     ImGui::PushFont(fonts.mono);
     const ImVec2 start = ImGui::GetCursorScreenPos();
-    const ImVec2 size(std::max(ImGui::GetContentRegionAvail().x, margin + ImGui::CalcTextSize(line.text.c_str()).x),
-                      ImGui::GetTextLineHeight());
+    // A shader's lines keep their shape (the pane scrolls sideways for a long one); the pane's own
+    // lines, the C++ line and the terms, wrap to the pane, so their ends are never out of sight.
+    const bool wraps = line.number == 0 && line.style != CodeStyle::Loader;
+    const std::string text = wraps ? fitted_text(line.text, width) : line.text;
+    const ImVec2 text_size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wraps ? width : -1.0f);
+    const ImVec2 size(std::max(width, margin + text_size.x), text_size.y);
     ImDrawList* list = ImGui::GetWindowDrawList();
     if (line.style == CodeStyle::Taken) {
         ImVec4 fill = colors.highlight;
@@ -46,14 +71,15 @@ void draw_line(const CodeLine& line, const UiFonts& fonts, float numbers_margin,
                       2.0f);
     if (line.number > 0) {
         const std::string number = std::to_string(line.number);
-        const float width = ImGui::CalcTextSize(number.c_str()).x;
-        list->AddText(ImVec2(start.x + margin - width - ImGui::GetFontSize() * 0.6f, start.y),
+        const float number_width = ImGui::CalcTextSize(number.c_str()).x;
+        list->AddText(ImVec2(start.x + margin - number_width - ImGui::GetFontSize() * 0.6f, start.y),
                       ImGui::GetColorU32(ImGuiCol_TextDisabled), number.c_str());
     }
     ImGui::SetCursorScreenPos(ImVec2(start.x + margin, start.y));
     const bool dim = line.style == CodeStyle::NotTaken || line.style == CodeStyle::Loader;
     if (dim) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextUnformatted(line.text.c_str());
+    if (wraps) wrapped_text(text, width);
+    else ImGui::TextUnformatted(text.c_str());
     if (dim) ImGui::PopStyleColor();
     ImGui::PopFont();
     if (line.matrix) {
@@ -114,6 +140,7 @@ void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, c
     ImGui::Separator();
     ui.code.shown.clear();
     if (!error.empty()) warning_box(error.c_str());
+    const float width = ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize;  // beside its scroll bar
     ImGui::BeginChild("##code", ImVec2(0.0f, 0.0f), false, ImGuiWindowFlags_HorizontalScrollbar);
     ImGui::PushFont(fonts.mono);
     const float margin = ImGui::CalcTextSize("0000").x;
@@ -121,7 +148,7 @@ void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, c
     const std::optional<std::size_t> scroll_to = line_to_show(lines, ui.code.highlight);
     for (std::size_t i = 0; i < lines.size(); ++i) {
         if (scroll_to == i) ImGui::SetScrollHereY(0.3f);
-        draw_line(lines[i], fonts, margin, ui.code.shown);
+        draw_line(lines[i], fonts, margin, width, ui.code.shown);
     }
     ImGui::EndChild();
     ImGui::End();
