@@ -5,7 +5,11 @@
 #include "ui/theme.h"
 #include "ui/view_text.h"
 
+#include <glm/gtc/constants.hpp>
 #include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace shadelab {
 
@@ -46,6 +50,13 @@ glm::vec2 numbers_size(const std::vector<LabelPart>& lines, const FrameInfo& inf
     return size + glm::vec2(2.0f * kBoxPadding * info.view_scale);
 }
 
+// The arrow from a view's edge toward a point beyond it, in screen directions (y grows down).
+const char* toward(glm::vec2 beyond) {
+    static const char* const kArrows[8] = {"→", "↘", "↓", "↙", "←", "↖", "↑", "↗"};
+    const float eighths = std::atan2(beyond.y, beyond.x) / (glm::pi<float>() / 4.0f);
+    return kArrows[(int(std::lround(eighths)) + 8) % 8];
+}
+
 }  // namespace
 
 glm::vec2 label_room(const Label& label, const FrameInfo& info, const UiFonts& fonts) {
@@ -55,18 +66,27 @@ glm::vec2 label_room(const Label& label, const FrameInfo& info, const UiFonts& f
 
 std::vector<ViewLabel> place_view_labels(const LabState& state, const FrameInfo& info, const Gizmos& gizmos,
                                          const UiFonts& fonts, const std::vector<Rect>& obstacles) {
+    const Rect bounds = info.view_rect().grown(-2.0f * info.view_scale);
     std::vector<LabelRequest> requests;
     std::vector<LabelSegment> arrows;
     for (const Label& label : gizmos.labels) {
         const auto anchor = project_to_pixel(info, label.world), from = project_to_pixel(info, label.from);
         if (!anchor || !from) continue;
         const glm::vec3 direction = label.world - label.from;
-        requests.push_back({{{label.text, label.color}},
-                            *anchor,
-                            *anchor - *from,
+        // A marker beyond the view (a light far off) is named at the nearest point of its edge, with
+        // an arrow the way it lies.
+        const glm::vec2 edge = glm::clamp(*anchor, bounds.min, bounds.max);
+        const bool beyond = label.world == label.from && edge != *anchor;
+        requests.push_back({{{beyond ? label.text + " " + toward(*anchor - edge) : label.text, label.color}},
+                            beyond ? edge : *anchor,
+                            beyond ? *anchor - edge : *anchor - *from,
                             glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0.0f)});
         if (glm::length(direction) > 0.0f) arrows.push_back({*from, *anchor});
     }
+    // Those at the edge go first: they have the least room, and the arrows' names find another place.
+    std::stable_partition(requests.begin(), requests.end(), [&](const LabelRequest& r) {
+        return r.direction == glm::vec3(0.0f) && glm::length(r.away) > 0.0f;
+    });
     const float coincide = 0.6f * text_size("n", info, fonts.heading).y;
     std::vector<LabelRequest> merged = merge_coincident(requests, coincide);
     std::vector<glm::vec2> sizes;
@@ -84,7 +104,6 @@ std::vector<ViewLabel> place_view_labels(const LabState& state, const FrameInfo&
         merged.push_back({lines, *pick, glm::length(arrows_way) > 1e-3f ? -arrows_way : glm::vec2(-1.0f, 1.0f), {}});
         sizes.push_back(numbers_size(lines, info, fonts));
     }
-    const Rect bounds = info.view_rect().grown(-2.0f * info.view_scale);
     const std::vector<LabelPlace> places = place_labels(merged, sizes, bounds, obstacles, arrows, gap(info));
     std::vector<ViewLabel> labels;
     for (std::size_t i = 0; i < merged.size(); ++i) {

@@ -112,3 +112,24 @@ TEST(LabView, TheLegendNamesTAndBOnlyWhereTheTangentFrameIsDrawn) {
     const std::string obj = std::string(SHADELAB_SOURCE_DIR) + "/tests/data/obj/cube.obj";
     EXPECT_EQ(legend_area(obj, true), legend_area(obj, false)) << "an OBJ without vt has no T and B";
 }
+
+// A light beyond the view is named at the view's edge with an arrow the way it lies; one in view
+// by its name alone.
+TEST(LabView, ALightBeyondTheViewIsNamedWithTheWayToIt) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    const auto light_label = [&](glm::vec3 light) {
+        LabState state;
+        state.lights[0].position = light;
+        state.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.3f, 1.0f))};
+        lab->frame(state);
+        for (const PlacedLabel& label : lab->view().info().layout.labels)  // maybe one with an arrow's: "h, light"
+            if (const std::size_t at = label.text.find("light"); at != std::string::npos) return label.text.substr(at);
+        return std::string("no light label");
+    };
+    EXPECT_EQ(light_label({0.5f, 0.4f, 1.2f}), "light");
+    EXPECT_EQ(light_label({40.0f, 0.0f, 0.0f}), "light →");
+    EXPECT_EQ(light_label({-40.0f, 0.0f, 0.0f}), "light ←");
+    EXPECT_EQ(light_label({0.0f, 40.0f, 0.0f}), "light ↑");
+    EXPECT_EQ(light_label({30.0f, -30.0f, 0.0f}), "light ↘");
+}
