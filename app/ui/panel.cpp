@@ -695,6 +695,7 @@ void draw_panel(float width, LabState& s, UiState& ui, const FrameInfo& info, co
         // rounding of the rows) keep a scrollbar away when it all fits.
         panel.readout_height = ImGui::GetCursorPosY() + 2.0f * ImGui::GetStyle().WindowPadding.y;
         ImGui::EndChild();
+        ImGui::Separator();  // where the readout's scrolling ends and the controls' begins
     }
     ImGui::BeginChild("##controls");
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.5f);
