@@ -152,11 +152,16 @@ add_test(NAME reload_under_xvfb
           ${CMAKE_CURRENT_BINARY_DIR}/reload-output)
 set_tests_properties(reload_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
-# A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 add_test(NAME code_pane_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/code_pane_test.sh $<TARGET_FILE:shadelab>
           ${CMAKE_CURRENT_BINARY_DIR}/code-pane-output)
 set_tests_properties(code_pane_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME tangent_space_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/tangent_space_test.sh $<TARGET_FILE:shadelab>
+          ${CMAKE_CURRENT_BINARY_DIR}/tangent-space-output)
+set_tests_properties(tangent_space_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+
+# A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 
 add_test(NAME handout_in_chromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/print/handout_print_test.sh $<TARGET_FILE:shadelab>
