@@ -59,6 +59,9 @@ void LabView::update_readout(const LabState& state) {
     info_.readout = readout_at_pick(half, mesh_, info_.view.size);
     LabState world = half;
     world.space = Space::World;
+    // The arrows are drawn from it: in tangent space the texel is in that space, so the mistake of
+    // taking it as it is changes nothing there, and must not bend the arrows either.
+    if (half.space == Space::Tangent) world.mistake.map_without_tbn = false;
     info_.world_readout = readout_at_pick(world, mesh_, info_.view.size);
     const Half other = info_.pick_half == Half::Left ? Half::Right : Half::Left;
     info_.other_readout = state.compare.what == Compare::Off
