@@ -162,7 +162,7 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
         if (const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewer, o.size, glm::vec2(*o.pick)))) {
-            const bool left = float(o.pick->x) + 0.5f < compare_divider_x(state, Viewport{{0, 0}, o.size});
+            const bool left = float(o.pick->x) + 0.5f < compare_divider_x(state, Viewport{{0, 0}, o.size}, viewer);
             r.readout = make_readout(half_state(state, left ? Half::Left : Half::Right), mesh, o.size, *hit);
             r.pixel_color = r.image.color(o.pick->x, o.pick->y);
         }

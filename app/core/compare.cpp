@@ -1,10 +1,13 @@
 #include "core/compare.h"
 
 #include "core/camera_control.h"
+#include "core/framing.h"
 #include "core/lighting.h"
 #include "core/params.h"
 #include "core/spaces.h"
 #include "core/transforms.h"
+
+#include <algorithm>
 
 namespace shadelab {
 
@@ -42,6 +45,14 @@ Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size
     if (clip.w <= 0.0f) return Half::Right;  // behind the eye: drawn in neither
     const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(view_size.x);
     return x < state.compare.divider * float(view_size.x) ? Half::Left : Half::Right;
+}
+
+float drawn_divider(const LabState& state, const Camera& viewer, float aspect) {
+    return 0.5f + (state.compare.divider - 0.5f) * lens_of(viewing_camera(state, aspect), viewer);
+}
+
+float divider_drawn_at(const LabState& state, const Camera& viewer, float aspect, float x) {
+    return std::clamp(0.5f + (x - 0.5f) / lens_of(viewing_camera(state, aspect), viewer), 0.0f, 1.0f);
 }
 
 std::string compared_key(Compare what) {

@@ -17,11 +17,20 @@ constexpr int kComparisons = int(Compare::Ks) + 1;  // the values of Compare, Of
 // The state one half shows (compare.what = Off in it). With the compare view off, both are the state.
 LabState half_state(const LabState& state, Half half);
 
-// The half a point of the model (object coordinates) is drawn in, in a view of view_size seen
-// from the state's camera: where the pick's readout comes from without a drawn frame (check-lesson).
-// The window's lens, which widens the view about its centre, can only move a point near an
-// off-centre divider across it; the window decides on the frame it draws.
+// The half a point of the model (object coordinates) is drawn in, in a view of view_size: which
+// side of the divider it is on in the picture of the state's own camera (viewing_camera). A lens
+// (drawn_divider) moves the point and the divider alike, so the window, headless runs and
+// check-lesson find the same half with any lens.
 Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
+
+// Where the divider is drawn, as a fraction of the view's width from its left edge, when the view
+// is drawn from viewer. compare.divider is a place in the picture of the state's own camera; a
+// lens that widens viewer's field of view (core/framing.h) moves every point of that picture
+// towards the centre by its factor, and the divider with them.
+float drawn_divider(const LabState& state, const Camera& viewer, float aspect);
+// The compare.divider that is drawn at fraction x of the view's width (drawn_divider's inverse,
+// within 0..1): where a drag puts it.
+float divider_drawn_at(const LabState& state, const Camera& viewer, float aspect, float x);
 
 // The compared parameter's key ("lighting", "material.ks"), or "" for Off; compare.left.KEY is its
 // left value.

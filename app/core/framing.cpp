@@ -38,6 +38,10 @@ Camera with_lens(const Camera& camera, float lens) {
     return widened;
 }
 
+float lens_of(const Camera& camera, const Camera& viewer) {
+    return std::tan(glm::radians(camera.fov) * 0.5f) / std::tan(glm::radians(viewer.fov) * 0.5f);
+}
+
 float fitting_lens(const Camera& camera, glm::ivec2 view_size, const std::vector<FramingPoint>& points,
                    const std::vector<Rect>& reserved) {
     const float aspect = float(view_size.x) / float(view_size.y);

@@ -28,6 +28,8 @@ struct FramingPoint {
 // The camera with its field of view widened by 1 / lens: every projected point moves towards the
 // view's centre by the factor lens (tan(fov'/2) = tan(fov/2) / lens).
 Camera with_lens(const Camera& camera, float lens);
+// The lens with which with_lens(camera, lens) has viewer's field of view (1 when they are the same).
+float lens_of(const Camera& camera, const Camera& viewer);
 
 // The largest lens in [kMinLens, 1] (to 0.01) with which every point in front of the camera fits
 // the view (view_size pixels; reserved in the view's own pixels, top-left origin).

@@ -120,7 +120,7 @@ struct CompareSide {
 
 struct CompareView {
     Compare what = Compare::Off;
-    float divider = 0.5f;  // where the halves meet, 0 (left edge) .. 1 (right edge)
+    float divider = 0.5f;  // where the halves meet, 0 (left edge) .. 1 (right edge) of the camera's picture
     CompareSide left;
     bool operator==(const CompareView&) const = default;
 };

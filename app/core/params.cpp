@@ -266,7 +266,8 @@ static std::vector<Param> compare_params(const std::vector<Param>& table) {
                         "compare view: the left half takes this parameter from compare.left.*, the right half is the "
                         "state as it is (lighting: with both exponents)",
                         std::move(words), [](S& s) -> Compare& { return s.compare.what; }),
-        number("compare.divider", "where the compare view's halves meet, 0 = left edge, 1 = right edge", 0, 1,
+        number("compare.divider",
+               "where the compare view's halves meet, 0 = left edge, 1 = right edge of the camera's picture", 0, 1,
                [](S& s) -> float& { return s.compare.divider; }),
         left_value(table, "shading", enum_access<Shading>([left](S& s) -> Shading& { return left(s).shading; })),
         left_value(table, "lighting", enum_access<Lighting>([left](S& s) -> Lighting& { return left(s).lighting; })),

@@ -11,8 +11,8 @@
 
 namespace shadelab {
 
-float compare_divider_x(const LabState& state, Viewport viewport) {
-    return float(viewport.origin.x) + state.compare.divider * float(viewport.size.x);
+float compare_divider_x(const LabState& state, Viewport viewport, const Camera& viewer) {
+    return float(viewport.origin.x) + drawn_divider(state, viewer, viewport.aspect()) * float(viewport.size.x);
 }
 
 SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap,
@@ -125,7 +125,7 @@ void Renderer::draw_halves(const LabState& state, Viewport viewport, const Camer
         return;
     }
     // Both halves share the camera and the viewport; the scissor decides who draws where.
-    const int divider = int(std::lround(compare_divider_x(state, viewport)));
+    const int divider = int(std::lround(compare_divider_x(state, viewport, viewer)));
     glEnable(GL_SCISSOR_TEST);
     glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
     draw_mesh(half_state(state, Half::Left), viewport, viewer, coloring);

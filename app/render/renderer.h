@@ -22,9 +22,9 @@ struct Viewport {
     float aspect() const { return float(size.x) / float(size.y); }
 };
 
-// The compare view's divider in a viewport: the framebuffer x where the left half ends and the
-// right half begins (core/compare.h).
-float compare_divider_x(const LabState& state, Viewport viewport);
+// The compare view's divider in a viewport drawn from viewer: the framebuffer x where the left
+// half ends and the right half begins (drawn_divider in core/compare.h).
+float compare_divider_x(const LabState& state, Viewport viewport, const Camera& viewer);
 
 // The program variant that draws a surface: one program is compiled for each.
 struct SurfaceVariant {

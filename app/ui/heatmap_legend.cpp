@@ -105,7 +105,7 @@ struct HalfCaption {
 std::vector<HalfCaption> half_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     const ViewRect view = view_rect(info);
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = compare_divider_x(state, info.view) * points;
+    const float x = compare_divider_x(state, info.view, info.viewer) * points;
     const std::string left = half_caption(state, Half::Left), right = half_caption(state, Half::Right);
     ImFont* font = fonts.text;
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
@@ -160,7 +160,7 @@ std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& 
     if (state.compare.what == Compare::Off) return rects;
     const float ui = design_scale(fonts.text->FontSize);
     const ViewRect view = view_rect(info);
-    const float x = compare_divider_x(state, info.view) / info.pixels_per_point;
+    const float x = compare_divider_x(state, info.view, info.viewer) / info.pixels_per_point;
     rects.push_back(
         to_pixels(ImVec2(x - kGripHalfWidth * ui, view.top), ImVec2(x + kGripHalfWidth * ui, view.bottom), info));
     for (const HalfCaption& c : half_captions(state, info, fonts)) {
@@ -175,7 +175,7 @@ void draw_compare_divider(const LabState& state, const FrameInfo& info, const Ui
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const ViewRect view = view_rect(info);
     const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = compare_divider_x(state, info.view) * points;
+    const float x = compare_divider_x(state, info.view, info.viewer) * points;
     const ImU32 halo = to_imu32(palette().view.label_halo), line = to_imu32(palette().view.divider);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
     list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);

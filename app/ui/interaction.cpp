@@ -1,6 +1,7 @@
 #include "ui/interaction.h"
 
 #include "core/camera_control.h"
+#include "core/compare.h"
 #include "core/params.h"
 #include "ui/keys.h"
 
@@ -125,7 +126,7 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
         if (pan) {
             ui.drag = Drag::Pan;
         } else if (left && s.compare.what != Compare::Off &&
-                   std::abs(mouse.x - compare_divider_x(s, info.view)) <= kDividerGrabPixels) {
+                   std::abs(mouse.x - compare_divider_x(s, info.view, info.viewer)) <= kDividerGrabPixels) {
             ui.drag = Drag::CompareDivider;
         } else if (left) {
             ui.drag = pick_at(mouse) ? Drag::MovePick : Drag::Orbit;
@@ -155,7 +156,8 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
             if (const auto hit = pick_at(mouse)) s.pick = Pick{true, hit->object_position};
             break;
         case Drag::CompareDivider:
-            s.compare.divider = std::clamp((mouse.x - float(info.view.origin.x)) / float(info.view.size.x), 0.0f, 1.0f);
+            s.compare.divider = divider_drawn_at(s, info.viewer, info.view.aspect(),
+                                                 (mouse.x - float(info.view.origin.x)) / float(info.view.size.x));
             break;
         case Drag::None: break;
     }

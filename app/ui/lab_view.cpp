@@ -69,12 +69,9 @@ void LabView::update_readout(const LabState& state) {
                               : readout_at_pick(half_state(state, other), mesh_, info_.view.size);
 }
 
-// The half of the compare view that the pick is in, as the view is drawn from info.viewer.
+// The half of the compare view that the pick is in (with any lens: the divider moves with the points).
 static Half pick_half(const LabState& state, const FrameInfo& info) {
-    if (state.compare.what == Compare::Off || !state.pick.active) return Half::Right;
-    const glm::vec3 world = glm::vec3(model_matrix(state) * glm::vec4(state.pick.position, 1.0f));
-    const auto pixel = project_to_pixel(info, world);
-    return pixel && pixel->x < compare_divider_x(state, info.view) ? Half::Left : Half::Right;
+    return state.pick.active ? half_at(state, state.pick.position, info.view.size) : Half::Right;
 }
 
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
@@ -133,19 +130,15 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     ui.step_request = 0;
     if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
     remember_camera(state, ui);
-    sync_mesh(state);                           // a shortcut or the side pane may have changed it
-    info_.pick_half = pick_half(state, info_);  // as the last frame was drawn: the lens comes from the gizmos
-    LabState half;  // the pick's half: what the readout, the arrows, their labels and the legend show
-    Gizmos gizmos;
-    const auto look_at_pick = [&] {
-        half = half_state(state, info_.pick_half);
-        info_.warnings = make_lighting_frame(half, info_.view.aspect()).warnings;
-        for (std::string& problem : normal_map_errors(half, mesh_))  // the surface is drawn without them
-            info_.warnings.push_back(std::move(problem));
-        update_readout(state);
-        gizmos = build_gizmos(half, info_, mesh_);
-    };
-    look_at_pick();
+    sync_mesh(state);  // a shortcut or the side pane may have changed it
+    info_.pick_half = pick_half(state, info_);
+    // The pick's half: what the readout, the arrows, their labels and the legend show.
+    const LabState half = half_state(state, info_.pick_half);
+    info_.warnings = make_lighting_frame(half, info_.view.aspect()).warnings;
+    for (std::string& problem : normal_map_errors(half, mesh_))  // the surface is drawn without them
+        info_.warnings.push_back(std::move(problem));
+    update_readout(state);
+    const Gizmos gizmos = build_gizmos(half, info_, mesh_);
     std::vector<Rect> legends;
     std::vector<PlacedLabel> named_legends;
     const std::pair<const char*, std::optional<Rect>> legend_boxes[] = {
@@ -158,10 +151,6 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
         }
     const float lens = frame_view(state, ui, info_, gizmos, mesh_, fonts, legends);
     info_.viewer = with_lens(viewing_camera(state, info_.view.aspect()), lens);
-    if (const Half now = pick_half(state, info_); now != info_.pick_half) {
-        info_.pick_half = now;
-        look_at_pick();
-    }
     draw_view(state, gizmos, destination);
     if (side_pane) side_pane->observe(state, info_);  // a task may ask for the GPU pixel too
 

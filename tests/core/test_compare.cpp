@@ -1,6 +1,8 @@
-// The compare view's halves (core/compare.h) and its keys (core/params.h).
+// The compare view's halves (core/compare.h), its divider with a lens, and its keys (core/params.h).
 #include "core/compare.h"
+#include "core/framing.h"
 #include "core/params.h"
+#include "core/transforms.h"
 
 #include <gtest/gtest.h>
 
@@ -92,4 +94,26 @@ TEST(Compare, APointIsInTheHalfItIsDrawnIn) {
     s.rotate = {0, 180, 0};  // turned about y: the point at x = -0.5 comes to the right
     s.compare.divider = 0.5f;
     EXPECT_EQ(half_at(s, left_point, view), Half::Right);
+}
+
+// A lens widens the view about its centre: a point beside an off-centre divider moves towards the
+// middle, and the divider drawn with it, so the point stays on the side half_at names.
+TEST(Compare, TheLensMovesTheDividerWithThePoints) {
+    LabState s;
+    s.compare.what = Compare::Lighting;
+    s.compare.divider = 0.3f;
+    const float aspect = 4.0f / 3.0f;
+    const Camera viewer = with_lens(s.camera, 0.5f);
+    EXPECT_FLOAT_EQ(drawn_divider(s, s.camera, aspect), 0.3f) << "without a lens it is where the state says";
+    EXPECT_FLOAT_EQ(drawn_divider(s, viewer, aspect), 0.4f);
+    EXPECT_FLOAT_EQ(divider_drawn_at(s, viewer, aspect, 0.4f), 0.3f) << "a drag to it puts it back";
+    EXPECT_EQ(divider_drawn_at(s, viewer, aspect, 0.1f), 0.0f) << "the camera's picture ends at 0.25";
+    const glm::mat4 view_projection = projection_matrix(viewer, aspect) * view_matrix(viewer) * model_matrix(s);
+    for (float x : {-0.515f, -0.466f}) {  // at 0.29 and 0.31 of the camera's own view
+        const glm::vec3 point{x, 0.0f, 0.78f};
+        const glm::vec4 clip = view_projection * glm::vec4(point, 1.0f);
+        const float drawn = clip.x / clip.w * 0.5f + 0.5f;  // where the lens draws it, a fraction of the width
+        const Half side = drawn < drawn_divider(s, viewer, aspect) ? Half::Left : Half::Right;
+        EXPECT_EQ(half_at(s, point, {400, 300}), side) << "x = " << x << " drawn at " << drawn;
+    }
 }

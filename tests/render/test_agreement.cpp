@@ -195,7 +195,7 @@ Comparison draw_and_compare_halves(const LabState& s, const Mesh& mesh) {
     Renderer::clear(s.background, kSize);
     test::headless_gl(kSize).renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
     const Image image = Renderer::read_pixels(kSize);
-    const float divider = compare_divider_x(s, Viewport{{0, 0}, kSize});
+    const float divider = compare_divider_x(s, Viewport{{0, 0}, kSize}, s.camera);
     return compare_with_cpu(image, mesh, s, [&](int x) {
         const float centre = float(x) + 0.5f;
         if (std::abs(centre - divider) < 1.0f)

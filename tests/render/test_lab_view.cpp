@@ -1,5 +1,8 @@
 // The lab's frame, headless, as the window runs it: a failed OBJ leaves the current mesh and says
-// why; a pick made on the screen stays glued to the surface when the model changes.
+// why; a pick made on the screen stays glued to the surface when the model changes; a pick beside
+// an off-centre divider is in the same half of the compare view with the lens as without it.
+#include "core/compare.h"
+#include "core/mesh.h"
 #include "core/transforms.h"
 #include "platform/headless_lab.h"
 #include "ui/keys.h"
@@ -88,4 +91,32 @@ TEST(LabView, TheFrameOfTabIsLaidOutWithoutOrWithThePanel) {
     lab->view().ui.keys_pressed.push_back({keys::kTab, false, false});
     lab->frame(state);
     EXPECT_EQ(lab->view().info().view.size.x, with_panel);
+}
+
+// The lens widens the view about its centre, so it moves a point beside an off-centre divider
+// towards the middle. The divider moves with it: the frame reads the pick out, and draws its
+// pixel, in the half that half_at (check-lesson's rule, which knows no lens) names.
+TEST(LabView, APickBesideAnOffCentreDividerStaysInItsHalfWithALens) {
+    auto lab = make_lab();
+    ASSERT_TRUE(lab);
+    LabState state;
+    state.scale = glm::vec3(1.6f);     // too big for the camera's own view: the frame widens it
+    state.compare.what = Compare::Ka;  // the ambient term: the halves differ in the shade too
+    state.compare.left.ka = 0.8f;
+    state.compare.divider = 0.3f;
+    const glm::ivec2 size{400, 300};
+    const Mesh mesh = make_builtin_mesh(state.mesh, state.tessellation);
+    const glm::vec2 beside_divider{state.compare.divider * float(size.x) - 3.0f, 150.0f};  // in the camera's own view
+    const auto hit = pick(mesh, model_matrix(state), pixel_ray(state.camera, size, beside_divider));
+    ASSERT_TRUE(hit);
+    state.pick = Pick{true, hit->object_position};
+    ASSERT_EQ(half_at(state, state.pick.position, size), Half::Left);
+    lab->frame(state);
+    const FrameInfo& info = lab->view().info();
+    ASSERT_LT(lab->view().ui.framing.lens, 0.9f) << "the view is not widened: the test tests nothing";
+    EXPECT_EQ(info.pick_half, Half::Left);
+    ASSERT_TRUE(info.readout.gpu_pixel.has_value());
+    const glm::vec3 drawn = *info.readout.gpu_pixel;
+    EXPECT_LT(glm::distance(drawn, info.readout.sample.color), 0.02f) << "the pixel under the pick is not its half's";
+    EXPECT_GT(glm::distance(drawn, info.other_readout.sample.color), 0.1f) << "the halves do not differ there";
 }
