@@ -49,19 +49,15 @@ public:
                     std::to_string(claims.front().column) + ": the claims of step " + std::to_string(step + 1) +
                     " cannot be judged: " + mesh.errors.front()};
         const bool gpu = std::any_of(claims.begin(), claims.end(), [](const Claim& c) { return needs_gpu(c); });
-        const Readout readout = gpu && gl_lab()
-                                    ? drawn_readout(state, *mesh.mesh)
-                                    : readout_at_pick(
-                                          half_state(state, half_at(state, state.pick.position, kClaimViewSize)),
-                                          *mesh.mesh,
-                                          kClaimViewSize);  // the pick's half in a compare view
+        const PickReadouts readouts = gpu && gl_lab() ? drawn_readouts(state, *mesh.mesh)
+                                                      : computed_readouts(state, *mesh.mesh);
         std::vector<std::string> lines;
         for (const Claim& claim : claims) {
             if (needs_gpu(claim) && !lab_) {
                 ++unjudged_;
                 continue;
             }
-            if (auto line = false_claim(lesson, claim, state, readout)) lines.push_back(std::move(*line));
+            if (auto line = false_claim(lesson, claim, state, readouts)) lines.push_back(std::move(*line));
         }
         return lines;
     }
@@ -76,10 +72,19 @@ private:
         }
         return lab_.get();
     }
-    Readout drawn_readout(LabState& state, const Mesh& mesh) {
+    PickReadouts drawn_readouts(LabState& state, const Mesh& mesh) {
         lab_->view().use_mesh(state, mesh);
         lab_->frame(state);
-        return lab_->view().info().readout;
+        return lab_->view().info().readouts();
+    }
+    // The CPU reference alone: in a compare view the pick's half found without a drawn frame.
+    static PickReadouts computed_readouts(const LabState& state, const Mesh& mesh) {
+        PickReadouts readouts;
+        readouts.pick_half = half_at(state, state.pick.position, kClaimViewSize);
+        readouts.pick = readout_at_pick(half_state(state, readouts.pick_half), mesh, kClaimViewSize);
+        if (state.compare.what != Compare::Off)
+            readouts.other = readout_at_pick(half_state(state, other_half(readouts.pick_half)), mesh, kClaimViewSize);
+        return readouts;
     }
 
     std::unique_ptr<HeadlessLab> lab_;

@@ -4,7 +4,6 @@
 #include "core/params.h"
 #include "lessons/check.h"
 #include "lessons/check_keys.h"
-#include "lessons/suggest.h"
 
 namespace shadelab {
 
@@ -46,7 +45,7 @@ std::optional<ScriptAction> parse_value(const std::string& text, std::string& er
     r.key = std::string(trim(text.substr(0, at)));
     const auto key = CheckKey::find(r.key);
     if (!key) {
-        error = "expect: unknown key " + in_quotes(r.key) + " (" + key_suggestion(r.key, check_key_names()) +
+        error = "expect: unknown key " + in_quotes(r.key) + " (" + check_key_suggestion(r.key) +
                 "accepted: " + check_keys_accepted() + ")";
         return std::nullopt;
     }
@@ -91,10 +90,10 @@ std::string step_name(const LessonPlayer& lesson) { return "step " + std::to_str
 
 std::optional<std::string> check_value(const ExpectValue& e, const ExpectContext& c) {
     const RequirementResult r =
-        evaluate_task(Task{"", "", "", {e.requirement}}, c.state, c.readout).requirements.front();
+        evaluate_task(Task{"", "", "", {e.requirement}}, c.state, c.readouts).requirements.front();
     if (!e.differs) return r.holds ? std::nullopt : std::optional(r.message());
     const auto key = CheckKey::find(r.key);
-    const bool defined = key && key->current_text(c.state, c.readout);
+    const bool defined = key && key->current_text(c.state, c.readouts);
     if (defined && !r.holds) return std::nullopt;
     return r.key + " is " + r.value + ", needs anything but " + r.needs;
 }

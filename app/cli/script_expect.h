@@ -4,7 +4,7 @@
 // in the same words the lesson pane uses ("blinn_exponent is 40, needs 100..160").
 #pragma once
 #include "cli/script_actions.h"
-#include "core/picking.h"
+#include "lessons/check_keys.h"
 #include "lessons/lesson_player.h"
 
 #include <optional>
@@ -26,8 +26,8 @@ std::optional<ScriptAction> parse_expectation(const std::vector<std::string>& wo
 // What the script's expectations look at, as of the last frame.
 struct ExpectContext {
     const LabState& state;
-    const Readout& readout;      // at the pick
-    const LessonPlayer* lesson;  // nullptr: none open
+    const PickReadouts& readouts;  // at the pick, and the other half's in the compare view
+    const LessonPlayer* lesson;    // nullptr: none open
 };
 
 // nullopt when the expectation holds, else what differed ("shading is gouraud, needs phong").

@@ -62,7 +62,8 @@ ScriptOutcome Runner::run() {
 
 void Runner::expect(const ScriptLine& line) {
     ++outcome_.expectations;
-    const ExpectContext context{state_, lab_.view().info().readout, lab_.lesson()};
+    const PickReadouts readouts = lab_.view().info().readouts();
+    const ExpectContext context{state_, readouts, lab_.lesson()};
     if (const auto differed = check_expectation(line.action, context)) {
         ++outcome_.failed;
         err_ << escape_controls(script_.file.string()) << ":" << line.line << ": " << escape_controls(line.text) << ": "

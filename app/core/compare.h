@@ -12,6 +12,8 @@ namespace shadelab {
 
 enum class Half { Left, Right };
 
+inline Half other_half(Half half) { return half == Half::Left ? Half::Right : Half::Left; }
+
 constexpr int kComparisons = int(Compare::Ks) + 1;  // the values of Compare, Off included
 
 // The state one half shows (compare.what = Off in it). With the compare view off, both are the state.

@@ -27,28 +27,28 @@ static std::string readable(float value) {
     return text == "-0" ? "0" : text;
 }
 
-static RequirementResult evaluate(const Requirement& r, const LabState& state, const Readout& readout) {
+static RequirementResult evaluate(const Requirement& r, const LabState& state, const PickReadouts& readouts) {
     const auto key = CheckKey::find(r.key);
     if (!key) throw std::invalid_argument("requirement on unknown key '" + r.key + "'");
-    RequirementResult result{r.key, false, "undefined (" + key->undefined_reason(readout) + ")",
+    RequirementResult result{r.key, false, "undefined (" + key->undefined_reason(state, readouts) + ")",
                              r.equals ? *r.equals : range_text(r)};
-    const auto text = key->current_text(state, readout);
+    const auto text = key->current_text(state, readouts);
     if (!text) return result;
     result.value = *text;
     if (r.equals) {
         result.holds = *text == *r.equals;
     } else {
-        const auto value = key->current_number(state, readout);
+        const auto value = key->current_number(state, readouts);
         result.holds = value && (!r.min || *value >= *r.min) && (!r.max || *value <= *r.max);
         if (value) result.value = readable(*value);
     }
     return result;
 }
 
-CheckResult evaluate_task(const Task& task, const LabState& state, const Readout& readout) {
+CheckResult evaluate_task(const Task& task, const LabState& state, const PickReadouts& readouts) {
     CheckResult result{true, {}};
     for (const Requirement& r : task.requirements) {
-        result.requirements.push_back(evaluate(r, state, readout));
+        result.requirements.push_back(evaluate(r, state, readouts));
         result.passed = result.passed && result.requirements.back().holds;
     }
     return result;

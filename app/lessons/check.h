@@ -1,7 +1,7 @@
 // Evaluating a step's check: a task against the current state and readout (every requirement
 // with its current value, so the player can say why it does not pass yet), or a chosen answer.
 #pragma once
-#include "core/picking.h"
+#include "lessons/check_keys.h"
 #include "lessons/lesson.h"
 
 #include <cstddef>
@@ -25,7 +25,7 @@ struct CheckResult {
 
 // Throws std::invalid_argument for a requirement whose key check_keys.h does not know (a parsed
 // lesson has none).
-CheckResult evaluate_task(const Task& task, const LabState& state, const Readout& readout);
+CheckResult evaluate_task(const Task& task, const LabState& state, const PickReadouts& readouts);
 
 struct QuestionResult {
     bool correct = false;

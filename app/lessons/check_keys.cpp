@@ -2,6 +2,7 @@
 
 #include "core/lighting.h"
 #include "core/space_costs.h"
+#include "lessons/suggest.h"
 
 #include <limits>
 
@@ -157,6 +158,32 @@ std::vector<ReadoutKey> make_readout_keys() {
     return keys;
 }
 
+constexpr Half kHalves[] = {Half::Left, Half::Right};
+
+const char* half_word(Half half) { return half == Half::Left ? "left" : "right"; }
+
+// "readout.n_dot_l" -> "readout.left.n_dot_l".
+std::string half_key_name(Half half, const std::string& readout_key) {
+    const std::string_view rest = std::string_view(readout_key).substr(std::string_view("readout.").size());
+    return "readout." + std::string(half_word(half)) + "." + std::string(rest);
+}
+
+const ReadoutKey* find_readout_key(std::string_view name) {
+    for (const ReadoutKey& k : readout_keys())
+        if (k.name == name) return &k;
+    return nullptr;
+}
+
+// "readout.WORD.KEY" split into WORD and "readout.KEY", or nullopt for a name without a middle part.
+std::optional<std::pair<std::string_view, std::string>> split_half(std::string_view name) {
+    constexpr std::string_view prefix = "readout.";
+    if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
+    const std::string_view rest = name.substr(prefix.size());
+    const std::size_t dot = rest.find('.');
+    if (dot == std::string_view::npos) return std::nullopt;
+    return std::pair{rest.substr(0, dot), std::string(prefix) + std::string(rest.substr(dot + 1))};
+}
+
 }  // namespace
 
 const std::vector<ReadoutKey>& readout_keys() {
@@ -166,23 +193,39 @@ const std::vector<ReadoutKey>& readout_keys() {
 
 std::string check_keys_accepted() {
     return "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, "
-           "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...";
+           "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
+           "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...";
 }
 
 std::vector<std::string> check_key_names() {
     std::vector<std::string> names = param_names();
     for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
+    for (const Half half : kHalves)
+        for (const ReadoutKey& k : readout_keys()) names.push_back(half_key_name(half, k.name));
     return names;
+}
+
+std::string check_key_suggestion(std::string_view name) {
+    std::string suggestion = key_suggestion(name, check_key_names());
+    const auto split = split_half(name);
+    if (suggestion.empty() && split && find_readout_key(split->second))
+        suggestion = "there is no half '" + std::string(split->first) +
+                     "': " + half_key_name(Half::Left, split->second) + " or " +
+                     half_key_name(Half::Right, split->second) + "? ";
+    return suggestion;
 }
 
 std::optional<CheckKey> CheckKey::find(std::string_view name) {
     if (const Param* param = find_param(name)) return CheckKey(param);
-    for (const ReadoutKey& k : readout_keys())
-        if (k.name == name) return CheckKey(&k);
+    if (const ReadoutKey* k = find_readout_key(name)) return CheckKey(k, k->name, std::nullopt);
+    if (const auto split = split_half(name))
+        for (const Half half : kHalves)
+            if (split->first == half_word(half))
+                if (const ReadoutKey* k = find_readout_key(split->second)) return CheckKey(k, std::string(name), half);
     return std::nullopt;
 }
 
-const std::string& CheckKey::name() const { return param_ ? param_->name : readout_->name; }
+const std::string& CheckKey::name() const { return name_; }
 
 bool CheckKey::is_number() const {
     if (param_) return param_->type == ParamType::Float || param_->type == ParamType::Int;
@@ -215,27 +258,42 @@ std::string CheckKey::accepted() const {
     return is_number() ? "a number" : flag_accepted();
 }
 
-std::string CheckKey::undefined_reason(const Readout& readout) const {
-    if (readout_ && needs_pick(*readout_) && !readout.hit) return "nothing picked";
-    return readout_ ? readout_->undefined_when : "";
+const Readout& CheckKey::source(const PickReadouts& readouts) const {
+    return readouts.of(half_.value_or(readouts.pick_half));
 }
 
-std::optional<std::string> CheckKey::current_text(const LabState& state, const Readout& readout) const {
+bool CheckKey::defined(const LabState& state, const PickReadouts& readouts) const {
+    if (half_ && state.compare.what == Compare::Off) return false;
+    return !needs_pick(*readout_) || source(readouts).hit;
+}
+
+std::string CheckKey::undefined_reason(const LabState& state, const PickReadouts& readouts) const {
+    if (!readout_) return "";
+    if (half_ && state.compare.what == Compare::Off)
+        return "the compare view is off, so there is no " + std::string(half_word(*half_)) + " half";
+    if (!defined(state, readouts)) return "nothing picked";
+    if (half_ && readout_->needs_gpu && *half_ != readouts.pick_half)
+        return "the pick is in the other half, so no GPU pixel was drawn there in this one";
+    return readout_->undefined_when;
+}
+
+std::optional<std::string> CheckKey::current_text(const LabState& state, const PickReadouts& readouts) const {
     if (param_) return param_->format(state);
-    if (needs_pick(*readout_) && !readout.hit) return std::nullopt;
-    if (const auto* number = std::get_if<StateNumber>(&readout_->get)) return format_float((*number)(state));
+    if (!defined(state, readouts)) return std::nullopt;
     if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) {
-        const auto value = (*number)(readout);
+        const auto value = (*number)(source(readouts));
         return value ? std::optional(format_float(*value)) : std::nullopt;
     }
-    return format_flag(std::get<ReadoutFlag>(readout_->get)(readout));
+    if (std::holds_alternative<StateNumber>(readout_->get)) return format_float(*current_number(state, readouts));
+    return format_flag(std::get<ReadoutFlag>(readout_->get)(source(readouts)));
 }
 
-std::optional<float> CheckKey::current_number(const LabState& state, const Readout& readout) const {
+std::optional<float> CheckKey::current_number(const LabState& state, const PickReadouts& readouts) const {
     if (param_) return parse_float(param_->format(state));
-    if (needs_pick(*readout_) && !readout.hit) return std::nullopt;
-    if (const auto* number = std::get_if<StateNumber>(&readout_->get)) return (*number)(state);
-    return std::get<ReadoutNumber>(readout_->get)(readout);
+    if (!defined(state, readouts)) return std::nullopt;
+    if (const auto* number = std::get_if<StateNumber>(&readout_->get))
+        return (*number)(half_ ? half_state(state, *half_) : state);
+    return std::get<ReadoutNumber>(readout_->get)(source(readouts));
 }
 
 }  // namespace shadelab

@@ -3,7 +3,6 @@
 #include "core/message_text.h"
 #include "core/params.h"
 #include "lessons/check_keys.h"
-#include "lessons/suggest.h"
 
 #include <algorithm>
 
@@ -90,7 +89,7 @@ std::optional<Requirement> parse_requirement(const toml::table& table, const std
         if (const auto key = CheckKey::find(r.key)) fit_to_key(*key, table, name, r, errors);
         else
             errors.add(table.get("key")->source(), name + ": unknown key " + in_quotes(r.key) + " (" +
-                                                       key_suggestion(r.key, check_key_names()) +
+                                                       check_key_suggestion(r.key) +
                                                        "accepted: " + check_keys_accepted() + ")");
     }
     if (errors.count() != errors_before) return std::nullopt;

@@ -19,8 +19,8 @@ bool needs_gpu(const Claim& claim) {
 }
 
 std::optional<std::string> false_claim(const Lesson& lesson, const Claim& claim, const LabState& state,
-                                       const Readout& readout) {
-    const CheckResult result = evaluate_task(Task{"", "", "", {claim.requirement}}, state, readout);
+                                       const PickReadouts& readouts) {
+    const CheckResult result = evaluate_task(Task{"", "", "", {claim.requirement}}, state, readouts);
     if (result.passed) return std::nullopt;
     return lesson.source.string() + ":" + std::to_string(claim.line) + ":" + std::to_string(claim.column) + ": claim " +
            claim_text(claim.requirement) + " is false: it is " + result.requirements.front().value;

@@ -2,7 +2,7 @@
 // and pick, in a view of kClaimViewSize. `shadelab check-lesson` makes the readouts (with GL when a
 // claim is about the GPU's pixel) and reports every false claim with its place in the file.
 #pragma once
-#include "core/picking.h"
+#include "lessons/check_keys.h"
 #include "lessons/lesson.h"
 
 #include <optional>
@@ -24,6 +24,6 @@ bool needs_gpu(const Claim& claim);
 // is -0.28" (FILE: the lesson's source). Throws std::invalid_argument for a key check_keys.h does
 // not know (a parsed lesson has none).
 std::optional<std::string> false_claim(const Lesson& lesson, const Claim& claim, const LabState& state,
-                                       const Readout& readout);
+                                       const PickReadouts& readouts);
 
 }  // namespace shadelab

@@ -34,13 +34,13 @@ void LessonPlayer::go_to(std::size_t step, LabState& state) {
     }
 }
 
-const CheckResult* LessonPlayer::update_task(const LabState& state, const Readout& readout) {
+const CheckResult* LessonPlayer::update_task(const LabState& state, const PickReadouts& readouts) {
     const auto* task = current().check ? std::get_if<Task>(&*current().check) : nullptr;
     if (!task) {
         task_result_.reset();
         return nullptr;
     }
-    task_result_ = evaluate_task(*task, state, readout);
+    task_result_ = evaluate_task(*task, state, readouts);
     if (task_result_->passed) mark_passed();
     return &*task_result_;
 }

@@ -38,7 +38,7 @@ public:
     // A task: re-evaluated every frame against what the student sees. The first time it passes,
     // the step is marked passed (and saved); it stays passed after the student moves on.
     // nullptr when the current step has no task (no check, or a question).
-    const CheckResult* update_task(const LabState& state, const Readout& readout);
+    const CheckResult* update_task(const LabState& state, const PickReadouts& readouts);
     const CheckResult* task_result() const { return task_result_ ? &*task_result_ : nullptr; }
 
     // A question: choosing a correct answer marks the step passed. Throws std::out_of_range for an

@@ -5,6 +5,7 @@
 #include "core/compare.h"
 #include "core/picking.h"
 #include "core/rect.h"
+#include "lessons/check_keys.h"
 #include "render/renderer.h"
 
 #include <optional>
@@ -42,6 +43,9 @@ struct FrameInfo {
     float pixels_per_point = 1.0f;  // framebuffer pixels per ImGui point (HiDPI)
     float view_scale = 1.0f;        // framebuffer pixels per design point: the UI scale times pixels_per_point
     ViewLayout layout;
+
+    // What a lesson's checks and a script's expectations read.
+    PickReadouts readouts() const { return {readout, pick_half, other_readout}; }
 
     // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
     float flip_y(float y) const { return float(framebuffer_size.y) - y; }

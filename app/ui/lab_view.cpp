@@ -60,10 +60,9 @@ void LabView::update_readout(const LabState& state) {
     LabState world = half;
     world.space = Space::World;
     info_.world_readout = readout_at_pick(world, mesh_, info_.view.size);
-    const Half other = info_.pick_half == Half::Left ? Half::Right : Half::Left;
     info_.other_readout = state.compare.what == Compare::Off
                               ? Readout{}
-                              : readout_at_pick(half_state(state, other), mesh_, info_.view.size);
+                              : readout_at_pick(half_state(state, other_half(info_.pick_half)), mesh_, info_.view.size);
 }
 
 // The half of the compare view that the pick is in, as the view is drawn from info.viewer.

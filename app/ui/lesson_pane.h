@@ -29,7 +29,9 @@ public:
     LessonPlayer& player() { return *player_; }
 
     void update(LabState& state, UiState& ui) override;
-    void observe(const LabState& state, const FrameInfo& info) override { player_->update_task(state, info.readout); }
+    void observe(const LabState& state, const FrameInfo& info) override {
+        player_->update_task(state, info.readouts());
+    }
     void draw(LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts) override;
     float width_in_points() const override { return 390.0f; }
     // Whether the lesson file changed on disk since it was last loaded (the next update loads it).

@@ -65,6 +65,32 @@ TEST_F(CliTest, CheckLessonJudgesAClaimInThePicksHalfOfACompareView) {
     EXPECT_NE(r.out.find(": ok, 2 steps, 2 claims"), std::string::npos) << r.out;
 }
 
+// readout.left.KEY and readout.right.KEY read each half at the pick, wherever the pick is: swapping
+// the halves' spaces makes the claims false, and without the compare view there are no halves.
+TEST_F(CliTest, CheckLessonJudgesClaimsOnEachHalf) {
+    const auto r = shadelab({"check-lesson", kClaims + "half_claims.toml"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(": ok, 1 steps, 3 claims"), std::string::npos) << r.out;
+
+    std::string swapped = read_file(kClaims + "half_claims.toml");
+    swapped.replace(swapped.find("compare.left.space = \"object\""), 29,
+                    "compare.left.space = \"eye\"\nspace = \"object\"");
+    const std::filesystem::path lesson = write_input("swapped.toml", swapped);
+    EXPECT_BAD_INPUT(shadelab({"check-lesson", lesson.string()}),
+                     lesson.string() + ":17:1: claim readout.left.p_z 0.79..0.81 is false: it is -2.2",
+                     lesson.string() + ":22:1: claim readout.right.p_z -2.21..-2.19 is false: it is 0.799",
+                     lesson.string() + ":27:1: claim readout.left.products_per_vertex 1..1 is false: it is 3");
+
+    std::string off = read_file(kClaims + "half_claims.toml");
+    off.replace(off.find("compare.what = \"space\""), 22, "compare.what = \"off\"");
+    const std::filesystem::path plain = write_input("off.toml", off);
+    const std::string no_half = " is false: it is undefined (the compare view is off, so there is no ";
+    EXPECT_BAD_INPUT(shadelab({"check-lesson", plain.string()}),
+                     plain.string() + ":16:1: claim readout.left.p_z 0.79..0.81" + no_half + "left half)",
+                     plain.string() + ":21:1: claim readout.right.p_z -2.21..-2.19" + no_half + "right half)",
+                     plain.string() + ":26:1: claim readout.left.products_per_vertex 1..1" + no_half + "left half)");
+}
+
 TEST_F(CliTest, CheckLessonJudgesTheGpuPixelWithGl) {
     const auto r = shadelab({"check-lesson", kClaims + "gpu_claims.toml"});
     EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(validate(state).empty(), "a loaded lesson's steps give valid states", lesson.steps[i].title);
         const Step& step = lesson.steps[i];
         if (!step.check) continue;
-        if (const auto* task = std::get_if<Task>(&*step.check)) evaluate_task(*task, state, Readout{});
+        if (const auto* task = std::get_if<Task>(&*step.check)) evaluate_task(*task, state, PickReadouts{});
         if (const auto* question = std::get_if<Question>(&*step.check))
             for (std::size_t a = 0; a < question->answers.size(); ++a) evaluate_question(*question, a);
     }

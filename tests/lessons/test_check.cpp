@@ -3,6 +3,7 @@
 #include "lessons/check.h"
 #include "lessons/check_keys.h"
 
+#include "core/compare.h"
 #include "core/mesh.h"
 #include "core/picking.h"
 
@@ -28,6 +29,9 @@ std::vector<std::string> messages(const CheckResult& result) {
     return lines;
 }
 
+// What a view without the compare view reads: the readout at the pick alone.
+PickReadouts alone(const Readout& readout) { return {readout, Half::Right, Readout{}}; }
+
 Readout hit_readout(float n_dot_l) {
     Readout readout;
     readout.hit = true;
@@ -44,7 +48,7 @@ Readout hit_readout(float n_dot_l) {
 TEST(EvaluateTask, FailsAndSaysWhyForEachRequirement) {
     LabState state;
     state.blinn_exponent = 40.0f;
-    const CheckResult result = evaluate_task(kBlinnTask, state, Readout{});
+    const CheckResult result = evaluate_task(kBlinnTask, state, PickReadouts{});
     EXPECT_FALSE(result.passed);
     ASSERT_EQ(result.requirements.size(), 2u);
     EXPECT_FALSE(result.requirements[0].holds);
@@ -58,16 +62,16 @@ TEST(EvaluateTask, PassesOnlyWhenAllHold) {
     LabState state;
     state.lighting = Lighting::BlinnPhong;
     state.blinn_exponent = 40.0f;
-    CheckResult result = evaluate_task(kBlinnTask, state, Readout{});
+    CheckResult result = evaluate_task(kBlinnTask, state, PickReadouts{});
     EXPECT_FALSE(result.passed);
     EXPECT_TRUE(result.requirements[1].holds);
     state.blinn_exponent = 160.0f;  // the bounds are inclusive
-    result = evaluate_task(kBlinnTask, state, Readout{});
+    result = evaluate_task(kBlinnTask, state, PickReadouts{});
     EXPECT_TRUE(result.passed);
     EXPECT_EQ(messages(result), (std::vector<std::string>{"blinn_exponent is 160, needs 100..160",
                                                           "lighting is blinn-phong, needs blinn-phong"}));
     state.blinn_exponent = 160.5f;
-    EXPECT_FALSE(evaluate_task(kBlinnTask, state, Readout{}).passed);
+    EXPECT_FALSE(evaluate_task(kBlinnTask, state, PickReadouts{}).passed);
 }
 
 TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
@@ -80,7 +84,7 @@ TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
                      {"scale", std::nullopt, std::nullopt, "1,0.5,1"},
                      {"mesh", std::nullopt, std::nullopt, "teapot"}}};
     LabState state;
-    EXPECT_EQ(messages(evaluate_task(task, state, Readout{})),
+    EXPECT_EQ(messages(evaluate_task(task, state, PickReadouts{})),
               (std::vector<std::string>{"material.ks is 0.5, needs at least 0.6",
                                         "tessellation is 64, needs at most 32", "show.lobe_plot is off, needs on",
                                         "scale is 1,1,1, needs 1,0.5,1", "mesh is sphere, needs teapot"}));
@@ -89,7 +93,7 @@ TEST(EvaluateTask, OneSidedRangesAndOtherTypes) {
     state.show.lobe_plot = true;
     state.scale = {1.0f, 0.5f, 1.0f};
     state.mesh = "teapot";
-    EXPECT_TRUE(evaluate_task(task, state, Readout{}).passed);
+    EXPECT_TRUE(evaluate_task(task, state, PickReadouts{}).passed);
 }
 
 TEST(EvaluateTask, ReadoutValuesAreUndefinedWithNothingPicked) {
@@ -99,15 +103,15 @@ TEST(EvaluateTask, ReadoutValuesAreUndefinedWithNothingPicked) {
                     {{"readout.hit", std::nullopt, std::nullopt, "on"},
                      {"readout.n_dot_l", 0.5f, std::nullopt, std::nullopt},
                      {"readout.faces_away_from_light", std::nullopt, std::nullopt, "off"}}};
-    const CheckResult nothing = evaluate_task(task, LabState{}, Readout{});
+    const CheckResult nothing = evaluate_task(task, LabState{}, PickReadouts{});
     EXPECT_FALSE(nothing.passed);
     EXPECT_EQ(messages(nothing),
               (std::vector<std::string>{"readout.hit is off, needs on",
                                         "readout.n_dot_l is undefined (nothing picked), needs at least 0.5",
                                         "readout.faces_away_from_light is undefined (nothing picked), needs off"}));
 
-    EXPECT_TRUE(evaluate_task(task, LabState{}, hit_readout(0.75f)).passed);
-    EXPECT_EQ(messages(evaluate_task(task, LabState{}, hit_readout(-0.25f))),
+    EXPECT_TRUE(evaluate_task(task, LabState{}, alone(hit_readout(0.75f))).passed);
+    EXPECT_EQ(messages(evaluate_task(task, LabState{}, alone(hit_readout(-0.25f)))),
               (std::vector<std::string>{"readout.hit is on, needs on", "readout.n_dot_l is -0.25, needs at least 0.5",
                                         "readout.faces_away_from_light is on, needs off"}));
 }
@@ -123,7 +127,7 @@ TEST(EvaluateTask, WorksOnARealReadout) {
         "",
         "",
         {{"readout.n_dot_l", 0.0f, 1.0f, std::nullopt}, {"readout.specular_factor", 0.0f, 1.0f, std::nullopt}}};
-    const CheckResult result = evaluate_task(task, state, readout);
+    const CheckResult result = evaluate_task(task, state, alone(readout));
     EXPECT_TRUE(result.passed);
     // Shown as the panel prints numbers: three decimals at most, trailing zeros dropped.
     const std::string n_dot_l = result.requirements[0].value;
@@ -135,7 +139,7 @@ TEST(EvaluateTask, WorksOnARealReadout) {
 
 TEST(EvaluateTask, UnknownKeysInAHandMadeTaskThrow) {
     const Task task{"t", "", "", {{"no.such.key", 1.0f, std::nullopt, std::nullopt}}};
-    EXPECT_THROW(evaluate_task(task, LabState{}, Readout{}), std::invalid_argument);
+    EXPECT_THROW(evaluate_task(task, LabState{}, PickReadouts{}), std::invalid_argument);
 }
 
 // lessons/FORMAT.md is where a lesson's author finds the keys: every one is named there.
@@ -159,7 +163,7 @@ TEST(CheckKeys, ReadoutKeysReadTheReadout) {
     state.pick = Pick{true, {0.0f, 0.0f, 1.0f}};
     const Mesh mesh = make_sphere(64);
     const Readout readout = readout_at_pick(state, mesh, {800, 600});
-    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, readout); };
+    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, alone(readout)); };
     const float root = std::sqrt(11.25f);
     EXPECT_NEAR(*number("readout.n_z"), 1.0f, 1e-4f);
     EXPECT_NEAR(*number("readout.l_x"), 2.0f / root, 1e-4f);
@@ -176,17 +180,18 @@ TEST(CheckKeys, ReadoutKeysReadTheReadout) {
     EXPECT_NEAR(*number("readout.normal_error"), 0.0f, 0.01f);
     EXPECT_NEAR(*number("readout.diffuse_r"), 0.7f * 0.85f / root, 1e-4f);
     EXPECT_FALSE(number("readout.pixel_r")) << "no frame drew it";
-    EXPECT_EQ(CheckKey::find("readout.pixel_r")->undefined_reason(readout),
+    EXPECT_EQ(CheckKey::find("readout.pixel_r")->undefined_reason(state, alone(readout)),
               "no GPU pixel: nothing was drawn with GL, or the pick is outside the view");
     EXPECT_TRUE(CheckKey::find("readout.pixel_g")->needs_gpu());
     EXPECT_FALSE(CheckKey::find("readout.color_g")->needs_gpu());
 
     state.space = Space::Clip;
     const Readout clip = readout_at_pick(state, mesh, {800, 600});
-    EXPECT_FALSE(CheckKey::find("readout.eye_x")->current_number(state, clip));
-    EXPECT_EQ(CheckKey::find("readout.eye_x")->undefined_reason(clip), "the eye is at infinity in clip space");
-    EXPECT_NEAR(*CheckKey::find("readout.light_clip_w")->current_number(state, clip), 1.0f, 1e-4f);
-    EXPECT_EQ(CheckKey::find("readout.n_x")->undefined_reason(Readout{}), "nothing picked");
+    EXPECT_FALSE(CheckKey::find("readout.eye_x")->current_number(state, alone(clip)));
+    EXPECT_EQ(CheckKey::find("readout.eye_x")->undefined_reason(state, alone(clip)),
+              "the eye is at infinity in clip space");
+    EXPECT_NEAR(*CheckKey::find("readout.light_clip_w")->current_number(state, alone(clip)), 1.0f, 1e-4f);
+    EXPECT_EQ(CheckKey::find("readout.n_x")->undefined_reason(LabState{}, {}), "nothing picked");
 }
 
 // The cost table's totals need no pick. Eye space with one world light: p_e = VM p_m,
@@ -195,14 +200,82 @@ TEST(CheckKeys, ReadoutKeysReadTheReadout) {
 TEST(CheckKeys, CostTotalsNeedNoPick) {
     LabState state;
     const Readout nothing;
-    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, nothing); };
+    const auto number = [&](const char* key) { return CheckKey::find(key)->current_number(state, alone(nothing)); };
     EXPECT_EQ(number("readout.products_per_vertex"), 3.0f);
     EXPECT_EQ(number("readout.products_per_frame"), 1.0f);
     state.space = Space::Object;
     EXPECT_EQ(number("readout.products_per_vertex"), 1.0f);
     EXPECT_EQ(number("readout.products_per_frame"), 2.0f);
-    EXPECT_EQ(CheckKey::find("readout.products_per_frame")->current_text(state, nothing), "2");
+    EXPECT_EQ(CheckKey::find("readout.products_per_frame")->current_text(state, alone(nothing)), "2");
     EXPECT_TRUE(CheckKey::find("readout.products_per_frame")->is_number());
+}
+
+// readout.left.KEY and readout.right.KEY are each readout key read on that half: the value the key
+// itself has in half_state at the same pick, whichever half the pick is in. Comparing the space
+// makes every kind of key differ somewhere (the points, the vectors, the cost totals).
+TEST(CheckKeys, EachHalfsKeysReadThatHalfsReadout) {
+    LabState state;
+    state.compare.what = Compare::Space;
+    state.compare.left.space = Space::Object;
+    state.scale = {1.5f, 1.0f, 1.0f};
+    state.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.8f))};
+    const Mesh mesh = make_sphere(64);
+    const Readout left = readout_at_pick(half_state(state, Half::Left), mesh, {800, 600});
+    const Readout right = readout_at_pick(half_state(state, Half::Right), mesh, {800, 600});
+    std::size_t differing = 0;
+    for (const PickReadouts& readouts : {PickReadouts{left, Half::Left, right}, PickReadouts{right, Half::Right, left}})
+        for (const ReadoutKey& k : readout_keys()) {
+            const auto own = [&](Half half, const Readout& readout) {
+                return CheckKey::find(k.name)->current_text(half_state(state, half), alone(readout));
+            };
+            const auto left_key = CheckKey::find("readout.left." + k.name.substr(8));
+            const auto right_key = CheckKey::find("readout.right." + k.name.substr(8));
+            ASSERT_TRUE(left_key && right_key) << k.name;
+            EXPECT_EQ(left_key->name(), "readout.left." + k.name.substr(8));
+            EXPECT_EQ(left_key->current_text(state, readouts), own(Half::Left, left)) << k.name;
+            EXPECT_EQ(right_key->current_text(state, readouts), own(Half::Right, right)) << k.name;
+            EXPECT_EQ(left_key->is_number(), CheckKey::find(k.name)->is_number());
+            differing += own(Half::Left, left) != own(Half::Right, right) ? 1 : 0;
+        }
+    EXPECT_GT(differing, 20u);
+    EXPECT_EQ(CheckKey::find("readout.left.products_per_vertex")->current_text(state, {right, Half::Right, left}), "1");
+    EXPECT_EQ(CheckKey::find("readout.right.products_per_vertex")->current_text(state, {right, Half::Right, left}),
+              "3");
+}
+
+TEST(CheckKeys, AHalfsKeysAreUndefinedWithoutTheCompareView) {
+    LabState state;
+    state.pick = Pick{true, {0.0f, 0.0f, 1.0f}};
+    const Readout readout = readout_at_pick(state, make_sphere(32), {800, 600});
+    const auto key = CheckKey::find("readout.right.n_dot_l");
+    EXPECT_TRUE(CheckKey::find("readout.n_dot_l")->current_number(state, alone(readout)));
+    EXPECT_FALSE(key->current_number(state, {readout, Half::Right, readout}));
+    EXPECT_EQ(key->undefined_reason(state, alone(readout)), "the compare view is off, so there is no right half");
+    EXPECT_EQ(messages(evaluate_task(Task{"", "", "", {{"readout.left.hit", std::nullopt, std::nullopt, "on"}}}, state,
+                                     alone(readout))),
+              std::vector<std::string>{
+                  "readout.left.hit is undefined (the compare view is off, so there is no left half), needs on"});
+    EXPECT_FALSE(CheckKey::find("readout.middle.n_dot_l"));
+    EXPECT_FALSE(CheckKey::find("readout.left.left.n_dot_l"));
+    EXPECT_FALSE(CheckKey::find("readout.left.scale"));
+}
+
+// Only the half the pick is in was drawn at the pick, so only its GPU pixel can be read.
+TEST(CheckKeys, OnlyThePicksHalfHasAGpuPixel) {
+    LabState state;
+    state.compare.what = Compare::Shading;
+    state.pick = Pick{true, {0.0f, 0.0f, 1.0f}};
+    Readout drawn;
+    drawn.hit = true;
+    drawn.gpu_pixel = glm::vec3(0.5f);
+    Readout other;
+    other.hit = true;
+    const PickReadouts readouts{drawn, Half::Left, other};
+    EXPECT_EQ(CheckKey::find("readout.left.pixel_r")->current_text(state, readouts), "0.5");
+    EXPECT_TRUE(CheckKey::find("readout.right.pixel_r")->needs_gpu());
+    EXPECT_FALSE(CheckKey::find("readout.right.pixel_r")->current_text(state, readouts));
+    EXPECT_EQ(CheckKey::find("readout.right.pixel_r")->undefined_reason(state, readouts),
+              "the pick is in the other half, so no GPU pixel was drawn there in this one");
 }
 
 TEST(CheckKeys, TextFormsFollowTheParameter) {

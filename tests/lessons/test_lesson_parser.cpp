@@ -41,7 +41,8 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
       "14:7: requirement 1 of step 1: unknown key 'light.attach' (the lights are numbered since there can be 4: it is "
       "light1.attach now, and light2 .. light4 are the others; accepted: a parameter name (see `shadelab params`) "
       "or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, readout.angle_r_v, readout.n_x, "
-      "readout.light_clip_w, readout.pixel_r, ...)"}},
+      "readout.light_clip_w, readout.pixel_r, ..., and in the compare view each half's: readout.left.n_dot_l, "
+      "readout.right.n_dot_l, ...)"}},
     {"bad_state_value.toml", {"7:12: step 1 state: exponent: '0' is not accepted: expected a number in [1, 2048]"}},
     {"state_set_twice.toml", {"8:1: step 1 state: 'camera.eye' is set twice (first on line 7)"}},
     {"bad_state_combination.toml", {"6:1: step 1 state: camera.near (5) must be less than camera.far (2)"}},
@@ -75,11 +76,23 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"unknown_requirement_key.toml",
      {"10:7: requirement 1 of step 1: unknown key 'blin_exponent' (did you mean 'blinn_exponent'? accepted: a "
       "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
-      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...)"}},
+      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the compare view each "
+      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
     {"claim_unknown_key.toml",
      {"9:7: claim 1 of step 1: unknown key 'readout.n_dot_k' (did you mean 'readout.n_dot_l'? accepted: a "
       "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
-      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ...)"}},
+      "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the compare view each "
+      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
+    {"claim_unknown_half.toml",
+     {"9:7: claim 1 of step 1: unknown key 'readout.middle.n_dot_l' (there is no half 'middle': "
+      "readout.left.n_dot_l or readout.right.n_dot_l? accepted: a parameter name (see `shadelab params`) or a "
+      "readout key (lessons/FORMAT.md): readout.hit, "
+      "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
+      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)",
+      "14:7: claim 2 of step 1: unknown key 'readout.lefy.n_dot_l' (did you mean 'readout.left.n_dot_l'? accepted: a "
+      "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, "
+      "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
+      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
     {"claims_not_tables.toml", {"6:9: field 'claim' in step 1 must be a list of [[step.claim]] tables (got a string)"}},
     {"min_greater_than_max.toml", {"11:7: requirement 1 of step 1: min (160) is greater than max (100)"}},
     {"equals_with_min.toml",

@@ -92,19 +92,19 @@ TEST(LessonPlayer, ATaskPassesWhenItsConditionHoldsAndStaysPassed) {
     LessonPlayer player(lesson_in(folder), std::nullopt);
     LabState state;
     player.go_to(0, state);
-    const CheckResult* result = player.update_task(state, Readout{});
+    const CheckResult* result = player.update_task(state, PickReadouts{});
     ASSERT_NE(result, nullptr);
     EXPECT_FALSE(result->passed);
     EXPECT_EQ(result->requirements.at(0).message(), "blinn_exponent is 32, needs at least 100");
     EXPECT_FALSE(player.passed(0));
     state.blinn_exponent = 120.0f;
-    EXPECT_TRUE(player.update_task(state, Readout{})->passed);
+    EXPECT_TRUE(player.update_task(state, PickReadouts{})->passed);
     EXPECT_TRUE(player.passed(0));
     state.blinn_exponent = 10.0f;  // undoing it later does not take the pass away
-    EXPECT_FALSE(player.update_task(state, Readout{})->passed);
+    EXPECT_FALSE(player.update_task(state, PickReadouts{})->passed);
     EXPECT_TRUE(player.passed(0));
     player.next(state);
-    EXPECT_EQ(player.update_task(state, Readout{}), nullptr);  // no check on step 2
+    EXPECT_EQ(player.update_task(state, PickReadouts{}), nullptr);  // no check on step 2
 }
 
 TEST(LessonPlayer, AnswersSayWhetherTheyAreRightAndWhy) {
