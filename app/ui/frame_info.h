@@ -5,6 +5,7 @@
 #include "core/compare.h"
 #include "core/picking.h"
 #include "core/rect.h"
+#include "lessons/check_keys.h"
 #include "render/renderer.h"
 
 #include <optional>
@@ -44,6 +45,9 @@ struct FrameInfo {
     ViewLayout layout;
     // T and B exist (the mesh has texture coordinates): show.tangent_frame draws them.
     bool mesh_has_tangent_frame = false;
+
+    // What a lesson's checks and a script's expectations read.
+    PickReadouts readouts() const { return {readout, pick_half, other_readout}; }
 
     // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
     float flip_y(float y) const { return float(framebuffer_size.y) - y; }
