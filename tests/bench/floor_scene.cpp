@@ -1,5 +1,6 @@
 #include "floor_scene.h"
 
+#include "core/lab_state.h"
 #include "core/mesh.h"
 
 #include <cstdio>
@@ -14,7 +15,7 @@ namespace floor_bench {
 namespace {
 
 // ShadeLab's default state: the camera at (0, 0, 3) looking at the origin with a 45 degree field
-// of view, the light at (2, 2.5, 2) in the world, the material and Phong's exponent 32.
+// of view, its lights (the first at (2, 2.5, 2) in the world), the material and Phong's exponent 32.
 const char* const kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -28,23 +29,29 @@ void main() {
 }
 )";
 
-const char* const kFragmentShader = R"(#version 330 core
+// After "#version 330 core" and "#define LIGHTS N": the lights add up before the clamp, as in ShadeLab.
+const char* const kFragmentShader = R"(
 in vec3 v_position, v_normal;
-uniform vec3 u_light;
+uniform vec3 u_light[LIGHTS], u_light_color[LIGHTS];
 out vec4 frag_color;
 void main() {
     const vec3 color = vec3(0.85, 0.35, 0.25);
-    vec3 n = normalize(v_normal), l = normalize(u_light - v_position), v = normalize(-v_position);
-    float n_dot_l = dot(n, l);
-    vec3 r = 2.0 * n_dot_l * n - l;
-    float specular = n_dot_l > 0.0 ? 0.5 * pow(max(0.0, dot(r, v)), 32.0) : 0.0;
-    frag_color = vec4(clamp(0.1 * color + 0.7 * max(0.0, n_dot_l) * color + specular, 0.0, 1.0), 1.0);
+    vec3 n = normalize(v_normal), v = normalize(-v_position), sum = vec3(0.0);
+    for (int i = 0; i < LIGHTS; ++i) {
+        vec3 l = normalize(u_light[i] - v_position);
+        float n_dot_l = dot(n, l);
+        vec3 r = 2.0 * n_dot_l * n - l;
+        float specular = n_dot_l > 0.0 ? 0.5 * pow(max(0.0, dot(r, v)), 32.0) : 0.0;
+        sum += (0.1 * color + 0.7 * max(0.0, n_dot_l) * color + specular) * u_light_color[i];
+    }
+    frag_color = vec4(clamp(sum, 0.0, 1.0), 1.0);
 }
 )";
 
-GLuint compile(GLenum stage, const char* source) {
+GLuint compile(GLenum stage, const std::string& source) {
     const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -67,11 +74,13 @@ bool parse_floor_options(int argc, char** argv, FloorOptions& options) {
         else if (!std::strcmp(argv[i], "--tessellation")) ok = positive(options.tessellation);
         else if (!std::strcmp(argv[i], "--samples")) ok = positive(options.samples);
         else if (!std::strcmp(argv[i], "--frames")) ok = positive(options.frames);
+        else if (!std::strcmp(argv[i], "--lights"))
+            ok = positive(options.lights) && options.lights <= shadelab::kMaxLights;
         else if (!std::strcmp(argv[i], "--out")) ok = value && (options.out = value, true);
         if (!ok) {
             std::fprintf(stderr,
                          "%s: bad option '%s' (accepted: --size WxH, --tessellation N, --samples N, "
-                         "--frames N, --out FILE, each with its value)\n",
+                         "--frames N, --lights 1..4, --out FILE, each with its value)\n",
                          argv[0], argv[i]);
             return false;
         }
@@ -88,7 +97,8 @@ void print_renderer() {
 FloorScene::FloorScene(const FloorOptions& options) : size_(options.size), samples_(options.samples) {
     program_ = glCreateProgram();
     const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader),
-                 fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+                 fragment = compile(GL_FRAGMENT_SHADER, "#version 330 core\n#define LIGHTS " +
+                                                            std::to_string(options.lights) + kFragmentShader);
     glAttachShader(program_, vertex);
     glAttachShader(program_, fragment);
     glLinkProgram(program_);
@@ -99,8 +109,13 @@ FloorScene::FloorScene(const FloorOptions& options) : size_(options.size), sampl
     const glm::mat4 projection = glm::perspective(glm::radians(45.0f), float(size_.x) / float(size_.y), 0.1f, 100.0f);
     glUniformMatrix4fv(glGetUniformLocation(program_, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
     glUniformMatrix4fv(glGetUniformLocation(program_, "u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
-    glUniform3fv(glGetUniformLocation(program_, "u_light"), 1,
-                 glm::value_ptr(glm::vec3(view * glm::vec4(2.0f, 2.5f, 2.0f, 1.0f))));
+    for (int i = 0; i < options.lights; ++i) {  // ShadeLab's default lights, in the world
+        const shadelab::Light& light = shadelab::kDefaultLights[std::size_t(i)];
+        const std::string index = "[" + std::to_string(i) + "]";
+        glUniform3fv(glGetUniformLocation(program_, ("u_light" + index).c_str()), 1,
+                     glm::value_ptr(glm::vec3(view * glm::vec4(light.position, 1.0f))));
+        glUniform3fv(glGetUniformLocation(program_, ("u_light_color" + index).c_str()), 1, glm::value_ptr(light.color));
+    }
 
     const shadelab::Mesh sphere = shadelab::make_sphere(options.tessellation);
     std::vector<glm::vec3> vertices;  // position, normal, position, normal, ...

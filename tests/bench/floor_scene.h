@@ -1,10 +1,11 @@
 // The bare floors' one scene: the least OpenGL 3.3 core that draws the picture of ShadeLab's default
-// state, the UV sphere of the given tessellation lit per pixel (Phong lighting, one point light,
-// local viewer, in eye space) with back-face culling, into a framebuffer of `samples` samples per
-// pixel resolved with one blit, as ShadeLab's view does. The floors (floor_window.cpp with GLFW,
-// floor_headless.cpp with OSMesa) share with ShadeLab only the sphere generator (core's
-// make_sphere); the shaders are their own, a few lines. They measure what the machine does for
-// the picture, so `shadelab_versus_floor` can report ShadeLab as a ratio to them.
+// state, the UV sphere of the given tessellation lit per pixel (Phong lighting, one point light or
+// the first N of ShadeLab's default lights summed, local viewer, in eye space) with back-face
+// culling, into a framebuffer of `samples` samples per pixel resolved with one blit, as ShadeLab's
+// view does. The floors (floor_window.cpp with GLFW, floor_headless.cpp with OSMesa) share with
+// ShadeLab only the sphere generator (core's make_sphere) and the default lights' data; the shaders
+// are their own, a few lines. They measure what the machine does for the picture, so
+// `shadelab_versus_floor` can report ShadeLab as a ratio to them.
 #pragma once
 #include <glad/gl.h>
 #include <glm/glm.hpp>
@@ -16,11 +17,12 @@ struct FloorOptions {
     glm::ivec2 size{1280, 720};
     int tessellation = 64;
     int samples = 4;                // 1: straight into the default framebuffer
+    int lights = 1;                 // ShadeLab's first default lights (core/lab_state.h), summed
     int frames = 300;               // the window floor's
     std::string out = "floor.png";  // the headless floor's
 };
 
-// --size WxH, --tessellation N, --samples 1|4, --frames N, --out FILE; false after a message.
+// --size WxH, --tessellation N, --samples 1|4, --frames N, --lights 1..4, --out FILE; false after a message.
 bool parse_floor_options(int argc, char** argv, FloorOptions& options);
 
 // "gl: RENDERER, VERSION" of the current context, for the report's machine line.

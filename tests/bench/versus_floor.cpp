@@ -4,7 +4,8 @@
 //
 //   window/...   frames per second of `shadelab --benchmark-frames N` at 1280x720 (panel, a pick
 //                and its gizmos; the lesson pane too where named) against floor_window at the same
-//                size, tessellation and samples; ratio = ShadeLab / floor (1 is the floor).
+//                size, tessellation, samples and lights (4 lights: ShadeLab's four default ones,
+//                summed in both); ratio = ShadeLab / floor (1 is the floor).
 //   cold_render  a whole `shadelab render --out X.png` process (800x600, the default state) against
 //                floor_headless drawing the same sphere once to a PNG: wall time and peak memory
 //                (the children's maximum resident set); ratio = ShadeLab / floor (1 is the floor).
@@ -110,8 +111,10 @@ class Bench {
 public:
     Bench(const Settings& settings, const fs::path& scratch) : settings_(settings), scratch_(scratch) {}
 
-    // Window figure: frames per second, ShadeLab's options added to the common ones.
-    void window(const std::string& name, int tessellation, int samples, std::vector<std::string> options) {
+    // Window figure: frames per second, ShadeLab's options added to the common ones; with `lights`
+    // lights shining in both (ShadeLab's default ones).
+    void window(const std::string& name, int tessellation, int samples, std::vector<std::string> options,
+                int lights = 1) {
         if (!wanted("window/" + name)) return;
         const std::string frames = std::to_string(settings_.frames);
         std::vector<std::string> shadelab = {SHADELAB_EXE,
@@ -122,6 +125,7 @@ public:
                                              "--set",
                                              "tessellation=" + std::to_string(tessellation)};
         if (samples == 1) shadelab.push_back("--no-antialiasing");
+        if (lights > 1) shadelab.insert(shadelab.end(), {"--set", "lights=" + std::to_string(lights)});
         shadelab.insert(shadelab.end(), options.begin(), options.end());
         const std::vector<std::string> floor = {FLOOR_WINDOW_EXE,
                                                 "--size",
@@ -131,7 +135,9 @@ public:
                                                 "--tessellation",
                                                 std::to_string(tessellation),
                                                 "--samples",
-                                                std::to_string(samples)};
+                                                std::to_string(samples),
+                                                "--lights",
+                                                std::to_string(lights)};
         std::vector<double> ours, floors;
         for (int i = 0; i < settings_.runs; ++i) {
             const Run a = run(shadelab, scratch_), b = run(floor, scratch_);
@@ -242,6 +248,8 @@ int main(int argc, char** argv) {
         for (int samples : {4, 1})
             bench.window("tess:64/samples:" + std::to_string(samples) + "/lesson+panel+pick", 64, samples,
                          {"--lesson", lesson, "--step", "2"});
+        for (int samples : {4, 1})  // issue 12: four lights keep the ratio
+            bench.window("tess:32/samples:" + std::to_string(samples) + "/4 lights+panel+pick", 32, samples, {}, 4);
     } else {
         std::printf("(no DISPLAY: the window figures need one; ./lab bench starts Xvfb)\n");
     }
