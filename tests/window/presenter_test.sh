@@ -44,18 +44,9 @@ background = count.most_common(1)[0][1]
 sys.exit(0 if (w * h - background) >= 0.005 * w * h else 1)
 EOF
 }
-# region_sum X Y W H: a checksum of the screen's rectangle, which changes when what it shows moves.
-region_sum() {
-    python3 - "$work/screen/Xvfb_screen0" "$@" <<'EOF'
-import struct, sys, zlib
-path, x, y, w, h = sys.argv[1], *map(int, sys.argv[2:])
-data = open(path, "rb").read()
-header_size, row_bytes, colours = struct.unpack(">I", data[0:4])[0], struct.unpack(">I", data[48:52])[0], struct.unpack(">I", data[76:80])[0]
-start = header_size + 12 * colours
-print(zlib.crc32(b"".join(data[start + row * row_bytes + 4 * x: start + row * row_bytes + 4 * (x + w)] for row in range(y, y + h))))
-EOF
-}
-region_is_not() { [[ $(region_sum 1930 120 1260 420) != "$1" ]]; }
+# The notes' rectangle changed since `regions save` kept it (tests/window/screen_regions.py).
+regions() { python3 "$(dirname "$0")/screen_regions.py" "$1" "$work/screen/Xvfb_screen0" "${@:2}"; }
+notes_moved() { (($(regions differs "$work/notes-before.json") > 0)); }
 title_is() { xdotool search --name "^ShadeLab notes: step $1 of " >/dev/null; }
 
 export XDG_DATA_HOME="$work/data"
@@ -91,9 +82,9 @@ xdotool windowmove --sync "$notes" 1920 0
 wait_for 30 title_is 1
 wait_for 30 text_in 1930 120 1260 420
 xdotool windowfocus --sync "$notes" mousemove --sync 2560 360
-before=$(region_sum 1930 120 1260 420)
+regions save "$work/notes-before.json" 1930 120 2330 540
 xdotool click --repeat 3 5
-wait_for 30 region_is_not "$before"
+wait_for 30 notes_moved
 title_is 1 || fail "the wheel changed the step"
 xdotool windowfocus --sync "$class_view" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab --presenter-notes (long notes) exited with status $?"
