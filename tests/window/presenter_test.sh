@@ -49,13 +49,19 @@ regions() { python3 "$(dirname "$0")/screen_regions.py" "$1" "$work/screen/Xvfb_
 notes_moved() { (($(regions differs "$work/notes-before.json") > 0)); }
 title_is() { xdotool search --name "^ShadeLab notes: step $1 of " >/dev/null; }
 
+# open_class_and_notes ARGS...: shadelab with the notes window (its pid in $app), the class view
+# at the left of the screen ($class_view), the notes right of it ($notes).
+open_class_and_notes() {
+    timeout 60 "$shadelab" --size 1920x1080 --presenter-notes "$@" &
+    app=$!
+    class_view=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+    notes=$(xdotool search --sync --onlyvisible --name '^ShadeLab notes' | head -1)
+    xdotool windowmove --sync "$class_view" 0 0
+    xdotool windowmove --sync "$notes" 1920 0
+}
+
 export XDG_DATA_HOME="$work/data"
-timeout 60 "$shadelab" --size 1920x1080 --lesson "$lesson" --step 2 --presenter-notes &
-app=$!
-class_view=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-notes=$(xdotool search --sync --onlyvisible --name '^ShadeLab notes' | head -1)
-xdotool windowmove --sync "$class_view" 0 0
-xdotool windowmove --sync "$notes" 1920 0
+open_class_and_notes --lesson "$lesson" --step 2
 wait_for 30 title_is 2
 wait_for 30 text_in 1920 0 1280 720
 # The step's title and notes are in the upper part, under the first line; the next step at the foot.
@@ -73,12 +79,7 @@ xdotool windowfocus --sync "$class_view" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab --presenter-notes exited with status $?"
 
 # Forty lines of notes: the wheel over the notes window scrolls them (the step stays the same).
-timeout 60 "$shadelab" --size 1920x1080 --lesson "$long_notes" --presenter-notes &
-app=$!
-class_view=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-notes=$(xdotool search --sync --onlyvisible --name '^ShadeLab notes' | head -1)
-xdotool windowmove --sync "$class_view" 0 0
-xdotool windowmove --sync "$notes" 1920 0
+open_class_and_notes --lesson "$long_notes"
 wait_for 30 title_is 1
 wait_for 30 text_in 1930 120 1260 420
 xdotool windowfocus --sync "$notes" mousemove --sync 2560 360
