@@ -133,7 +133,7 @@ std::vector<std::string> space_formulas(const LabState& s) {
                     "A = the upper 3×3 of PVM: a projective map has no single 3×3 normal matrix", "L_c = PV L_w / w",
                     "v_c = (0,0,−1): the eye is at infinity (both viewers)"};
         case Space::Tangent:
-            return {"p_e = VM p_m", normal("VM", "n_e"), "T_e = VM T_m made ⟂ n_e, B_e = s n_e × T_e",
+            return {"p_e = VM p_m", normal("VM", "n_e"), "T_e = VM T_m made ⊥ n_e, B_e = s n_e × T_e",
                     "per vertex and light: l_t = [T_e B_e n_e]ᵀ l_e, v_t = [T_e B_e n_e]ᵀ v_e",
                     "n_t = the normal map's texel as it is ((0,0,1) without a map)"};
     }
