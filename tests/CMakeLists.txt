@@ -58,6 +58,7 @@ shadelab_test_binary(render_tests render
     test_code_listing.cpp
     test_file_actions.cpp
     test_gizmos.cpp
+    test_glyph_coverage.cpp
     test_heatmap.cpp
     test_lab_view.cpp
     test_label_layout.cpp
