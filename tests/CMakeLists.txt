@@ -162,6 +162,10 @@ add_test(NAME tangent_space_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/tangent_space_test.sh $<TARGET_FILE:shadelab>
           ${CMAKE_CURRENT_BINARY_DIR}/tangent-space-output)
 set_tests_properties(tangent_space_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME lights_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/lights_test.sh $<TARGET_FILE:shadelab>
+          ${CMAKE_CURRENT_BINARY_DIR}/lights-output)
+set_tests_properties(lights_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 

@@ -4,6 +4,8 @@ test needs to find widgets and compare parts of the picture, faster than a pixel
 
   runs SCREEN column X Y0 Y1          each run of one colour down column X: "FIRST LAST RRGGBB"
   runs SCREEN row Y X0 X1             the same along row Y
+  rows SCREEN X0 Y0 X1 Y1 RRGGBB...  each run of rows of the rectangle in which some pixel has one of
+                                      the colours (a row of widgets): "FIRST LAST"
   save SCREEN FILE X0 Y0 X1 Y1        keeps the rectangle's pixels (and where it was) in FILE
   differs SCREEN FILE                 the largest difference of a channel (0-255) from FILE's pixels
   count SCREEN RRGGBB X0 Y0 X1 Y1     how many pixels of the rectangle have exactly that colour
@@ -42,6 +44,17 @@ def runs(pixel, along, fixed, first, last):
             run, previous = i, now
 
 
+def rows(pixel, x0, y0, x1, y1, colours):
+    first = None
+    for y in range(y0, y1 + 1):
+        has = y < y1 and any(pixel(x, y) in colours for x in range(x0, x1))
+        if has and first is None:
+            first = y
+        if not has and first is not None:
+            print(first, y - 1)
+            first = None
+
+
 def rectangle(pixel, x0, y0, x1, y1):
     return [list(pixel(x, y)) for y in range(y0, y1) for x in range(x0, x1)]
 
@@ -61,6 +74,8 @@ def main(command, screen, *args):
     pixel = read_screen(screen)
     if command == "runs":
         runs(pixel, args[0], *map(int, args[1:]))
+    elif command == "rows":
+        rows(pixel, *map(int, args[:4]), {colour(c) for c in args[4:]})
     elif command == "save":
         x0, y0, x1, y1 = map(int, args[1:])
         json.dump({"at": [x0, y0, x1, y1], "pixels": rectangle(pixel, x0, y0, x1, y1)}, open(args[0], "w"))
