@@ -166,6 +166,10 @@ add_test(NAME lights_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/lights_test.sh $<TARGET_FILE:shadelab>
           ${CMAKE_CURRENT_BINARY_DIR}/lights-output)
 set_tests_properties(lights_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME files_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/files_test.sh $<TARGET_FILE:shadelab>
+          $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/files-output)
+set_tests_properties(files_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 

@@ -16,9 +16,19 @@ differs_at_most() { (($(differs "$1") <= $2)); }
 # The panel's group headers, top to bottom (their y); x 920 is clear of their titles and buttons.
 # runs column|row AT FROM TO COLOUR MIN: the runs of that colour at least MIN long, as FIRST LAST.
 runs() { regions runs "$1" "$2" "$3" "$4" | awk -v c="$5" -v n="$6" '$3 == c && $2 - $1 + 1 >= n {print $1, $2}'; }
+# bands column|row AT FROM TO MIN COLOUR...: the same for a widget with a label on it: runs of any of
+# the colours, gaps of up to 4 pixels (the label's strokes) bridged, at least MIN long.
+bands() {
+    regions runs "$1" "$2" "$3" "$4" | awk -v n="$5" -v colours="${*:6}" '
+        BEGIN {split(colours, c); for (i in c) wanted[c[i]] = 1}
+        !($3 in wanted) {next}
+        open && $1 - last <= 5 {last = $2; next}
+        open && last - first + 1 >= n {print first, last}
+        {open = 1; first = $1; last = $2}
+        END {if (open && last - first + 1 >= n) print first, last}'
+}
 headers() { runs column 920 0 999 $header 15 | awk '{print int(($1 + $2) / 2)}'; }
 header_y() { headers | sed -n "$(($1 + 1))p"; }
-headers_below() { headers | awk -v y="$1" '$1 > y + 15'; }
 # The frames down column X between headers I and I + 1 (radio buttons, check boxes, combos,
 # sliders), as their middles.
 frames_below() { runs column "$1" "$(header_y "$2")" "$(header_y $(($2 + 1)))" $frame 8 | awk '{print int(($1 + $2) / 2)}'; }
@@ -56,12 +66,13 @@ leave() {
     xdotool mousemove 1599 999
     if (($#)); then wait_for 30 pixel_is "$@"; else wait_for 30 pixel_is "${pressed[@]}"; fi
 }
-# Opens or closes the group of header I: the headers below it move.
+# Opens or closes the group of header I: what is below it down column 920 (the headers after it,
+# or the last group's widgets) changes.
 toggle_group() {
     local y before
     y=$(header_y "$1")
-    before=$(headers_below "$y")
+    before=$(regions runs column 920 $((y + 15)) 999)
     press 920 "$y"
-    wait_for 30 eval '[[ $(headers_below "$y") != "$before" ]]'
+    wait_for 30 eval '[[ $(regions runs column 920 $((y + 15)) 999) != "$before" ]]'
     leave
 }
