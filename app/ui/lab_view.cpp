@@ -11,6 +11,7 @@
 #include "ui/interaction.h"
 #include "ui/mode_caption.h"
 #include "ui/panel.h"
+#include "ui/picture_export.h"
 #include "ui/theme.h"
 #include "ui/view_framing.h"
 #include "ui/view_labels.h"
@@ -45,6 +46,8 @@ void LabView::sync_mesh(LabState& state) {
     const ObjLoadResult loaded = load_state_mesh(state);
     if (!loaded.mesh) {
         info_.mesh_error = loaded.errors.front() + (loaded.errors.size() > 1 ? " (and more)" : "");
+        // Said in the view too, over a caption that announced the file (a drop, a recent one).
+        ui.caption = {info_.mesh_error, kExportCaptionSeconds};
         if (!mesh_name_.empty()) {
             state.mesh = mesh_name_;  // keep showing the mesh we have
             return;

@@ -31,6 +31,7 @@ TEST(LabView, AnObjThatFailsKeepsTheCurrentMeshAndShowsTheError) {
     EXPECT_EQ(state.mesh, "sphere");
     EXPECT_NE(lab->view().info().mesh_error.find("/no/such/model.obj"), std::string::npos)
         << lab->view().info().mesh_error;
+    EXPECT_EQ(lab->view().ui.caption.text, lab->view().info().mesh_error);  // not a dropped file's "Opened"
     state.mesh = "torus";
     lab->frame(state);
     EXPECT_EQ(state.mesh, "torus");
