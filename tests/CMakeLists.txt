@@ -170,6 +170,11 @@ add_test(NAME files_under_xvfb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/files_test.sh $<TARGET_FILE:shadelab>
           $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/files-output)
 set_tests_properties(files_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME drop_under_xvfb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/drop_test.sh $<TARGET_FILE:shadelab>
+          ${PROJECT_SOURCE_DIR}/lessons/models/cube-shared-normals.obj
+          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/drop-output)
+set_tests_properties(drop_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 

@@ -2,8 +2,7 @@
 # The real window under Xvfb, with real input through the X server and GLFW: hot reload: a lesson
 # edited on disk while the window is open shows its new state, a version that does not load leaves the last good one, and the
 # fixed file is shown again. Every step waits on the window's pixels, for a bounded time; none
-# sleeps. (Dropping files cannot be sent through Xvfb with xdotool, which speaks no XDND: the
-# drop's path, open_file, is tested in tests/render/test_file_actions.cpp.)
+# sleeps. (Dropped files: drop_test.sh, through XDND.)
 # Usage: reload_test.sh SHADELAB_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 work=$2

@@ -1,5 +1,6 @@
 # Sourced by the tests that watch the window's pixels under Xvfb (window_test.sh, undo_test.sh,
-# reload_test.sh, code_pane_test.sh), with $work set: fail, poll and wait_for; start_xvfb (xvfb.sh)
+# reload_test.sh, code_pane_test.sh, and with panel_widgets.sh tangent_space_test.sh,
+# lights_test.sh, files_test.sh, drop_test.sh), with $work set: fail, poll and wait_for; start_xvfb (xvfb.sh)
 # and open_screen; and, once Xvfb runs, read_screen for pixel X Y, pixel_is and pixel_is_not.
 
 fail() { echo "FAIL: $*" >&2; exit 1; }

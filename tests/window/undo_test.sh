@@ -3,8 +3,7 @@
 # orbit drag over many frames is one undo step, a key another; Ctrl+Z takes them back one at a time
 # (the screen shows each earlier state again, pixel for pixel), Ctrl+Shift+Z does one again, and
 # the state saved at the end is that one. Every step waits on the window's pixels, for a bounded
-# time; none sleeps. (Dropping files cannot be sent through Xvfb with xdotool, which speaks no XDND: the
-# drop's path, open_file, is tested in tests/render/test_file_actions.cpp.)
+# time; none sleeps. (Dropped files: drop_test.sh, through XDND.)
 # Usage: undo_test.sh SHADELAB_EXE WORK_DIR
 set -euo pipefail
 shadelab=$1 work=$2
