@@ -17,8 +17,9 @@ open_screen 290 299
 source "$(dirname "$0")/panel_widgets.sh"
 # The view is the left 620 pixels of the 1000x1000 window; the pick at (300, 420), its arrows
 # around it: light 1 (up and to the right of the sphere) has its l arrow up to the right of the
-# pick, light 2 (to the left) to its left. The readout is pinned at the top of the panel.
-sphere=(70 250 570 750) gizmos=(150 200 470 560) readout=(628 50 990 480)
+# pick, light 2 (to the left) to its left. The readout is pinned at the top of the panel: its top
+# lines name the selected light ("light 1 of 2") and give n and that light's l.
+sphere=(70 250 570 750) gizmos=(150 200 470 560) readout=(628 50 990 145)
 l_colour=f0e442 right_of_pick=(310 200 480 415) left_of_pick=(60 300 295 415)
 l_arrow_towards() {  # right|left: yellow (l's arrow, its label) there and not on the other side
     local towards=("${right_of_pick[@]}") away=("${left_of_pick[@]}")
@@ -69,7 +70,7 @@ press "$second_x" $((selected_row - 8))   # the top of its circle, clear of the 
 wait_for 30 is_on "$second_x" "$selected_row"
 leave
 wait_for 30 l_arrow_towards left             # l (and r, h) now light 2's
-wait_for 30 differs_more light1_readout 40   # and so are the readout's numbers
+wait_for 30 differs_more light1_readout 40   # and so are the readout's light and its l
 differs_at_most light1_shading 0 || fail "selecting a light changed the lit picture"
 
 # --- Light 2 on the camera: the third radio button of its "Light on" row ------------------------
