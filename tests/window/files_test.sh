@@ -3,10 +3,10 @@
 # GLFW: a state file's name typed in its field and saved with "Save state"; the state changed (key
 # 1) and the file opened again with "Open state", then changed again and opened from the Recent
 # list: each time the view is the saved one again, pixel for pixel. Then, with a lesson open (its
-# pane hidden with L), "Append this view to the lesson" adds a step that check-lesson accepts and
-# that renders as the view was (the saved state, with Blinn-Phong). (No xclip or xsel here to read the clipboard:
-# "Copy this view as a lesson step" is the same TOML, tests/lessons/test_step_writer.cpp.) The
-# widgets are found on the screen (panel_widgets.sh). Every step waits on the window's pixels or
+# pane hidden with L), "Copy this view as a lesson step" puts a step on the clipboard (read with
+# read_clipboard.py) and "Append this view to the lesson" adds one to the lesson: each, at the end
+# of a lesson, passes check-lesson and renders as the view was (the saved state, with Blinn-Phong).
+# The widgets are found on the screen (panel_widgets.sh). Every step waits on the window's pixels or
 # the files, for a bounded time; none sleeps.
 # Usage: files_test.sh SHADELAB_EXE COMPARE_IMAGES_EXE WORK_DIR
 set -euo pipefail
@@ -25,6 +25,7 @@ sphere=(70 250 570 750) button=284472 text=ffffff
 lesson=$work/lesson/mine.toml saved=$work/saved.state
 mkdir -p "$work/lesson"
 "$shadelab" new-lesson "$lesson" >/dev/null
+cp "$lesson" "$work/lesson/copied.toml"   # the clipboard's step goes at the end of this one
 
 timeout 90 "$shadelab" --size 1000x1000 --set background=1,0,1 --lesson "$lesson" &
 app=$!
@@ -85,9 +86,13 @@ press 700 "$recent_y"
 wait_for 30 differs_at_most saved_view 0
 leave
 
-# --- Append this view to the lesson: Blinn-Phong (key B), then the button -----------------------
+# --- Copy this view as a lesson step, Append this view to the lesson: Blinn-Phong (key B) first --
 xdotool key b
 wait_for 30 differs_more saved_view 10
+press 660 "$copy_y"
+copied() { python3 "$(dirname "$0")/read_clipboard.py" >"$work/clipboard.toml" && grep -q '^\[\[step\]\]' "$work/clipboard.toml"; }
+wait_for 30 copied
+leave
 press 660 "$append_y"
 wait_for 30 eval '(($(grep -c "^\[\[step\]\]" "$lesson") == 2))'
 xdotool mousemove 1599 999   # (no more clicks: the window quits)
@@ -95,11 +100,15 @@ xdotool windowfocus --sync "$window" key --clearmodifiers ctrl+q
 wait $app || fail "shadelab exited with status $?"
 
 "$shadelab" render --state "$saved" --size 320x240 --out "$work/saved.png" || fail "render does not accept the saved state"
-"$shadelab" check-lesson "$lesson" || fail "the lesson with the appended step does not check"
-grep -qx 'lighting = "blinn-phong"' "$lesson" || fail "the appended step does not say lighting = \"blinn-phong\""
-# The view appended was the saved state with Blinn-Phong (key B): the step renders as it does.
-"$shadelab" render --lesson "$lesson" --step 2 --size 320x240 --out "$work/step2.png"
+# The view copied and appended was the saved state with Blinn-Phong (key B): each step renders so.
+printf '\n' >>"$work/lesson/copied.toml"
+cat "$work/clipboard.toml" >>"$work/lesson/copied.toml"
 "$shadelab" render --state "$saved" --set lighting=blinn-phong --size 320x240 --out "$work/view.png"
-"$compare_images" "$work/view.png" "$work/step2.png" "$work/step2-diff.png" ||
-    fail "the appended step does not render as the window's view (diff: $work/step2-diff.png)"
-echo "files: saved from the panel, opened again with Open state and from Recent (the saved view each time), the appended lesson step checks and renders as the view was"
+for file in "$lesson" "$work/lesson/copied.toml"; do
+    "$shadelab" check-lesson "$file" || fail "$file with the view's step does not check"
+    grep -qx 'lighting = "blinn-phong"' "$file" || fail "the view's step in $file does not say lighting = \"blinn-phong\""
+    "$shadelab" render --lesson "$file" --step 2 --size 320x240 --out "$work/step2.png"
+    "$compare_images" "$work/view.png" "$work/step2.png" "$work/step2-diff.png" ||
+        fail "the view's step in $file does not render as the window's view (diff: $work/step2-diff.png)"
+done
+echo "files: saved from the panel, opened again with Open state and from Recent (the saved view each time), the copied and the appended lesson steps check and render as the view was"

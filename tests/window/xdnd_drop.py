@@ -10,67 +10,20 @@ file://FILE, and waits for XdndFinished. Exit status 0 when the drop was accepte
 when refused, 2 when the target did not answer within 10 seconds.
 """
 import ctypes
-import ctypes.util
 import os
-import select
 import sys
-import time
 import urllib.parse
 
-c_long, c_ulong, c_int = ctypes.c_long, ctypes.c_ulong, ctypes.c_int
-ClientMessage, SelectionRequest, SelectionNotify = 33, 30, 31
-PropModeReplace, XA_ATOM = 0, 4
-
-
-class ClientMessageEvent(ctypes.Structure):
-    _fields_ = [("type", c_int), ("serial", c_ulong), ("send_event", c_int), ("display", ctypes.c_void_p),
-                ("window", c_ulong), ("message_type", c_ulong), ("format", c_int), ("l", c_long * 5)]
-
-
-class SelectionRequestEvent(ctypes.Structure):
-    _fields_ = [("type", c_int), ("serial", c_ulong), ("send_event", c_int), ("display", ctypes.c_void_p),
-                ("owner", c_ulong), ("requestor", c_ulong), ("selection", c_ulong), ("target", c_ulong),
-                ("property", c_ulong), ("time", c_ulong)]
-
-
-class SelectionEvent(ctypes.Structure):
-    _fields_ = [("type", c_int), ("serial", c_ulong), ("send_event", c_int), ("display", ctypes.c_void_p),
-                ("requestor", c_ulong), ("selection", c_ulong), ("target", c_ulong), ("property", c_ulong),
-                ("time", c_ulong)]
-
-
-class Event(ctypes.Union):
-    _fields_ = [("type", c_int), ("client", ClientMessageEvent), ("request", SelectionRequestEvent),
-                ("selection", SelectionEvent), ("pad", c_long * 24)]
-
-
-x11 = ctypes.CDLL(ctypes.util.find_library("X11") or "libX11.so.6")
-x11.XOpenDisplay.restype = ctypes.c_void_p
-x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
-x11.XInternAtom.restype = c_ulong
-x11.XInternAtom.argtypes = [ctypes.c_void_p, ctypes.c_char_p, c_int]
-x11.XDefaultRootWindow.restype = c_ulong
-x11.XDefaultRootWindow.argtypes = [ctypes.c_void_p]
-x11.XCreateSimpleWindow.restype = c_ulong
-x11.XCreateSimpleWindow.argtypes = [ctypes.c_void_p, c_ulong, c_int, c_int, ctypes.c_uint, ctypes.c_uint,
-                                    ctypes.c_uint, c_ulong, c_ulong]
-x11.XSetSelectionOwner.argtypes = [ctypes.c_void_p, c_ulong, c_ulong, c_ulong]
-x11.XSendEvent.argtypes = [ctypes.c_void_p, c_ulong, c_int, c_long, ctypes.POINTER(Event)]
-x11.XChangeProperty.argtypes = [ctypes.c_void_p, c_ulong, c_ulong, c_ulong, c_int, c_int, ctypes.c_char_p, c_int]
-x11.XNextEvent.argtypes = [ctypes.c_void_p, ctypes.POINTER(Event)]
-x11.XPending.argtypes = [ctypes.c_void_p]
-x11.XFlush.argtypes = [ctypes.c_void_p]
-x11.XConnectionNumber.argtypes = [ctypes.c_void_p]
+sys.dont_write_bytecode = True  # no __pycache__ beside the sources
+from xlib import (ClientMessage, Event, PropModeReplace, SelectionNotify, SelectionRequest, handle_events, intern,
+                  open_display, simple_window, x11)
 
 
 def main(target, x, y, path):
-    display = x11.XOpenDisplay(None)
-    if not display:
-        sys.exit("xdnd_drop.py: cannot open the display")
-    atom = {name: x11.XInternAtom(display, name.encode(), 0) for name in (
-        "XdndSelection", "XdndEnter", "XdndPosition", "XdndStatus", "XdndDrop", "XdndFinished",
-        "XdndActionCopy", "text/uri-list")}
-    source = x11.XCreateSimpleWindow(display, x11.XDefaultRootWindow(display), 0, 0, 1, 1, 0, 0, 0)
+    display = open_display()
+    atom = intern(display, "XdndSelection", "XdndEnter", "XdndPosition", "XdndStatus", "XdndDrop", "XdndFinished",
+                  "XdndActionCopy", "text/uri-list")
+    source = simple_window(display)
     x11.XSetSelectionOwner(display, atom["XdndSelection"], source, 0)
     uri_list = ("file://" + urllib.parse.quote(os.path.abspath(path)) + "\r\n").encode()
 
@@ -96,19 +49,17 @@ def main(target, x, y, path):
         x11.XFlush(display)
 
     def next_message(wanted):  # the next ClientMessage WANTED to the source, answering requests
-        deadline = time.monotonic() + 10
-        event = Event()
-        while True:
-            while x11.XPending(display):
-                x11.XNextEvent(display, ctypes.byref(event))
-                if event.type == SelectionRequest:
-                    answer(event.request)
-                elif event.type == ClientMessage and event.client.message_type == atom[wanted]:
-                    return event.client
-            left = deadline - time.monotonic()
-            if left <= 0:
-                sys.exit(f"xdnd_drop.py: no {wanted} from window {target:#x} in 10 s")
-            select.select([x11.XConnectionNumber(display)], [], [], left)
+        def handle(event):
+            if event.type == SelectionRequest:
+                answer(event.request)
+            elif event.type == ClientMessage and event.client.message_type == atom[wanted]:
+                return event.client
+            return None
+
+        message = handle_events(display, handle, 10)
+        if message is None:
+            sys.exit(f"xdnd_drop.py: no {wanted} from window {target:#x} in 10 s")
+        return message
 
     send("XdndEnter", source, 5 << 24, atom["text/uri-list"], 0, 0)
     send("XdndPosition", source, 0, (x << 16) | y, 0, atom["XdndActionCopy"])
