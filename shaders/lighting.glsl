@@ -5,25 +5,25 @@
 //   Si = max(0, ri.v)^alpha (Phong, ri = 2(n.li)n - li)   or   max(0, n.hi)^alpha' (Blinn-Phong)
 
 // SHADING_* and LIGHTING_* (the enums of app/core/lab_state.h) and MAX_LIGHTS are defined by the
-// shader loader (app/render/shader_defines.h), before this file; LIGHTS, the number of lights that
-// shine, by the renderer for each program variant (a constant loop bound, so the compiler can
-// unroll the loop, and one light runs the same code as before there were several).
+// shader loader (app/render/shader_defines.h), before this file; by the renderer for each program
+// variant (app/render/renderer.h, SurfaceVariant): LIGHTS, the number of lights that shine (a
+// constant loop bound, so the compiler can unroll the loop, and one light runs the same code as
+// before there were several), and the lab's switches, LIGHTING (the model), NORMALIZE_HALFWAY,
+// DIVIDE_BY_W and LOCAL_VIEWER, each true or false. Both sides of each switch's ?: stay in the text,
+// so the code pane shows the one taken and the one not, but the compiler drops the side not taken:
+// llvmpipe no longer computes both per pixel and selects, as it did while they were uniforms.
 //
 // A line ending in //@NAME is tagged lighting.glsl:NAME (app/core/code_tags.h): the code pane
 // highlights the branches the state takes, and a lesson step can point at the lines.
 
-uniform int u_lighting_model;
 uniform float u_exponent;            // alpha or alpha', whichever the model uses
-uniform bool u_normalize_halfway;    // false: the classic mistake h = (l + v) / 2
 uniform vec3 u_material_color;
 uniform float u_ka;
 uniform float u_kd;
 uniform float u_ks;
 
 uniform mat4 u_point_to_space;       // object coordinates -> lighting space
-uniform bool u_divide_by_w;          // clip space: p / w
 uniform mat3 u_normal_to_space;      // inverse-transpose, model or cofactor
-uniform bool u_local_viewer;
 uniform vec3 u_eye;                  // in the lighting space
 uniform vec3 u_view_dir;             // v of the infinite viewer
 uniform vec4 u_light_position[MAX_LIGHTS];  // in the lighting space: w = 1 a point, w = 0 a direction
@@ -36,7 +36,7 @@ vec3 safe_normalize(vec3 v) {
 
 vec3 to_space(vec3 object_point) {
     vec4 p = u_point_to_space * vec4(object_point, 1.0);
-    if (!u_divide_by_w) return p.xyz;                               //@no_divide_by_w
+    if (!DIVIDE_BY_W) return p.xyz;                                 //@no_divide_by_w
     float w = abs(p.w) < 1e-6 ? (p.w < 0.0 ? -1e-6 : 1e-6) : p.w;  //@divide_by_w
     return p.xyz / w;                                               //@divide_by_w
 }
@@ -45,7 +45,7 @@ vec3 to_space(vec3 object_point) {
 vec3 light_vector(int i, vec3 p) { return safe_normalize(u_light_position[i].xyz - u_light_position[i].w * p); }
 
 vec3 view_vector(vec3 p) {
-    return u_local_viewer
+    return LOCAL_VIEWER
         ? safe_normalize(u_eye - p)  //@local_viewer
         : u_view_dir;                //@infinite_viewer
 }
@@ -54,10 +54,10 @@ vec3 view_vector(vec3 p) {
 vec3 light_share(vec3 n, vec3 l, vec3 v, vec3 light_color) {
     float n_dot_l = dot(n, l);
     vec3 r = 2.0 * n_dot_l * n - l;                   //@reflection
-    vec3 h = u_normalize_halfway
+    vec3 h = NORMALIZE_HALFWAY  // false: the classic mistake h = (l + v) / 2
         ? safe_normalize(l + v)  //@halfway
         : 0.5 * (l + v);         //@halfway_mistake
-    float base = u_lighting_model == LIGHTING_PHONG
+    float base = LIGHTING == LIGHTING_PHONG
         ? dot(r, v)   //@phong
         : dot(n, h);  //@blinn_phong
     float specular_factor = pow(max(0.0, base), u_exponent);

@@ -2,6 +2,7 @@
 // Colours the lit surface: the flat or Gouraud colour as it comes, or Phong shading per pixel;
 // with HEATMAP defined, the angle between the normal in use and the correct one instead. With
 // NORMAL_MAP the normal comes from the map; with TANGENT_SPACE l and v come in tangent coordinates.
+// RENORMALIZE and MAP_WITHOUT_TBN are switches of the variant, true or false, as in lighting.glsl.
 // A line ending in //@NAME is tagged surface.frag:NAME (app/core/code_tags.h).
 #include "lighting.glsl"
 
@@ -12,14 +13,12 @@ in vec3 v_color;
 #else
 in vec3 v_position;
 in vec3 v_normal;
-uniform bool u_renormalize;
 #endif
 #ifdef NORMAL_MAP
 in vec2 v_texcoord;
 uniform sampler2D u_normal_map;  // bilinear, repeat: app/render/normal_map_texture.h
 uniform float u_map_strength;
 uniform float u_map_tiling;
-uniform bool u_map_without_tbn;  // the classic mistake: the map's normal as if in the lighting space
 
 // As app/core/normal_map.cpp's mapped_normal: the tilt scaled by the strength, made unit.
 vec3 mapped_normal() {
@@ -75,11 +74,12 @@ void main() {
 #elif SHADING == SHADING_PHONG
 #ifdef NORMAL_MAP
     vec3 m = mapped_normal();
-    vec3 normal = u_map_without_tbn ? m : v_tangent * m.x + v_bitangent * m.y + v_normal * m.z;
+    // MAP_WITHOUT_TBN, the classic mistake: the map's normal as if in the lighting space.
+    vec3 normal = MAP_WITHOUT_TBN ? m : v_tangent * m.x + v_bitangent * m.y + v_normal * m.z;
 #else
     vec3 normal = v_normal;
 #endif
-    vec3 n = u_renormalize
+    vec3 n = RENORMALIZE
         ? safe_normalize(normal)  //@renormalize
         : normal;                 //@no_renormalize
     vec3 color = lighting(n, v_position, view_vector(v_position));

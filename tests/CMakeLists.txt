@@ -72,6 +72,7 @@ shadelab_test_binary(render_tests render
     test_shader_contract.cpp
     test_shader_errors.cpp
     test_step_texts.cpp
+    test_surface_variants.cpp
     test_text_fits.cpp
     test_uniforms.cpp
     test_view_layout.cpp

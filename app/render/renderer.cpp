@@ -17,15 +17,37 @@ float compare_divider_x(const LabState& state, Viewport viewport, const Camera& 
 
 SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap,
                                const NormalMapping& mapping) {
-    if (heatmap) return {state.shading, true, 1};  // the heatmap lights nothing
-    return {state.shading, false, int(frame.lights.size()), mapping.map != nullptr, mapping.tangent_space};
+    SurfaceVariant variant;
+    variant.shading = state.shading;
+    variant.heatmap = heatmap;
+    // The heatmap lights nothing: one light and no map. Its switches follow the state all the same,
+    // so that the code pane's taken branches (core/code_tags.h) are always the program's.
+    variant.lights = heatmap ? 1 : int(frame.lights.size());
+    variant.normal_map = !heatmap && mapping.map != nullptr;
+    variant.tangent_space = !heatmap && mapping.tangent_space;
+    const LightingInputs in = lighting_inputs(state);
+    variant.lighting = in.model;
+    variant.normalize_halfway = in.normalize_halfway;
+    variant.divide_by_w = frame.divide_by_w;
+    variant.local_viewer = frame.local_viewer;
+    variant.renormalize = !state.mistake.no_renormalize;
+    variant.map_without_tbn = variant.normal_map && mapping.without_tbn;
+    return variant;
 }
 
 std::string surface_defines(const SurfaceVariant& variant) {
-    return "#define SHADING " + std::to_string(int(variant.shading)) + "\n" + "#define LIGHTS " +
-           std::to_string(variant.lights) + "\n" + (variant.heatmap ? "#define HEATMAP 1\n" : "") +
-           (variant.normal_map ? "#define NORMAL_MAP 1\n" : "") +
-           (variant.tangent_space ? "#define TANGENT_SPACE 1\n" : "");
+    const auto define = [](const char* name, const std::string& value) {
+        return "#define " + std::string(name) + " " + value + "\n";
+    };
+    const auto boolean = [](bool on) { return std::string(on ? "true" : "false"); };
+    return define("SHADING", std::to_string(int(variant.shading))) + define("LIGHTS", std::to_string(variant.lights)) +
+           (variant.heatmap ? define("HEATMAP", "1") : "") + (variant.normal_map ? define("NORMAL_MAP", "1") : "") +
+           (variant.tangent_space ? define("TANGENT_SPACE", "1") : "") +
+           define("LIGHTING", std::to_string(int(variant.lighting))) +
+           define("NORMALIZE_HALFWAY", boolean(variant.normalize_halfway)) +
+           define("DIVIDE_BY_W", boolean(variant.divide_by_w)) + define("LOCAL_VIEWER", boolean(variant.local_viewer)) +
+           define("RENORMALIZE", boolean(variant.renormalize)) +
+           define("MAP_WITHOUT_TBN", boolean(variant.map_without_tbn));
 }
 
 Renderer::Renderer(const std::filesystem::path& shader_directory) : shader_directory_(shader_directory) {
@@ -48,18 +70,14 @@ void Renderer::set_mesh(const Mesh& mesh) {
 
 static void set_lighting_uniforms(ShaderProgram& surface, const LabState& state, const LightingFrame& frame) {
     const LightingInputs in = lighting_inputs(state);
-    surface.set("u_lighting_model", int(in.model));
     surface.set("u_exponent", in.exponent);
-    surface.set("u_normalize_halfway", in.normalize_halfway);
     surface.set("u_material_color", in.material_color);
     surface.set("u_ka", in.ka);
     surface.set("u_kd", in.kd);
     surface.set("u_ks", in.ks);
 
     surface.set("u_point_to_space", frame.point_to_space);
-    surface.set("u_divide_by_w", frame.divide_by_w);
     surface.set("u_normal_to_space", frame.normal_to_space);
-    surface.set("u_local_viewer", frame.local_viewer);
     surface.set("u_eye", frame.eye);
     surface.set("u_view_dir", frame.view_dir);
     for (std::size_t i = 0; i < frame.lights.size(); ++i) {
@@ -104,10 +122,8 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
         surface.set("u_normal_map", 0);
         surface.set("u_map_strength", state.normal_map.strength);
         surface.set("u_map_tiling", state.normal_map.tiling);
-        surface.set("u_map_without_tbn", mapping.without_tbn);
     }
     surface.set("u_model_view_projection", model_view_projection);
-    surface.set("u_renormalize", !state.mistake.no_renormalize);
     if (coloring == Coloring::Heatmap) {
         surface.set("u_heat_max_degrees", kHeatmapMaxDegrees);
         surface.set("u_heat_used", normal_matrix(glm::mat3(model), state.normal_transform).matrix);

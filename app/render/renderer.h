@@ -26,13 +26,22 @@ struct Viewport {
 // half ends and the right half begins (drawn_divider in core/compare.h).
 float compare_divider_x(const LabState& state, Viewport viewport, const Camera& viewer);
 
-// The program variant that draws a surface: one program is compiled for each.
+// The program variant that draws a surface: one program is compiled for each. The lab's switches
+// are defines too, not uniforms: a uniform's branch costs llvmpipe both sides per pixel, a define's
+// is folded away (the README's Performance section). What a slider moves stays a uniform, so a
+// drag never compiles.
 struct SurfaceVariant {
     Shading shading = Shading::Phong;
-    bool heatmap = false;        // coloured by the angle-error heatmap instead of lit
-    int lights = 1;              // how many shine: the shaders' LIGHTS
-    bool normal_map = false;     // NORMAL_MAP: the normal from the map, per pixel
-    bool tangent_space = false;  // TANGENT_SPACE: l and v moved into T, B, N per vertex
+    bool heatmap = false;                 // coloured by the angle-error heatmap instead of lit
+    int lights = 1;                       // how many shine: the shaders' LIGHTS
+    bool normal_map = false;              // NORMAL_MAP: the normal from the map, per pixel
+    bool tangent_space = false;           // TANGENT_SPACE: l and v moved into T, B, N per vertex
+    Lighting lighting = Lighting::Phong;  // LIGHTING
+    bool normalize_halfway = true;        // NORMALIZE_HALFWAY (false: the classic mistake)
+    bool divide_by_w = false;             // DIVIDE_BY_W (clip space)
+    bool local_viewer = true;             // LOCAL_VIEWER
+    bool renormalize = true;              // RENORMALIZE (false: the classic mistake)
+    bool map_without_tbn = false;         // MAP_WITHOUT_TBN (the classic mistake)
     auto operator<=>(const SurfaceVariant&) const = default;
 };
 // The variant that draws a state (frame: its make_lighting_frame; mapping: its normal_mapping).

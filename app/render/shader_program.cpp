@@ -5,7 +5,6 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
 #ifndef SHADELAB_SOURCE_SHADER_DIR
 #error "the build defines SHADELAB_SOURCE_SHADER_DIR"
@@ -60,10 +59,7 @@ GLuint compile(GLenum stage, const fs::path& directory, const std::string& file,
 
 // "surface.vert + surface.frag (SHADING 2, HEATMAP 1)" from the files and the "#define ..." lines.
 std::string describe(const std::string& vertex_file, const std::string& fragment_file, const std::string& defines) {
-    std::string names;
-    std::istringstream lines(defines);
-    for (std::string line; std::getline(lines, line);)
-        if (line.rfind("#define ", 0) == 0) names += (names.empty() ? "" : ", ") + line.substr(8);
+    const std::string names = define_summary(defines);
     return vertex_file + " + " + fragment_file + (names.empty() ? "" : " (" + names + ")");
 }
 
@@ -101,7 +97,7 @@ ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
 
 // A location of -1 (glUniform then does nothing) has two causes that the linked program cannot tell
 // apart, since it only knows the uniforms that survived optimisation: a uniform this variant does
-// not use (u_renormalize under Gouraud shading), which is fine, and a name no stage declares, which
+// not use (u_eye for the infinite viewer), which is fine, and a name no stage declares, which
 // is a mistake. So the declarations are read from the source text as it was compiled.
 GLint ShaderProgram::location(const char* name) {
     const auto found = locations_.find(name);

@@ -133,6 +133,14 @@ std::string translate_log(const std::string& log, const ShaderSource& source, co
     return out;
 }
 
+std::string define_summary(const std::string& defines) {
+    std::string names;
+    std::istringstream lines(defines);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind("#define ", 0) == 0) names += (names.empty() ? "" : ", ") + line.substr(8);
+    return names;
+}
+
 std::set<std::string> declared_uniforms(std::string_view glsl) {
     const std::string text = without_comments(glsl);
     std::set<std::string> names;

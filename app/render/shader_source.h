@@ -28,6 +28,9 @@ ShaderSource load_shader_source(const std::filesystem::path& directory, const st
 // Mesa writes "SOURCE:LINE(COLUMN): error: ..."; the result says "DIRECTORY/FILE:LINE:COLUMN: error: ...".
 std::string translate_log(const std::string& log, const ShaderSource& source, const std::filesystem::path& directory);
 
+// "SHADING 2, LIGHTS 1, HEATMAP 1" from "#define ..." lines: which variant, in messages and the code pane.
+std::string define_summary(const std::string& defines);
+
 // The names of the `uniform TYPE NAME;` declarations in GLSL text (also `uniform TYPE A, B[2];`),
 // comments left out. Uniforms inside a branch the preprocessor drops count as declared too.
 std::set<std::string> declared_uniforms(std::string_view glsl);

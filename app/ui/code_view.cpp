@@ -98,8 +98,7 @@ std::vector<CodeLine> code_lines(const LabState& state, const LightingFrame& fra
     std::vector<CodeLine> out;
     add_normal_matrix(out, state, frame);
     if (!variant.heatmap) add_lighting_terms(out, state, readout);
-    const std::string defines = "SHADING " + std::to_string(int(variant.shading)) + ", LIGHTS " +
-                                std::to_string(variant.lights) + (variant.heatmap ? ", HEATMAP" : "");
+    const std::string defines = define_summary(surface_defines(variant));
     out.push_back(make_line("GLSL: the program running now", CodeStyle::Heading));
     out.push_back(make_line(std::string(kSurfaceVertex) + " + " + kSurfaceFragment + " (" + defines +
                                 ") as the driver compiles it, the #if branches not taken left out",

@@ -106,9 +106,8 @@ TEST(ShaderContract, AMisspeltNameDoesNotCompileAndIsNamed) {
     };
     for (const Misspelling& m :
          {Misspelling{"surface.frag", "#if SHADING == SHADING_FLAT", "#if SHADING == SHADING_FLATT", "SHADING_FLATT"},
-          Misspelling{"lighting.glsl", "u_lighting_model == LIGHTING_PHONG",
-                      "    float base = u_lighting_model == LIGHTING_PONG ? dot(r, v) : dot(n, h);",
-                      "LIGHTING_PONG"}}) {
+          Misspelling{"lighting.glsl", "LIGHTING == LIGHTING_PHONG",
+                      "    float base = LIGHTING == LIGHTING_PONG ? dot(r, v) : dot(n, h);", "LIGHTING_PONG"}}) {
         const int line = test::line_of(find_shader_directory() / m.file, m.right);
         ASSERT_GT(line, 0) << m.file << " no longer has " << m.right;
         const fs::path dir = test::shaders_with(m.file, m.right, m.wrong);
@@ -123,8 +122,8 @@ TEST(ShaderContract, AMisspeltNameDoesNotCompileAndIsNamed) {
 TEST(ShaderContract, AShaderThatWritesAnEnumValueItselfDoesNotCompile) {
     ASSERT_TRUE(test::headless_gl(kSize).renderer);
     for (const std::string own : {"const int LIGHTING_PHONG = 0;", "#define SHADING_FLAT 5"}) {
-        const fs::path dir = test::shaders_with("lighting.glsl", "uniform int u_lighting_model;",
-                                                own + "\nuniform int u_lighting_model;");
+        const fs::path dir = test::shaders_with("lighting.glsl", "uniform float u_exponent;",
+                                                own + "\nuniform float u_exponent;");
         const std::string error = compile_error(dir);
         EXPECT_NE(error.find((dir / "lighting.glsl").string() + ":"), std::string::npos) << own << ": " << error;
         fs::remove_all(dir);
