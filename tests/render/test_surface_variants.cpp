@@ -50,7 +50,8 @@ TEST(SurfaceVariants, NoSliderChangesTheVariant) {
             const std::string text = p.type == ParamType::Float ? value : value + "," + value + "," + value;
             ASSERT_FALSE(p.parse(state, text)) << p.name << "=" << text;
             if (!validate(state).empty()) continue;  // e.g. the eye on the target: not a state to draw
-            EXPECT_EQ(surface_defines(variant_of(state)), surface_defines(variant_of(LabState{}))) << p.name << "=" << text;
+            EXPECT_EQ(surface_defines(variant_of(state)), surface_defines(variant_of(LabState{})))
+                << p.name << "=" << text;
             ++moved;
         }
     }
