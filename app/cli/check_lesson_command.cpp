@@ -77,14 +77,12 @@ private:
         lab_->frame(state);
         return lab_->view().info().readouts();
     }
-    // The CPU reference alone: in a compare view the pick's half found without a drawn frame.
+    // The CPU reference alone: in a compare view the pick's band found without a drawn frame.
     static PickReadouts computed_readouts(const LabState& state, const Mesh& mesh) {
-        PickReadouts readouts;
-        readouts.pick_half = half_at(state, state.pick.position, kClaimViewSize);
-        readouts.pick = readout_at_pick(half_state(state, readouts.pick_half), mesh, kClaimViewSize);
-        if (state.compare.what != Compare::Off)
-            readouts.other = readout_at_pick(half_state(state, other_half(readouts.pick_half)), mesh, kClaimViewSize);
-        return readouts;
+        const int band = band_at(state, state.pick.position, kClaimViewSize);
+        std::vector<Readout> bands = band_readouts_at_pick(state, mesh, kClaimViewSize);
+        Readout pick = bands.empty() ? readout_at_pick(state, mesh, kClaimViewSize) : bands[std::size_t(band)];
+        return {std::move(pick), band, std::move(bands)};
     }
 
     std::unique_ptr<HeadlessLab> lab_;

@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
 namespace shadelab {
@@ -162,8 +163,10 @@ Rendered render_surface(const RenderOptions& o, const Mesh& mesh, std::string& e
     Rendered r{Renderer::read_pixels(o.size), {}, {}};
     if (o.pick) {
         if (const auto hit = pick(mesh, model_matrix(state), pixel_ray(viewer, o.size, glm::vec2(*o.pick)))) {
-            const bool left = float(o.pick->x) + 0.5f < compare_divider_x(state, Viewport{{0, 0}, o.size}, viewer);
-            r.readout = make_readout(half_state(state, left ? Half::Left : Half::Right), mesh, o.size, *hit);
+            const float x = float(o.pick->x) + 0.5f;  // the band is the number of band edges left of it
+            const std::vector<float> edges = compare_band_edges_x(state, Viewport{{0, 0}, o.size}, viewer);
+            const auto band = std::count_if(edges.begin(), edges.end(), [x](float edge) { return edge <= x; });
+            r.readout = make_readout(band_state(state, int(band)), mesh, o.size, *hit);
             r.pixel_color = r.image.color(o.pick->x, o.pick->y);
         }
         r.readout.pixel = *o.pick;

@@ -11,10 +11,16 @@
 
 namespace shadelab {
 
-LabState half_state(const LabState& state, Half half) {
+namespace {
+
+bool three_bands(const LabState& state) { return state.compare.what == Compare::Shading && state.compare.three; }
+
+constexpr Shading kThreeBands[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+
+// The left half: the state with the compared parameter taken from compare.left.
+LabState left_half_state(const LabState& state) {
     LabState s = state;
     s.compare.what = Compare::Off;
-    if (half == Half::Right) return s;
     const CompareSide& left = state.compare.left;
     switch (state.compare.what) {
         case Compare::Off: break;
@@ -36,19 +42,70 @@ LabState half_state(const LabState& state, Half half) {
     return s;
 }
 
-Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size) {
-    if (state.compare.what == Compare::Off) return Half::Right;
+// Where a place x of the camera's picture (a fraction of its width) is drawn from viewer: a lens
+// moves it towards the centre by its factor.
+float drawn_at(const LabState& state, const Camera& viewer, float aspect, float x) {
+    return 0.5f + (x - 0.5f) * lens_of(viewing_camera(state, aspect), viewer);
+}
+
+}  // namespace
+
+int band_count(const LabState& state) {
+    if (state.compare.what == Compare::Off) return 1;
+    return three_bands(state) ? 3 : 2;
+}
+
+LabState band_state(const LabState& state, int band) {
+    LabState s = state;
+    s.compare.what = Compare::Off;
+    if (three_bands(state)) s.shading = kThreeBands[std::clamp(band, 0, 2)];
+    else if (band == 0 && band_count(state) == 2) return left_half_state(state);
+    return s;
+}
+
+int band_of_half(const LabState& state, Half half) { return half == Half::Left ? 0 : band_count(state) - 1; }
+
+Half half_of_band(const LabState& state, int band) {
+    return band == 0 && band_count(state) > 1 ? Half::Left : Half::Right;
+}
+
+LabState half_state(const LabState& state, Half half) { return band_state(state, band_of_half(state, half)); }
+
+std::vector<float> band_edges(const LabState& state) {
+    switch (band_count(state)) {
+        case 1: return {};
+        case 2: return {state.compare.divider};
+        default: return {1.0f / 3.0f, 2.0f / 3.0f};
+    }
+}
+
+int band_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size) {
+    const std::vector<float> edges = band_edges(state);
+    const int last = int(edges.size());
+    if (last == 0) return 0;
     const float aspect = float(view_size.x) / float(view_size.y);
     const Camera camera = viewing_camera(state, aspect);
     const glm::vec4 clip = projection_matrix(camera, aspect) * view_matrix(camera) * model_matrix(state) *
                            glm::vec4(object_point, 1.0f);
-    if (clip.w <= 0.0f) return Half::Right;  // behind the eye: drawn in neither
+    if (clip.w <= 0.0f) return last;  // behind the eye: drawn in none
     const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(view_size.x);
-    return x < state.compare.divider * float(view_size.x) ? Half::Left : Half::Right;
+    for (int band = 0; band < last; ++band)
+        if (x < edges[std::size_t(band)] * float(view_size.x)) return band;
+    return last;
+}
+
+Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size) {
+    return half_of_band(state, band_at(state, object_point, view_size));
 }
 
 float drawn_divider(const LabState& state, const Camera& viewer, float aspect) {
-    return 0.5f + (state.compare.divider - 0.5f) * lens_of(viewing_camera(state, aspect), viewer);
+    return drawn_at(state, viewer, aspect, state.compare.divider);
+}
+
+std::vector<float> drawn_band_edges(const LabState& state, const Camera& viewer, float aspect) {
+    std::vector<float> edges = band_edges(state);
+    for (float& edge : edges) edge = drawn_at(state, viewer, aspect, edge);
+    return edges;
 }
 
 float divider_drawn_at(const LabState& state, const Camera& viewer, float aspect, float x) {
@@ -90,8 +147,10 @@ static const char* transform_name(NormalTransform transform) {
     return "";
 }
 
-std::string half_caption(const LabState& state, Half half) {
-    const LabState s = half_state(state, half);
+std::string half_caption(const LabState& state, Half half) { return band_caption(state, band_of_half(state, half)); }
+
+std::string band_caption(const LabState& state, int band) {
+    const LabState s = band_state(state, band);
     const LightingInputs in = lighting_inputs(s);
     switch (state.compare.what) {
         case Compare::Off: return "";

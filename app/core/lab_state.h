@@ -122,6 +122,10 @@ struct CompareView {
     Compare what = Compare::Off;
     float divider = 0.5f;  // where the halves meet, 0 (left edge) .. 1 (right edge) of the camera's picture
     CompareSide left;
+    // With what = Shading: three bands instead of two halves, flat, Gouraud and Phong from the left,
+    // meeting at the thirds of the camera's picture (the state's shading, compare.left.shading and the
+    // divider are not used). Valid with what = Shading or Off only (validate).
+    bool three = false;
     bool operator==(const CompareView&) const = default;
 };
 

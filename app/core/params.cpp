@@ -255,7 +255,8 @@ static Param left_value(const std::vector<Param>& table, const std::string& key,
     return p;
 }
 
-// compare.what, compare.divider, then compare.left.* in the order of the parameters they stand for.
+// compare.what, compare.divider, compare.three, then compare.left.* in the order of the parameters they
+// stand for.
 static std::vector<Param> compare_params(const std::vector<Param>& table) {
     using S = LabState;
     std::vector<std::string> words;
@@ -269,6 +270,10 @@ static std::vector<Param> compare_params(const std::vector<Param>& table) {
         number("compare.divider",
                "where the compare view's halves meet, 0 = left edge, 1 = right edge of the camera's picture", 0, 1,
                [](S& s) -> float& { return s.compare.divider; }),
+        flag("compare.three",
+             "with compare.what = shading: three bands, flat, Gouraud and Phong from the left, at the thirds "
+             "(shading, compare.left.shading and compare.divider are then not used)",
+             [](S& s) -> bool& { return s.compare.three; }),
         left_value(table, "shading", enum_access<Shading>([left](S& s) -> Shading& { return left(s).shading; })),
         left_value(table, "lighting", enum_access<Lighting>([left](S& s) -> Lighting& { return left(s).lighting; })),
         left_value(table, "exponent", FloatAccess([left](S& s) -> float& { return left(s).exponent; })),
@@ -447,6 +452,10 @@ std::vector<std::string> validate(const LabState& state) {
     if (glm::length(look) < 1e-6f) errors.push_back("camera.eye and camera.target must differ");
     else if (glm::length(glm::cross(glm::normalize(look), c.up)) < 1e-4f)
         errors.push_back("camera.up must not be zero or parallel to the view direction (camera.target - camera.eye)");
+    // Off keeps it for D, which turns the last comparison back on.
+    if (state.compare.three && state.compare.what != Compare::Shading && state.compare.what != Compare::Off)
+        errors.push_back("compare.three=on needs compare.what=shading (it is " + compared_key(state.compare.what) +
+                         "): only the shading is compared in three bands");
     return errors;
 }
 

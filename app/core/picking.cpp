@@ -1,6 +1,7 @@
 #include "core/picking.h"
 
 #include "core/camera_control.h"
+#include "core/compare.h"
 #include "core/transforms.h"
 
 #include <algorithm>
@@ -141,6 +142,14 @@ Readout readout_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view
     if (!state.pick.active) return Readout{};
     const auto hit = closest_surface_point(mesh, state.pick.position);
     return hit ? make_readout(state, mesh, view_size, *hit) : Readout{};
+}
+
+std::vector<Readout> band_readouts_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view_size) {
+    std::vector<Readout> readouts;
+    if (state.compare.what == Compare::Off) return readouts;
+    for (int band = 0; band < band_count(state); ++band)
+        readouts.push_back(readout_at_pick(band_state(state, band), mesh, view_size));
+    return readouts;
 }
 
 Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_size, glm::ivec2 pixel) {

@@ -5,6 +5,7 @@
 #include "core/shading.h"
 
 #include <optional>
+#include <vector>
 
 namespace shadelab {
 
@@ -56,5 +57,8 @@ Readout make_readout(const LabState& state, const Mesh& mesh, glm::ivec2 image_s
 // The readout at the state's pick (state.pick.position, glued to the nearest point of the mesh), in a
 // view of view_size; hit is false when nothing is picked.
 Readout readout_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view_size);
+// In the compare view, each band's readout at the pick, with its band_state (core/compare.h), by band;
+// empty with the compare view off.
+std::vector<Readout> band_readouts_at_pick(const LabState& state, const Mesh& mesh, glm::ivec2 view_size);
 
 }  // namespace shadelab

@@ -158,14 +158,15 @@ std::vector<ReadoutKey> make_readout_keys() {
     return keys;
 }
 
-constexpr Half kHalves[] = {Half::Left, Half::Right};
-
-const char* half_word(Half half) { return half == Half::Left ? "left" : "right"; }
+// The words of readout.WORD.KEY: the halves (the first and the last band of any compare view),
+// then the three shading bands (only with compare.three).
+constexpr const char* kBandWords[] = {"left", "right", "flat", "gouraud", "phong"};
+constexpr int kHalfWords = 2;
 
 // "readout.n_dot_l" -> "readout.left.n_dot_l".
-std::string half_key_name(Half half, const std::string& readout_key) {
+std::string band_key_name(std::string_view word, const std::string& readout_key) {
     const std::string_view rest = std::string_view(readout_key).substr(std::string_view("readout.").size());
-    return "readout." + std::string(half_word(half)) + "." + std::string(rest);
+    return "readout." + std::string(word) + "." + std::string(rest);
 }
 
 const ReadoutKey* find_readout_key(std::string_view name) {
@@ -175,7 +176,7 @@ const ReadoutKey* find_readout_key(std::string_view name) {
 }
 
 // "readout.WORD.KEY" split into WORD and "readout.KEY", or nullopt for a name without a middle part.
-std::optional<std::pair<std::string_view, std::string>> split_half(std::string_view name) {
+std::optional<std::pair<std::string_view, std::string>> split_band_word(std::string_view name) {
     constexpr std::string_view prefix = "readout.";
     if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
     const std::string_view rest = name.substr(prefix.size());
@@ -185,6 +186,18 @@ std::optional<std::pair<std::string_view, std::string>> split_half(std::string_v
 }
 
 }  // namespace
+
+PickReadouts::PickReadouts(Readout at_pick, Half pick_half, Readout other)
+    : pick(std::move(at_pick)), pick_band(pick_half == Half::Left ? 0 : 1) {
+    bands = pick_half == Half::Left ? std::vector<Readout>{pick, std::move(other)}
+                                    : std::vector<Readout>{std::move(other), pick};
+}
+
+const Readout& PickReadouts::of(int band) const {
+    static const Readout nothing;
+    if (band == pick_band) return pick;
+    return band >= 0 && band < int(bands.size()) ? bands[std::size_t(band)] : nothing;
+}
 
 const std::vector<ReadoutKey>& readout_keys() {
     static const std::vector<ReadoutKey> keys = make_readout_keys();
@@ -200,28 +213,27 @@ std::string check_keys_accepted() {
 std::vector<std::string> check_key_names() {
     std::vector<std::string> names = param_names();
     for (const ReadoutKey& k : readout_keys()) names.push_back(k.name);
-    for (const Half half : kHalves)
-        for (const ReadoutKey& k : readout_keys()) names.push_back(half_key_name(half, k.name));
+    for (const char* word : kBandWords)
+        for (const ReadoutKey& k : readout_keys()) names.push_back(band_key_name(word, k.name));
     return names;
 }
 
 std::string check_key_suggestion(std::string_view name) {
     std::string suggestion = key_suggestion(name, check_key_names());
-    const auto split = split_half(name);
+    const auto split = split_band_word(name);
     if (suggestion.empty() && split && find_readout_key(split->second))
-        suggestion = "there is no half '" + std::string(split->first) +
-                     "': " + half_key_name(Half::Left, split->second) + " or " +
-                     half_key_name(Half::Right, split->second) + "? ";
+        suggestion = "there is no half '" + std::string(split->first) + "': " + band_key_name("left", split->second) +
+                     " or " + band_key_name("right", split->second) + "? ";
     return suggestion;
 }
 
 std::optional<CheckKey> CheckKey::find(std::string_view name) {
     if (const Param* param = find_param(name)) return CheckKey(param);
     if (const ReadoutKey* k = find_readout_key(name)) return CheckKey(k, k->name, std::nullopt);
-    if (const auto split = split_half(name))
-        for (const Half half : kHalves)
-            if (split->first == half_word(half))
-                if (const ReadoutKey* k = find_readout_key(split->second)) return CheckKey(k, std::string(name), half);
+    if (const auto split = split_band_word(name))
+        for (int word = 0; word < int(std::size(kBandWords)); ++word)
+            if (split->first == kBandWords[word])
+                if (const ReadoutKey* k = find_readout_key(split->second)) return CheckKey(k, std::string(name), word);
     return std::nullopt;
 }
 
@@ -258,22 +270,38 @@ std::string CheckKey::accepted() const {
     return is_number() ? "a number" : flag_accepted();
 }
 
-const Readout& CheckKey::source(const PickReadouts& readouts) const {
-    return readouts.of(half_.value_or(readouts.pick_half));
+std::optional<int> CheckKey::band(const LabState& state) const {
+    const int count = band_count(state);
+    if (!band_word_) return std::nullopt;
+    if (*band_word_ < kHalfWords) {
+        if (count == 1) return std::nullopt;
+        return band_of_half(state, *band_word_ == 0 ? Half::Left : Half::Right);
+    }
+    if (count != 3) return std::nullopt;
+    return *band_word_ - kHalfWords;
+}
+
+const Readout& CheckKey::source(const LabState& state, const PickReadouts& readouts) const {
+    return band_word_ ? readouts.of(*band(state)) : readouts.pick;
 }
 
 bool CheckKey::defined(const LabState& state, const PickReadouts& readouts) const {
-    if (half_ && state.compare.what == Compare::Off) return false;
-    return !needs_pick(*readout_) || source(readouts).hit;
+    if (band_word_ && !band(state)) return false;
+    return !needs_pick(*readout_) || source(state, readouts).hit;
 }
 
 std::string CheckKey::undefined_reason(const LabState& state, const PickReadouts& readouts) const {
     if (!readout_) return "";
-    if (half_ && state.compare.what == Compare::Off)
-        return "the compare view is off, so there is no " + std::string(half_word(*half_)) + " half";
+    if (band_word_ && !band(state)) {
+        const std::string word = kBandWords[*band_word_];
+        if (*band_word_ < kHalfWords) return "the compare view is off, so there is no " + word + " half";
+        return "the compare view does not show the shading in three bands (compare.three), so there is no " + word +
+               " band";
+    }
     if (!defined(state, readouts)) return "nothing picked";
-    if (half_ && readout_->needs_gpu && *half_ != readouts.pick_half)
-        return "the pick is in the other half, so no GPU pixel was drawn there in this one";
+    if (band_word_ && readout_->needs_gpu && *band(state) != readouts.pick_band)
+        return band_count(state) == 2 ? "the pick is in the other half, so no GPU pixel was drawn there in this one"
+                                      : "the pick is in another band, so no GPU pixel was drawn there in this one";
     return readout_->undefined_when;
 }
 
@@ -281,19 +309,19 @@ std::optional<std::string> CheckKey::current_text(const LabState& state, const P
     if (param_) return param_->format(state);
     if (!defined(state, readouts)) return std::nullopt;
     if (const auto* number = std::get_if<ReadoutNumber>(&readout_->get)) {
-        const auto value = (*number)(source(readouts));
+        const auto value = (*number)(source(state, readouts));
         return value ? std::optional(format_float(*value)) : std::nullopt;
     }
     if (std::holds_alternative<StateNumber>(readout_->get)) return format_float(*current_number(state, readouts));
-    return format_flag(std::get<ReadoutFlag>(readout_->get)(source(readouts)));
+    return format_flag(std::get<ReadoutFlag>(readout_->get)(source(state, readouts)));
 }
 
 std::optional<float> CheckKey::current_number(const LabState& state, const PickReadouts& readouts) const {
     if (param_) return parse_float(param_->format(state));
     if (!defined(state, readouts)) return std::nullopt;
     if (const auto* number = std::get_if<StateNumber>(&readout_->get))
-        return (*number)(half_ ? half_state(state, *half_) : state);
-    return std::get<ReadoutNumber>(readout_->get)(source(readouts));
+        return (*number)(band_word_ ? band_state(state, *band(state)) : state);
+    return std::get<ReadoutNumber>(readout_->get)(source(state, readouts));
 }
 
 }  // namespace shadelab

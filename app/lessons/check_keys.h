@@ -2,7 +2,9 @@
 // (core/params.h) or a value of the readout at the picked point. The readout keys are listed
 // here, and only here; the parser validates keys against this list and check.cpp reads values
 // through it. lessons/FORMAT.md documents each one. In the compare view each readout key has one
-// for each half too, readout.left.KEY and readout.right.KEY, made from the same list.
+// for each half too, readout.left.KEY and readout.right.KEY (the first and the last band), and, for
+// the shading in three bands, readout.flat.KEY, readout.gouraud.KEY and readout.phong.KEY, made
+// from the same list.
 #pragma once
 #include "core/compare.h"
 #include "core/params.h"
@@ -34,13 +36,20 @@ struct ReadoutKey {
 };
 
 // The readouts a requirement reads, made by whoever drew or computed the frame: the one at the pick
-// (in the compare view, that of the half the pick is in, with the GPU's pixel when a frame was drawn)
-// and, in the compare view, the other half's at the same point (hit false without it).
+// (in the compare view, that of the band the pick is in, with the GPU's pixel when a frame was drawn)
+// and, in the compare view, each band's at the same point.
 struct PickReadouts {
     Readout pick;
-    Half pick_half = Half::Right;
-    Readout other;
-    const Readout& of(Half half) const { return half == pick_half ? pick : other; }
+    int pick_band = 0;
+    std::vector<Readout> bands;  // by band; empty with the compare view off
+
+    PickReadouts() = default;
+    PickReadouts(Readout at_pick, int band, std::vector<Readout> by_band)
+        : pick(std::move(at_pick)), pick_band(band), bands(std::move(by_band)) {}
+    // Two halves: the pick's, and the other half's at the same point.
+    PickReadouts(Readout at_pick, Half pick_half, Readout other);
+    // pick for the pick's band (with its GPU pixel), the band's own readout for another.
+    const Readout& of(int band) const;
 };
 
 // readout.hit, the dot products and S, the two "faces away" flags, then the angles, each vector's
@@ -50,7 +59,8 @@ const std::vector<ReadoutKey>& readout_keys();
 
 // "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, ..."
 std::string check_keys_accepted();
-// Every key a requirement accepts: the parameter names, the readout keys, then each half's.
+// Every key a requirement accepts: the parameter names, the readout keys, then each half's and each
+// of the three shading bands'.
 std::vector<std::string> check_key_names();
 // For a key find() does not know, what to write instead, to open the parenthesis of a message:
 // "did you mean 'readout.left.n_dot_l'? ", "there is no half 'middle': readout.left.n_dot_l or
@@ -75,7 +85,7 @@ public:
     std::string accepted() const;
 
     // The current value; nullopt for a readout value that is undefined (undefined_reason says why).
-    // A half's key reads that half's readout, with the state of the half (half_state).
+    // A band's key reads that band's readout, with the state of the band (band_state).
     std::optional<std::string> current_text(const LabState& state, const PickReadouts& readouts) const;
     // Precondition: is_number().
     std::optional<float> current_number(const LabState& state, const PickReadouts& readouts) const;
@@ -84,18 +94,20 @@ public:
 
 private:
     explicit CheckKey(const Param* param) : name_(param->name), param_(param) {}
-    CheckKey(const ReadoutKey* readout, std::string name, std::optional<Half> half)
-        : name_(std::move(name)), readout_(readout), half_(half) {}
+    CheckKey(const ReadoutKey* readout, std::string name, std::optional<int> band_word)
+        : name_(std::move(name)), readout_(readout), band_word_(band_word) {}
 
-    // The readout a readout key reads: its half's, or the pick's.
-    const Readout& source(const PickReadouts& readouts) const;
-    // Whether the readout value is there: not without a pick, nor a half's without the compare view.
+    // The band a band's key reads in this state, nullopt where the state has no such band.
+    std::optional<int> band(const LabState& state) const;
+    // The readout a readout key reads: its band's, or the pick's.
+    const Readout& source(const LabState& state, const PickReadouts& readouts) const;
+    // Whether the readout value is there: not without a pick, nor a band's where there is no such band.
     bool defined(const LabState& state, const PickReadouts& readouts) const;
 
     std::string name_;
     const Param* param_ = nullptr;
     const ReadoutKey* readout_ = nullptr;
-    std::optional<Half> half_;  // readout.left.KEY, readout.right.KEY
+    std::optional<int> band_word_;  // readout.WORD.KEY: an index into check_keys.cpp's kBandWords
 };
 
 }  // namespace shadelab

@@ -15,6 +15,12 @@ float compare_divider_x(const LabState& state, Viewport viewport, const Camera& 
     return float(viewport.origin.x) + drawn_divider(state, viewer, viewport.aspect()) * float(viewport.size.x);
 }
 
+std::vector<float> compare_band_edges_x(const LabState& state, Viewport viewport, const Camera& viewer) {
+    std::vector<float> edges = drawn_band_edges(state, viewer, viewport.aspect());
+    for (float& edge : edges) edge = float(viewport.origin.x) + edge * float(viewport.size.x);
+    return edges;
+}
+
 SurfaceVariant surface_variant(const LabState& state, const LightingFrame& frame, bool heatmap,
                                const NormalMapping& mapping) {
     if (heatmap) return {state.shading, true, 1};  // the heatmap lights nothing
@@ -119,29 +125,32 @@ void Renderer::draw_mesh(const LabState& state, Viewport viewport, const Camera&
     glFrontFace(GL_CCW);
 }
 
-void Renderer::draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring) {
-    if (state.compare.what == Compare::Off) {
+void Renderer::draw_bands(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring) {
+    const std::vector<float> edges = compare_band_edges_x(state, viewport, viewer);
+    if (edges.empty()) {
         draw_mesh(state, viewport, viewer, coloring);
         return;
     }
-    // Both halves share the camera and the viewport; the scissor decides who draws where.
-    const int divider = int(std::lround(compare_divider_x(state, viewport, viewer)));
+    // The bands share the camera and the viewport; the scissor decides who draws where.
     glEnable(GL_SCISSOR_TEST);
-    glScissor(viewport.origin.x, viewport.origin.y, divider - viewport.origin.x, viewport.size.y);
-    draw_mesh(half_state(state, Half::Left), viewport, viewer, coloring);
-    glScissor(divider, viewport.origin.y, viewport.origin.x + viewport.size.x - divider, viewport.size.y);
-    draw_mesh(half_state(state, Half::Right), viewport, viewer, coloring);
+    int begin = viewport.origin.x;
+    for (std::size_t band = 0; band <= edges.size(); ++band) {
+        const int end = band < edges.size() ? int(std::lround(edges[band])) : viewport.origin.x + viewport.size.x;
+        glScissor(begin, viewport.origin.y, end - begin, viewport.size.y);
+        draw_mesh(band_state(state, int(band)), viewport, viewer, coloring);
+        begin = end;
+    }
     glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw_surface(const LabState& state, Viewport viewport, const Camera& viewer) {
-    draw_halves(state, viewport, viewer, state.show.heatmap ? Coloring::Heatmap : Coloring::Lit);
+    draw_bands(state, viewport, viewer, state.show.heatmap ? Coloring::Heatmap : Coloring::Lit);
 }
 
 void Renderer::draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer,
                               glm::vec3 background) {
     clear(background, framebuffer_size);
-    draw_halves(state, Viewport{{0, 0}, framebuffer_size}, viewer, Coloring::Lit);
+    draw_bands(state, Viewport{{0, 0}, framebuffer_size}, viewer, Coloring::Lit);
 }
 
 std::vector<std::string> Renderer::undeclared_uniforms() const {

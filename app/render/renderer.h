@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace shadelab {
 
@@ -25,6 +26,9 @@ struct Viewport {
 // The compare view's divider in a viewport drawn from viewer: the framebuffer x where the left
 // half ends and the right half begins (drawn_divider in core/compare.h).
 float compare_divider_x(const LabState& state, Viewport viewport, const Camera& viewer);
+// The framebuffer x of each place where two bands meet, left to right (drawn_band_edges): the
+// divider, the two edges of three bands, or none with the compare view off.
+std::vector<float> compare_band_edges_x(const LabState& state, Viewport viewport, const Camera& viewer);
 
 // The program variant that draws a surface: one program is compiled for each.
 struct SurfaceVariant {
@@ -54,12 +58,12 @@ public:
     static void clear(glm::vec3 background, glm::ivec2 framebuffer_size);
 
     // The surface in a viewport, seen from viewer (the lighting keeps state.camera), as the state's
-    // overlays ask: lit, or coloured by the angle-error heatmap; in the compare view each half as
-    // its half_state.
+    // overlays ask: lit, or coloured by the angle-error heatmap; in the compare view each band (a
+    // half, or one of three shading bands) as its band_state.
     void draw_surface(const LabState& state, Viewport viewport, const Camera& viewer);
 
-    // clear, then the lit surface over the whole framebuffer (no heatmap; a compare view's halves
-    // each as its half_state): what `render --plain` shows.
+    // clear, then the lit surface over the whole framebuffer (no heatmap; a compare view's bands
+    // each as its band_state): what `render --plain` shows.
     void draw_lit_frame(const LabState& state, glm::ivec2 framebuffer_size, const Camera& viewer, glm::vec3 background);
 
     // The pixels of the current framebuffer, top row first.
@@ -74,8 +78,8 @@ private:
     enum class Coloring { Lit, Heatmap };
     // One program per variant, compiled when first needed.
     ShaderProgram& surface_program(const SurfaceVariant& variant);
-    // The mesh into viewport: once, or each half of a compare view with its half_state.
-    void draw_halves(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
+    // The mesh into viewport: once, or each band of a compare view with its band_state.
+    void draw_bands(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
     // The mesh once, into viewport, with the state's normal transform.
     void draw_mesh(const LabState& state, Viewport viewport, const Camera& viewer, Coloring coloring);
 

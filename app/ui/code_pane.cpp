@@ -117,7 +117,7 @@ const StageListings& CodePane::listings(const SurfaceVariant& variant) {
 
 void CodePane::draw(const LabState& state, UiState& ui, const FrameInfo& info, const UiFonts& fonts,
                     bool mesh_has_tangent_frame, ImVec2 top_left, ImVec2 size) {
-    const LabState half = half_state(state, info.pick_half);
+    const LabState half = band_state(state, info.pick_band);
     const LightingFrame frame = make_lighting_frame(half, info.view.aspect());
     const SurfaceVariant variant = surface_variant(half, frame, half.show.heatmap,
                                                    normal_mapping(half, mesh_has_tangent_frame));

@@ -31,10 +31,11 @@ struct ViewLayout {
 struct FrameInfo {
     Readout readout;        // hit == false when nothing is picked; with the GPU's pixel there
     Readout world_readout;  // the same point lit in world space (how the arrows are drawn)
-    // The compare view (core/compare.h): the half the pick is in, whose state readout, world_readout
-    // and the arrows show, and the other half's readout at the same point (hit == false without it).
-    Half pick_half = Half::Right;
-    Readout other_readout;
+    // The compare view (core/compare.h): the band the pick is in, whose state readout, world_readout
+    // and the arrows show, and each band's readout at the same point (empty without it; the pick's
+    // own band's without the GPU pixel, which readout has).
+    int pick_band = 0;
+    std::vector<Readout> band_readouts;
     std::vector<std::string> warnings;  // e.g. a singular model matrix
     std::string mesh_error;             // the last mesh that failed to load, and why
     Viewport view;                      // the 3D view in framebuffer pixels (GL coordinates)
@@ -47,7 +48,7 @@ struct FrameInfo {
     bool mesh_has_tangent_frame = false;
 
     // What a lesson's checks and a script's expectations read.
-    PickReadouts readouts() const { return {readout, pick_half, other_readout}; }
+    PickReadouts readouts() const { return {readout, pick_band, band_readouts}; }
 
     // A framebuffer y the other way up: GL counts from the bottom, ImGui and the mouse from the top.
     float flip_y(float y) const { return float(framebuffer_size.y) - y; }

@@ -93,27 +93,40 @@ void caption(ImDrawList* list, ImFont* font, ImVec2 at, const char* text) {
     list->AddText(font, font->FontSize, at, view_box_text_color(), text);
 }
 
-// The compare view's captions, one over each half: where each goes (ImGui points), or nothing
+// The compare view's captions, one over each band: where each goes (ImGui points), or nothing
 // when it does not fit.
 constexpr float kGripHalfWidth = 5.0f;  // design points: the divider's grip, the widest part of it
 
-struct HalfCaption {
+struct BandCaption {
     std::string text;
     ImVec2 at;
 };
 
-std::vector<HalfCaption> half_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+// Where the bands meet in the view, in ImGui points.
+std::vector<float> band_edges_in_points(const LabState& state, const FrameInfo& info) {
+    std::vector<float> edges = compare_band_edges_x(state, info.view, info.viewer);
+    for (float& edge : edges) edge /= info.pixels_per_point;
+    return edges;
+}
+
+std::vector<BandCaption> band_captions(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     const ViewRect view = view_rect(info);
-    const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = compare_divider_x(state, info.view, info.viewer) * points;
-    const std::string left = half_caption(state, Half::Left), right = half_caption(state, Half::Right);
+    const float ui = design_scale(fonts.text->FontSize);
+    const std::vector<float> edges = band_edges_in_points(state, info);
+    const std::size_t last = edges.size();
+    if (last == 0) return {};  // the compare view is off
     ImFont* font = fonts.text;
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
-    const float left_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, left.c_str()).x;
-    const float right_width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, right.c_str()).x;
-    std::vector<HalfCaption> captions;
-    if (x - gap - left_width >= view.left + 4.0f * ui) captions.push_back({left, ImVec2(x - gap - left_width, y)});
-    if (x + gap + right_width <= view.right - 4.0f * ui) captions.push_back({right, ImVec2(x + gap, y)});
+    std::vector<BandCaption> captions;
+    for (std::size_t band = 0; band <= last; ++band) {
+        const std::string text = band_caption(state, int(band));
+        const float width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
+        const float begin = band == 0 ? view.left + 4.0f * ui : edges[band - 1] + gap;
+        const float end = band == last ? view.right - 4.0f * ui : edges[band] - gap;
+        // The first band's caption ends at its edge, the last one's begins at its edge, a middle one is centred.
+        const float x = band == 0 ? end - width : band == last ? begin : (begin + end - width) * 0.5f;
+        if (width <= end - begin) captions.push_back({text, ImVec2(x, y)});
+    }
     return captions;
 }
 
@@ -157,13 +170,12 @@ void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiF
 
 std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     std::vector<Rect> rects;
-    if (state.compare.what == Compare::Off) return rects;
     const float ui = design_scale(fonts.text->FontSize);
     const ViewRect view = view_rect(info);
-    const float x = compare_divider_x(state, info.view, info.viewer) / info.pixels_per_point;
-    rects.push_back(
-        to_pixels(ImVec2(x - kGripHalfWidth * ui, view.top), ImVec2(x + kGripHalfWidth * ui, view.bottom), info));
-    for (const HalfCaption& c : half_captions(state, info, fonts)) {
+    for (const float x : band_edges_in_points(state, info))
+        rects.push_back(
+            to_pixels(ImVec2(x - kGripHalfWidth * ui, view.top), ImVec2(x + kGripHalfWidth * ui, view.bottom), info));
+    for (const BandCaption& c : band_captions(state, info, fonts)) {
         const ImVec2 size = fonts.text->CalcTextSizeA(fonts.text->FontSize, 1e9f, 0.0f, c.text.c_str());
         rects.push_back(to_pixels(ImVec2(c.at.x - 5 * ui, c.at.y - 3 * ui),
                                   ImVec2(c.at.x + size.x + 5 * ui, c.at.y + size.y + 3 * ui), info));
@@ -171,18 +183,22 @@ std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& 
     return rects;
 }
 
-void draw_compare_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+void draw_compare_dividers(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const ViewRect view = view_rect(info);
-    const float points = 1.0f / info.pixels_per_point, ui = design_scale(fonts.text->FontSize);
-    const float x = compare_divider_x(state, info.view, info.viewer) * points;
+    const float ui = design_scale(fonts.text->FontSize);
     const ImU32 halo = to_imu32(palette().view.label_halo), line = to_imu32(palette().view.divider);
-    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
-    list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);
-    const float middle = (view.top + view.bottom) * 0.5f;
-    list->AddRectFilled(ImVec2(x - kGripHalfWidth * ui, middle - 18.0f * ui),
-                        ImVec2(x + kGripHalfWidth * ui, middle + 18.0f * ui), line, 3.0f * ui);  // the grip: drag it
-    for (const HalfCaption& c : half_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text.c_str());
+    const std::vector<float> edges = band_edges_in_points(state, info);
+    for (const float x : edges) {
+        list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), halo, 4.0f * ui);
+        list->AddLine(ImVec2(x, view.top), ImVec2(x, view.bottom), line, 2.0f * ui);
+    }
+    if (edges.size() == 1) {  // the grip: drag it (three bands meet at fixed thirds)
+        const float x = edges.front(), middle = (view.top + view.bottom) * 0.5f;
+        list->AddRectFilled(ImVec2(x - kGripHalfWidth * ui, middle - 18.0f * ui),
+                            ImVec2(x + kGripHalfWidth * ui, middle + 18.0f * ui), line, 3.0f * ui);
+    }
+    for (const BandCaption& c : band_captions(state, info, fonts)) caption(list, fonts.text, c.at, c.text.c_str());
 }
 
 }  // namespace shadelab

@@ -12,9 +12,10 @@ namespace shadelab {
 std::optional<Rect> heatmap_legend_rect(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 void draw_heatmap_legend(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
-// Where the compare view's divider (its line and grip) and its captions (what each half shows of
-// the compared parameter) are, for the labels to keep off (framebuffer pixels); none without it.
+// Where the compare view's dividers (a line where two bands meet, with a grip between two halves)
+// and its captions (what each band shows of the compared parameter) are, for the labels to keep off
+// (framebuffer pixels); none without it.
 std::vector<Rect> compare_divider_rects(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
-void draw_compare_divider(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
+void draw_compare_dividers(const LabState& state, const FrameInfo& info, const UiFonts& fonts);
 
 }  // namespace shadelab

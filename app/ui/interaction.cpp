@@ -125,7 +125,7 @@ void handle_input(LabState& s, UiState& ui, const FrameInfo& info,
                          ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (left && io.KeyShift);
         if (pan) {
             ui.drag = Drag::Pan;
-        } else if (left && s.compare.what != Compare::Off &&
+        } else if (left && band_count(s) == 2 &&  // three bands meet at fixed thirds
                    std::abs(mouse.x - compare_divider_x(s, info.view, info.viewer)) <= kDividerGrabPixels) {
             ui.drag = Drag::CompareDivider;
         } else if (left) {

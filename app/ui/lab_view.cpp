@@ -56,7 +56,7 @@ void LabView::sync_mesh(LabState& state) {
 }
 
 void LabView::update_readout(const LabState& state) {
-    const LabState half = half_state(state, info_.pick_half);
+    const LabState half = band_state(state, info_.pick_band);
     info_.readout = readout_at_pick(half, mesh_, info_.view.size);
     LabState world = half;
     world.space = Space::World;
@@ -64,14 +64,12 @@ void LabView::update_readout(const LabState& state) {
     // taking it as it is changes nothing there, and must not bend the arrows either.
     if (half.space == Space::Tangent) world.mistake.map_without_tbn = false;
     info_.world_readout = readout_at_pick(world, mesh_, info_.view.size);
-    info_.other_readout = state.compare.what == Compare::Off
-                              ? Readout{}
-                              : readout_at_pick(half_state(state, other_half(info_.pick_half)), mesh_, info_.view.size);
+    info_.band_readouts = band_readouts_at_pick(state, mesh_, info_.view.size);
 }
 
-// The half of the compare view that the pick is in (with any lens: the divider moves with the points).
-static Half pick_half(const LabState& state, const FrameInfo& info) {
-    return state.pick.active ? half_at(state, state.pick.position, info.view.size) : Half::Right;
+// The band of the compare view that the pick is in (with any lens: the edges move with the points).
+static int pick_band(const LabState& state, const FrameInfo& info) {
+    return state.pick.active ? band_at(state, state.pick.position, info.view.size) : band_count(state) - 1;
 }
 
 bool LabView::pick_pixel(LabState& state, glm::vec2 pixel) {
@@ -131,9 +129,9 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     if (state.camera != after_input) ui.framing.follow = true;  // a lesson step set it
     remember_camera(state, ui);
     sync_mesh(state);  // a shortcut or the side pane may have changed it
-    info_.pick_half = pick_half(state, info_);
-    // The pick's half: what the readout, the arrows, their labels and the legend show.
-    const LabState half = half_state(state, info_.pick_half);
+    info_.pick_band = pick_band(state, info_);
+    // The pick's band: what the readout, the arrows, their labels and the legend show.
+    const LabState half = band_state(state, info_.pick_band);
     info_.warnings = make_lighting_frame(half, info_.view.aspect()).warnings;
     for (std::string& problem : normal_map_errors(half, mesh_))  // the surface is drawn without them
         info_.warnings.push_back(std::move(problem));
@@ -160,7 +158,7 @@ void LabView::frame(LabState& state, glm::ivec2 framebuffer_size, const UiFonts&
     info_.layout = view_layout(labels, std::move(named_legends), info_, gizmos);
     draw_view_labels(labels, info_, fonts);
     draw_legend(half, info_, fonts);
-    if (state.compare.what != Compare::Off) draw_compare_divider(state, info_, fonts);
+    if (state.compare.what != Compare::Off) draw_compare_dividers(state, info_, fonts);
     if (state.show.heatmap) draw_heatmap_legend(state, info_, fonts);
     const PanelWidths widths = panel_widths(ui, side_pane, state.show.code);
     const LabState before_panel = state;

@@ -10,6 +10,16 @@
 
 namespace shadelab {
 
+// "Compare view: α = 8 on the left, α = 64 on the right", or the three bands' captions left to right.
+static std::string compare_caption(const LabState& s) {
+    if (s.compare.what == Compare::Off) return "Compare view off";
+    if (band_count(s) == 3)
+        return "Compare view: " + band_caption(s, 0) + ", " + band_caption(s, 1) + " and " + band_caption(s, 2) +
+               ", left to right";
+    return "Compare view: " + half_caption(s, Half::Left) + " on the left, " + half_caption(s, Half::Right) +
+           " on the right";
+}
+
 namespace {
 
 constexpr float kFadeSeconds = 0.5f;
@@ -91,11 +101,8 @@ std::string mode_caption(const LabState& a, const LabState& b) {
     if (x.normals != y.normals) changes.push_back(on_off("Normal hedgehog", y.normals));
     if (x.view_vectors != y.view_vectors) changes.push_back(on_off("v hedgehog", y.view_vectors));
     if (x.heatmap != y.heatmap) changes.push_back(on_off("Angle-error heatmap", y.heatmap));
-    if (a.compare.what != b.compare.what)
-        changes.push_back(b.compare.what == Compare::Off
-                              ? std::string("Compare view off")
-                              : "Compare view: " + half_caption(b, Half::Left) + " on the left, " +
-                                    half_caption(b, Half::Right) + " on the right");
+    if (a.compare.what != b.compare.what || (b.compare.what == Compare::Shading && a.compare.three != b.compare.three))
+        changes.push_back(compare_caption(b));
     if (x.observer != y.observer)
         changes.push_back(y.observer ? "Watching from the side: the eye is drawn" : "Back to the eye's own view");
     if (x.lobe_plot != y.lobe_plot) changes.push_back(on_off("Specular lobe plot", y.lobe_plot));

@@ -405,6 +405,13 @@ void compare_group(LabState& s, PanelState& panel) {
                   "turns the last comparison on and off.");
         return;
     }
+    if (s.compare.what != Compare::Shading) s.compare.three = false;  // only the shading has three bands
+    else param_widget(s, panel, "compare.three", "flat | Gouraud | Phong: all three");
+    if (band_count(s) == 3) {
+        note_text("Three bands at fixed thirds: flat, Gouraud and Phong shading, left to right (the lab's own "
+                  "shading is not used). The readout and the arrows are the pick's band's.");
+        return;
+    }
     note_text(("left: " + half_caption(s, Half::Left) + " | right: " + half_caption(s, Half::Right) +
                "; drag the divider. The readout and the arrows are the pick's half's.")
                   .c_str());

@@ -230,36 +230,42 @@ std::optional<std::string> gpu_caveat(const LabState& state) {
     return std::nullopt;
 }
 
-// The compare view: both halves lit at the pick, side by side; everything below is the pick's half.
-void both_halves(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
-    if (state.compare.what == Compare::Off || !info.other_readout.hit) return;
-    const bool left_picked = info.pick_half == Half::Left;
-    const Readout& left = left_picked ? info.readout : info.other_readout;
-    const Readout& right = left_picked ? info.other_readout : info.readout;
-    ImGui::TextWrapped("Compare view: both halves at the pick; below, the %s half's readout (the pick is in it).",
-                       left_picked ? "left" : "right");
-    if (!begin_table("halves", 3)) return;
-    const std::string left_caption = half_caption(state, Half::Left), right_caption = half_caption(state, Half::Right);
-    const char* const names[] = {left_caption.c_str(), right_caption.c_str()};
-    right_aligned_header(fonts, names, 2);
-    const auto row = [&](const char* name, float a, float b) {
+// The compare view: every band lit at the pick, side by side; everything below is the pick's band.
+void every_band(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
+    const std::vector<Readout>& bands = info.band_readouts;
+    const int count = int(bands.size());
+    if (count == 0 || !bands.front().hit) return;
+    if (count == 2)
+        ImGui::TextWrapped("Compare view: both halves at the pick; below, the %s half's readout (the pick is in it).",
+                           info.pick_band == 0 ? "left" : "right");
+    else
+        ImGui::TextWrapped(
+            "Compare view: the three bands at the pick; below, the %s band's readout (the pick is in it).",
+            band_caption(state, info.pick_band).c_str());
+    if (!begin_table("bands", count + 1)) return;
+    std::vector<std::string> captions;
+    for (int band = 0; band < count; ++band) captions.push_back(band_caption(state, band));
+    std::vector<const char*> names;
+    for (const std::string& caption : captions) names.push_back(caption.c_str());
+    right_aligned_header(fonts, names.data(), count);
+    const auto row = [&](const char* name, const auto& value) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(name);
         ImGui::PushFont(fonts.mono);
-        ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(fixed(a, 3, 6).c_str());
-        ImGui::TableSetColumnIndex(2);
-        ImGui::TextUnformatted(fixed(b, 3, 6).c_str());
+        for (int band = 0; band < count; ++band) {
+            ImGui::TableSetColumnIndex(band + 1);
+            ImGui::TextUnformatted(fixed(value(bands[std::size_t(band)]), 3, 6).c_str());
+        }
         ImGui::PopFont();
     };
-    const LightingTerms &l = left.selected_light().terms, &r = right.selected_light().terms;
-    row("n·l", l.n_dot_l, r.n_dot_l);
-    row("r·v", l.r_dot_v, r.r_dot_v);
-    row("n·h", l.n_dot_h, r.n_dot_h);
-    row("S", l.specular_factor, r.specular_factor);
+    using R = const Readout&;
+    row("n·l", [](R r) { return r.selected_light().terms.n_dot_l; });
+    row("r·v", [](R r) { return r.selected_light().terms.r_dot_v; });
+    row("n·h", [](R r) { return r.selected_light().terms.n_dot_h; });
+    row("S", [](R r) { return r.selected_light().terms.specular_factor; });
     const char* const channels[] = {"colour R", "colour G", "colour B"};
-    for (int c = 0; c < 3; ++c) row(channels[c], left.sample.color[c], right.sample.color[c]);
+    for (int c = 0; c < 3; ++c) row(channels[c], [c](R r) { return r.sample.color[c]; });
     ImGui::EndTable();
     ImGui::Spacing();
 }
@@ -337,8 +343,8 @@ void draw_readout(const LabState& lab_state, const FrameInfo& info, const UiFont
         note_text("Click the surface to pick a point");
         return;
     }
-    both_halves(lab_state, info, fonts);
-    const LabState state = half_state(lab_state, info.pick_half);  // what the readout was lit with
+    every_band(lab_state, info, fonts);
+    const LabState state = band_state(lab_state, info.pick_band);  // what the readout was lit with
     where(state, r);
     status(r);
     vectors(r, fonts);

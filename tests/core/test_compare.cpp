@@ -1,10 +1,13 @@
-// The compare view's halves (core/compare.h), its divider with a lens, and its keys (core/params.h).
+// The compare view's halves and bands (core/compare.h), its divider with a lens, and its keys (core/params.h).
 #include "core/compare.h"
 #include "core/framing.h"
 #include "core/params.h"
 #include "core/transforms.h"
 
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
+#include <set>
 
 using namespace shadelab;
 
@@ -116,4 +119,101 @@ TEST(Compare, TheLensMovesTheDividerWithThePoints) {
         const Half side = drawn < drawn_divider(s, viewer, aspect) ? Half::Left : Half::Right;
         EXPECT_EQ(half_at(s, point, {400, 300}), side) << "x = " << x << " drawn at " << drawn;
     }
+}
+
+// The view is a row of bands: one with the compare view off, the two halves, or the shading in
+// three bands (compare.three), flat, Gouraud and Phong at the thirds, whatever the state's own
+// shading, compare.left.shading and the divider say.
+TEST(Compare, TheHalvesAreTheFirstAndLastOfTheBands) {
+    LabState s;
+    EXPECT_EQ(band_count(s), 1);
+    EXPECT_EQ(band_state(s, 0), s);
+    EXPECT_TRUE(band_edges(s).empty());
+    s.compare.what = Compare::Kd;
+    s.compare.divider = 0.3f;
+    EXPECT_EQ(band_count(s), 2);
+    EXPECT_EQ(band_state(s, 0), half_state(s, Half::Left));
+    EXPECT_EQ(band_state(s, 1), half_state(s, Half::Right));
+    EXPECT_EQ(band_edges(s), std::vector<float>{0.3f});
+    EXPECT_EQ(half_of_band(s, 0), Half::Left);
+    EXPECT_EQ(half_of_band(s, 1), Half::Right);
+    s.compare.three = true;  // only the shading has three bands (and validate refuses this state)
+    EXPECT_EQ(band_count(s), 2);
+    EXPECT_EQ(band_caption(s, 0), "kd = 0.35");
+}
+
+TEST(Compare, TheShadingInThreeBandsIsFlatGouraudAndPhong) {
+    LabState s;
+    s.compare.what = Compare::Shading;
+    s.compare.three = true;
+    s.shading = Shading::Flat;
+    s.compare.left.shading = Shading::Phong;
+    s.compare.divider = 0.8f;
+    ASSERT_EQ(band_count(s), 3);
+    const Shading expected[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+    const char* const captions[] = {"flat shading", "Gouraud shading", "Phong shading"};
+    for (int band = 0; band < 3; ++band) {
+        LabState own = s;
+        own.compare.what = Compare::Off;
+        own.shading = expected[band];
+        EXPECT_EQ(band_state(s, band), own) << band;
+        EXPECT_EQ(band_caption(s, band), captions[band]);
+    }
+    EXPECT_EQ(band_edges(s), (std::vector<float>{1.0f / 3.0f, 2.0f / 3.0f}));
+    EXPECT_EQ(half_state(s, Half::Left), band_state(s, 0));
+    EXPECT_EQ(half_state(s, Half::Right), band_state(s, 2));
+    EXPECT_EQ(half_of_band(s, 1), Half::Right) << "the middle band is not the left half";
+}
+
+// A point is in the band its projection falls in: the default camera looks at the origin, so the
+// sphere's centre is in the middle third, and points a little left and right of it beyond the thirds.
+TEST(Compare, APointIsInTheBandItIsDrawnIn) {
+    LabState s;
+    s.compare.what = Compare::Shading;
+    s.compare.three = true;
+    const glm::ivec2 view{900, 600};
+    EXPECT_EQ(band_at(s, {0.0f, 0.0f, 1.0f}, view), 1);
+    EXPECT_EQ(band_at(s, {-0.9f, 0.0f, 0.44f}, view), 0);
+    EXPECT_EQ(band_at(s, {0.9f, 0.0f, 0.44f}, view), 2);
+    EXPECT_EQ(half_at(s, {-0.9f, 0.0f, 0.44f}, view), Half::Left);
+    EXPECT_EQ(half_at(s, {0.9f, 0.0f, 0.44f}, view), Half::Right);
+}
+
+// The thirds are places in the camera's picture, as the divider is: a lens draws them nearer the
+// centre, and a point either side of the first third stays in the band band_at names.
+TEST(Compare, TheLensMovesTheThirdsWithThePoints) {
+    LabState s;
+    s.compare.what = Compare::Shading;
+    s.compare.three = true;
+    const float aspect = 4.0f / 3.0f;
+    const Camera viewer = with_lens(s.camera, 0.5f);
+    const std::vector<float> drawn_edges = drawn_band_edges(s, viewer, aspect);
+    ASSERT_EQ(drawn_edges.size(), 2u);
+    EXPECT_FLOAT_EQ(drawn_edges[0], 0.5f - 1.0f / 12.0f);
+    EXPECT_FLOAT_EQ(drawn_edges[1], 0.5f + 1.0f / 12.0f);
+    const glm::mat4 view_projection = projection_matrix(viewer, aspect) * view_matrix(viewer) * model_matrix(s);
+    std::set<int> seen;
+    for (float x = -0.6f; x <= 0.6f; x += 0.01f) {
+        const glm::vec3 point{x, 0.0f, std::sqrt(1.0f - x * x)};
+        const glm::vec4 clip = view_projection * glm::vec4(point, 1.0f);
+        const float drawn = clip.x / clip.w * 0.5f + 0.5f;  // where the lens draws it, a fraction of the width
+        const int band = int(
+            std::count_if(drawn_edges.begin(), drawn_edges.end(), [&](float e) { return e <= drawn; }));
+        EXPECT_EQ(band_at(s, point, {400, 300}), band) << "x = " << x << " drawn at " << drawn;
+        seen.insert(band);
+    }
+    EXPECT_EQ(seen.size(), 3u) << "the points do not cross both thirds";
+}
+
+TEST(Compare, ThreeBandsAreForTheShadingOnly) {
+    LabState s;
+    EXPECT_FALSE(apply_assignment(s, "compare.three=on"));
+    EXPECT_TRUE(validate(s).empty()) << "with the compare view off it waits for D";
+    EXPECT_FALSE(apply_assignment(s, "compare.what=shading"));
+    EXPECT_TRUE(validate(s).empty());
+    EXPECT_EQ(find_param("compare.three")->format(s), "on");
+    EXPECT_FALSE(apply_assignment(s, "compare.what=exponent"));
+    EXPECT_EQ(validate(s), std::vector<std::string>{
+                               "compare.three=on needs compare.what=shading (it is exponent): only the shading is "
+                               "compared in three bands"});
 }

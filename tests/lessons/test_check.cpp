@@ -278,6 +278,44 @@ TEST(CheckKeys, OnlyThePicksHalfHasAGpuPixel) {
               "the pick is in the other half, so no GPU pixel was drawn there in this one");
 }
 
+// The shading in three bands: readout.flat.KEY, readout.gouraud.KEY and readout.phong.KEY read each
+// band's readout (the first, the middle and the last), whichever band the pick is in; the halves'
+// keys read the first and the last band. Without three bands, the band keys are undefined.
+TEST(CheckKeys, EachShadingBandsKeysReadThatBandsReadout) {
+    LabState state;
+    state.compare.what = Compare::Shading;
+    state.compare.three = true;
+    state.pick = Pick{true, glm::normalize(glm::vec3(0.3f, 0.4f, 0.8f))};
+    const Mesh mesh = make_sphere(16);
+    const std::vector<Readout> bands = band_readouts_at_pick(state, mesh, {800, 600});
+    ASSERT_EQ(bands.size(), 3u);
+    const char* const words[] = {"flat", "gouraud", "phong"};
+    for (int picked = 0; picked < 3; ++picked) {
+        const PickReadouts readouts{bands[std::size_t(picked)], picked, bands};
+        for (int band = 0; band < 3; ++band) {
+            const auto own = CheckKey::find("readout.specular_factor")
+                                 ->current_text(band_state(state, band), alone(bands[std::size_t(band)]));
+            const auto key = CheckKey::find("readout." + std::string(words[band]) + ".specular_factor");
+            ASSERT_TRUE(key);
+            EXPECT_EQ(key->current_text(state, readouts), own) << words[band];
+        }
+        EXPECT_EQ(CheckKey::find("readout.left.specular_factor")->current_text(state, readouts),
+                  CheckKey::find("readout.flat.specular_factor")->current_text(state, readouts));
+        EXPECT_EQ(CheckKey::find("readout.right.specular_factor")->current_text(state, readouts),
+                  CheckKey::find("readout.phong.specular_factor")->current_text(state, readouts));
+    }
+    EXPECT_NE(CheckKey::find("readout.flat.specular_factor")->current_text(state, {bands[1], 1, bands}),
+              CheckKey::find("readout.gouraud.specular_factor")->current_text(state, {bands[1], 1, bands}))
+        << "the bands do not differ at the pick: the test could not tell them apart";
+    EXPECT_EQ(CheckKey::find("readout.gouraud.pixel_r")->undefined_reason(state, {bands[0], 0, bands}),
+              "the pick is in another band, so no GPU pixel was drawn there in this one");
+    state.compare.three = false;
+    EXPECT_FALSE(CheckKey::find("readout.gouraud.n_dot_l")->current_text(state, {bands[0], Half::Left, bands[2]}));
+    EXPECT_EQ(CheckKey::find("readout.gouraud.n_dot_l")->undefined_reason(state, {bands[0], Half::Left, bands[2]}),
+              "the compare view does not show the shading in three bands (compare.three), so there is no gouraud "
+              "band");
+}
+
 TEST(CheckKeys, TextFormsFollowTheParameter) {
     EXPECT_EQ(CheckKey::find("show.heatmap")->text_form("true"), "on");
     EXPECT_EQ(CheckKey::find("readout.hit")->text_form("no"), "off");

@@ -46,6 +46,9 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
     {"bad_state_value.toml", {"7:12: step 1 state: exponent: '0' is not accepted: expected a number in [1, 2048]"}},
     {"state_set_twice.toml", {"8:1: step 1 state: 'camera.eye' is set twice (first on line 7)"}},
     {"bad_state_combination.toml", {"6:1: step 1 state: camera.near (5) must be less than camera.far (2)"}},
+    {"three_bands_not_shading.toml",
+     {"6:1: step 1 state: compare.three=on needs compare.what=shading (it is exponent): only the shading is "
+      "compared in three bands"}},
     {"unknown_highlight.toml",
      {"6:26: step 1 highlight: unknown parameter 'blin_exponent' (did you mean 'blinn_exponent'? see `shadelab "
       "params` for the accepted names)"}},

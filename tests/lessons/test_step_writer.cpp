@@ -61,6 +61,16 @@ TEST(StepWriter, AViewCopiedAsAStepLoadsBackAsTheSameState) {
     EXPECT_EQ(lesson.steps[0].pick, state.pick.position);
 }
 
+// The shading in three bands is compare.three, a TOML boolean beside compare.what.
+TEST(StepWriter, TheThreeShadingBandsLoadBack) {
+    LabState state;
+    state.compare.what = Compare::Shading;
+    state.compare.three = true;
+    const std::string step = lesson_step_toml(state, {"compare.three"});
+    EXPECT_NE(step.find("compare.three = true"), std::string::npos) << step;
+    EXPECT_EQ(apply_step(LabState{}, parsed(one_step_lesson(step)), 0), state) << step;
+}
+
 TEST(StepWriter, TheCodePanesHighlightLoadsBack) {
     LabState state;
     state.show.code = true;

@@ -279,6 +279,42 @@ std::string compare_name(const ::testing::TestParamInfo<CompareCombination>& inf
 
 INSTANTIATE_TEST_SUITE_P(EveryComparison, CompareAgreement, ::testing::ValuesIn(compare_combinations()), compare_name);
 
+// The shading in three bands (compare.three): each band of the frame draw_surface draws agrees with
+// the CPU reference of its own band_state, and differs there from the band it is held against (flat
+// from Gouraud, Gouraud and Phong from flat), so a band drawn with another's state fails. Pixels
+// within a pixel of a band's edges are skipped.
+TEST(CompareAgreement, EachOfTheThreeShadingBandsMatchesItsOwnCpuReference) {
+    LabState s = state_of(
+        {Shading::Phong, Lighting::Phong, Viewer::Local, Space::Eye, NormalTransform::InverseTranspose});
+    s.compare.what = Compare::Shading;
+    s.compare.three = true;
+    ASSERT_EQ(band_count(s), 3);
+    const Mesh mesh = make_builtin_mesh(s.mesh, s.tessellation);
+    auto& gl = test::headless_gl(kSize);
+    ASSERT_TRUE(gl.renderer);
+    gl.renderer->set_mesh(mesh);
+    Renderer::clear(s.background, kSize);
+    gl.renderer->draw_surface(s, Viewport{{0, 0}, kSize}, s.camera);
+    const Image image = Renderer::read_pixels(kSize);
+    const std::vector<float> edges = compare_band_edges_x(s, Viewport{{0, 0}, kSize}, s.camera);
+    ASSERT_EQ(edges.size(), 2u);
+    for (int band = 0; band < 3; ++band) {
+        SCOPED_TRACE("band " + std::to_string(band));
+        const LabState own = band_state(s, band), other = band_state(s, band == 0 ? 1 : 0);
+        const float begin = band == 0 ? 0.0f : edges[std::size_t(band - 1)];
+        const float end = band == 2 ? float(kSize.x) : edges[std::size_t(band)];
+        const Comparison c = compare_with_cpu(image, mesh, s, [&](int x) {
+            const float centre = float(x) + 0.5f;
+            if (centre < begin + 1.0f || centre > end - 1.0f)
+                return std::tuple<const LabState*, const LabState*, bool>(nullptr, nullptr, false);
+            return std::tuple(&own, &other, true);
+        });
+        EXPECT_GT(c.compared, 50) << "too few pixels compared for the test to mean anything";
+        EXPECT_GT(c.differ_left, 10) << "the bands hardly differ: the test could not tell them apart";
+        EXPECT_LE(c.worst, kTolerance) << worst_text(c);
+    }
+}
+
 // compare.what=space with tangent space on the left and eye space on the right, with a normal map
 // and four lights: each half matches its own reference. The nonuniform scale makes them differ (the
 // eye-space frame is not orthonormal there, the tangent-space one is).

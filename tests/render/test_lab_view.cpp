@@ -137,30 +137,48 @@ TEST(LabView, ALightBeyondTheViewIsNamedWithTheWayToIt) {
     EXPECT_EQ(light_label({30.0f, -30.0f, 0.0f}), "light ↘");
 }
 
-// The lens widens the view about its centre, so it moves a point beside an off-centre divider
-// towards the middle. The divider moves with it: the frame reads the pick out, and draws its
-// pixel, in the half that half_at (check-lesson's rule, which knows no lens) names.
-TEST(LabView, APickBesideAnOffCentreDividerStaysInItsHalfWithALens) {
+// The lens widens the view about its centre, so it moves a point beside an off-centre band edge
+// towards the middle. The edge moves with it: the frame reads the pick out, and draws its pixel, in
+// the band that band_at (check-lesson's rule, which knows no lens) names. state's object is too big
+// for its camera's own view, so the frame widens it; the pick is 3 pixels left of edge (a fraction
+// of the camera's picture), in band, and other is a band that differs from it there.
+static void expect_pick_beside_edge_stays_in_its_band(LabState state, float edge, int band, int other) {
     auto lab = make_lab();
     ASSERT_TRUE(lab);
-    LabState state;
-    state.scale = glm::vec3(1.6f);     // too big for the camera's own view: the frame widens it
-    state.compare.what = Compare::Ka;  // the ambient term: the halves differ in the shade too
-    state.compare.left.ka = 0.8f;
-    state.compare.divider = 0.3f;
     const glm::ivec2 size{400, 300};
     const Mesh mesh = make_builtin_mesh(state.mesh, state.tessellation);
-    const glm::vec2 beside_divider{state.compare.divider * float(size.x) - 3.0f, 150.0f};  // in the camera's own view
-    const auto hit = pick(mesh, model_matrix(state), pixel_ray(state.camera, size, beside_divider));
+    const glm::vec2 beside_edge{edge * float(size.x) - 3.0f, 150.0f};  // in the camera's own view
+    const auto hit = pick(mesh, model_matrix(state), pixel_ray(state.camera, size, beside_edge));
     ASSERT_TRUE(hit);
     state.pick = Pick{true, hit->object_position};
-    ASSERT_EQ(half_at(state, state.pick.position, size), Half::Left);
+    ASSERT_EQ(band_at(state, state.pick.position, size), band);
     lab->frame(state);
     const FrameInfo& info = lab->view().info();
     ASSERT_LT(lab->view().ui.framing.lens, 0.9f) << "the view is not widened: the test tests nothing";
-    EXPECT_EQ(info.pick_half, Half::Left);
+    EXPECT_EQ(info.pick_band, band);
     ASSERT_TRUE(info.readout.gpu_pixel.has_value());
     const glm::vec3 drawn = *info.readout.gpu_pixel;
-    EXPECT_LT(glm::distance(drawn, info.readout.sample.color), 0.02f) << "the pixel under the pick is not its half's";
-    EXPECT_GT(glm::distance(drawn, info.other_readout.sample.color), 0.1f) << "the halves do not differ there";
+    EXPECT_LT(glm::distance(drawn, info.readout.sample.color), 0.02f) << "the pixel under the pick is not its band's";
+    EXPECT_GT(glm::distance(drawn, info.band_readouts[std::size_t(other)].sample.color), 0.1f)
+        << "the bands do not differ there";
+}
+
+TEST(LabView, APickBesideAnOffCentreDividerStaysInItsHalfWithALens) {
+    LabState state;
+    state.scale = glm::vec3(1.6f);
+    state.compare.what = Compare::Ka;  // the ambient term: the halves differ in the shade too
+    state.compare.left.ka = 0.8f;
+    state.compare.divider = 0.3f;
+    expect_pick_beside_edge_stays_in_its_band(state, state.compare.divider, 0, 1);
+}
+
+// The same for the shading in three bands, beside the first third: flat shading against Phong's.
+TEST(LabView, APickBesideAThirdStaysInItsBandWithALens) {
+    LabState state;
+    state.scale = glm::vec3(1.6f);
+    state.tessellation = 8;  // coarse facets
+    state.compare.what = Compare::Shading;
+    state.compare.three = true;
+    state.lights[0].position = {-1.0f, 0.0f, 4.0f};  // Phong's highlight near the first third, not flat's
+    expect_pick_beside_edge_stays_in_its_band(state, 1.0f / 3.0f, 0, 2);
 }
