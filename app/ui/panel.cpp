@@ -399,14 +399,17 @@ const char* compared_label(const std::string& key) {
 }
 
 void compare_group(LabState& s, PanelState& panel) {
-    param_widget(s, panel, "compare.what", "Halves differ in");
+    // Only the shading has three bands: another comparison chosen here drops them (validate's rule).
+    if (param_widget(s, panel, "compare.what", "Halves differ in") && s.compare.what != Compare::Shading &&
+        s.compare.what != Compare::Off)
+        s.compare.three = false;
     if (s.compare.what == Compare::Off) {
         note_text("Pick a parameter: the left half gets its own value of it, the right half keeps the lab's. D "
                   "turns the last comparison on and off.");
         return;
     }
-    if (s.compare.what != Compare::Shading) s.compare.three = false;  // only the shading has three bands
-    else param_widget(s, panel, "compare.three", "flat | Gouraud | Phong: all three");
+    if (s.compare.what == Compare::Shading)
+        param_widget(s, panel, "compare.three", "flat | Gouraud | Phong: all three");
     if (band_count(s) == 3) {
         note_text("Three bands at fixed thirds: flat, Gouraud and Phong shading, left to right (the lab's own "
                   "shading is not used). The readout and the arrows are the pick's band's.");

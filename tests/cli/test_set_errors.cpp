@@ -50,6 +50,13 @@ TEST_F(SetErrors, RelationBetweenParametersIsChecked) {
     EXPECT_BAD_INPUT(r, "shadelab render: camera.near (50) must be less than camera.far (10)");
 }
 
+TEST_F(SetErrors, ThreeBandsAreForTheShadingOnly) {
+    const auto r = shadelab(
+        {"render", "--set", "compare.what=material.kd", "--set", "compare.three=on", "--out", "a.png"});
+    EXPECT_BAD_INPUT(r, "shadelab render: compare.three=on needs compare.what=shading (it is material.kd): only the "
+                        "shading is compared in three bands");
+}
+
 TEST_F(SetErrors, TheOneLightsOldKeysNameTheirNewOnes) {
     const auto r = shadelab({"render", "--set", "light.position=1,1,1", "--out", "a.png"});
     EXPECT_BAD_INPUT(r, "shadelab render: --set unknown key 'light.position' (the lights are numbered since there can "

@@ -212,6 +212,9 @@ TEST(Compare, ThreeBandsAreForTheShadingOnly) {
     EXPECT_FALSE(apply_assignment(s, "compare.what=shading"));
     EXPECT_TRUE(validate(s).empty());
     EXPECT_EQ(find_param("compare.three")->format(s), "on");
+    LabState read_back;
+    EXPECT_TRUE(apply_state_text(read_back, format_state(s), "saved.state").empty());
+    EXPECT_EQ(read_back, s) << "a state file keeps the three bands";
     EXPECT_FALSE(apply_assignment(s, "compare.what=exponent"));
     EXPECT_EQ(validate(s), std::vector<std::string>{
                                "compare.three=on needs compare.what=shading (it is exponent): only the shading is "

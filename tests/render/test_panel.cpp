@@ -34,12 +34,13 @@ LabState busy_state() {
 
 }  // namespace
 
-TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
+// Draws the panel over before with each group open alone, all closed and all open, and expects the
+// state untouched each time.
+static void expect_panel_leaves_state_as_it_was(const LabState& before) {
     std::string error;
     auto lab = HeadlessLab::create({900, 1400}, find_shader_directory(), error);
     ASSERT_TRUE(lab) << error;
     lab->view().ui.highlight = {"blinn_exponent", "scale", "mesh"};
-    const LabState before = busy_state();
     const auto draw = [&] {
         LabState state = before;
         lab->frame(state);
@@ -78,4 +79,16 @@ TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
     }
     SCOPED_TRACE("all open");
     draw_with([](const std::string&) { return true; });
+}
+
+TEST(Panel, DrawingItWithAnyGroupOpenOrClosedLeavesTheStateAsItWas) {
+    expect_panel_leaves_state_as_it_was(busy_state());
+}
+
+// The Compare group with the shading in three bands (its toggle, and no divider to drag).
+TEST(Panel, DrawingItWithThreeShadingBandsLeavesTheStateAsItWas) {
+    LabState s = busy_state();
+    s.compare.what = Compare::Shading;
+    s.compare.three = true;
+    expect_panel_leaves_state_as_it_was(s);
 }
