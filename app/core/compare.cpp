@@ -149,6 +149,16 @@ static const char* transform_name(NormalTransform transform) {
 
 std::string half_caption(const LabState& state, Half half) { return band_caption(state, band_of_half(state, half)); }
 
+std::string short_band_caption(const LabState& state, int band) {
+    if (!three_bands(state)) return band_caption(state, band);
+    switch (band_state(state, band).shading) {
+        case Shading::Flat: return "flat";
+        case Shading::Gouraud: return "Gouraud";
+        case Shading::Phong: return "Phong";
+    }
+    return "";
+}
+
 std::string band_caption(const LabState& state, int band) {
     const LabState s = band_state(state, band);
     const LightingInputs in = lighting_inputs(s);

@@ -65,6 +65,9 @@ std::string compared_key(Compare what);
 // What a band shows of the compared parameter, for its caption: "Blinn-Phong, α′ = 32", "α = 8",
 // "M⁻ᵀ", "clip space", "Gouraud shading"; half_caption is that of the half's band.
 std::string band_caption(const LabState& state, int band);
+// The same, shorter where it can be, for a narrow band or a column: the three shading bands' models
+// alone ("flat", "Gouraud", "Phong"), else band_caption.
+std::string short_band_caption(const LabState& state, int band);
 std::string half_caption(const LabState& state, Half half);
 
 }  // namespace shadelab

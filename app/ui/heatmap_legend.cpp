@@ -119,13 +119,17 @@ std::vector<BandCaption> band_captions(const LabState& state, const FrameInfo& i
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
     std::vector<BandCaption> captions;
     for (std::size_t band = 0; band <= last; ++band) {
-        const std::string text = band_caption(state, int(band));
-        const float width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
         const float begin = band == 0 ? view.left + 4.0f * ui : edges[band - 1] + gap;
         const float end = band == last ? view.right - 4.0f * ui : edges[band] - gap;
-        // The first band's caption ends at its edge, the last one's begins at its edge, a middle one is centred.
-        const float x = band == 0 ? end - width : band == last ? begin : (begin + end - width) * 0.5f;
-        if (width <= end - begin) captions.push_back({text, ImVec2(x, y)});
+        // The caption, or its short form where it does not fit.
+        for (const std::string& text : {band_caption(state, int(band)), short_band_caption(state, int(band))}) {
+            const float width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
+            if (width > end - begin) continue;
+            // The first band's caption ends at its edge, the last one's begins at its edge, a middle one is centred.
+            const float x = band == 0 ? end - width : band == last ? begin : (begin + end - width) * 0.5f;
+            captions.push_back({text, ImVec2(x, y)});
+            break;
+        }
     }
     return captions;
 }

@@ -230,15 +230,6 @@ std::optional<std::string> gpu_caveat(const LabState& state) {
     return std::nullopt;
 }
 
-const char* shading_model_name(Shading shading) {
-    switch (shading) {
-        case Shading::Flat: return "flat";
-        case Shading::Gouraud: return "Gouraud";
-        case Shading::Phong: return "Phong";
-    }
-    return "";
-}
-
 // The compare view: every band lit at the pick, side by side; everything below is the pick's band.
 void every_band(const LabState& state, const FrameInfo& info, const UiFonts& fonts) {
     const std::vector<Readout>& bands = info.band_readouts;
@@ -252,10 +243,8 @@ void every_band(const LabState& state, const FrameInfo& info, const UiFonts& fon
             "Compare view: the three bands at the pick; below, the %s band's readout (the pick is in it).",
             band_caption(state, info.pick_band).c_str());
     if (!begin_table("bands", count + 1)) return;
-    std::vector<std::string> captions;  // three shading bands by their model's name alone, to fit
-    for (int band = 0; band < count; ++band)
-        captions.push_back(count == 3 ? shading_model_name(band_state(state, band).shading)
-                                      : band_caption(state, band));
+    std::vector<std::string> captions;  // short, to fit three columns
+    for (int band = 0; band < count; ++band) captions.push_back(short_band_caption(state, band));
     std::vector<const char*> names;
     for (const std::string& caption : captions) names.push_back(caption.c_str());
     right_aligned_header(fonts, names.data(), count);

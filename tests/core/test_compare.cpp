@@ -140,6 +140,7 @@ TEST(Compare, TheHalvesAreTheFirstAndLastOfTheBands) {
     s.compare.three = true;  // only the shading has three bands (and validate refuses this state)
     EXPECT_EQ(band_count(s), 2);
     EXPECT_EQ(band_caption(s, 0), "kd = 0.35");
+    EXPECT_EQ(short_band_caption(s, 0), "kd = 0.35") << "two halves have no shorter caption";
 }
 
 TEST(Compare, TheShadingInThreeBandsIsFlatGouraudAndPhong) {
@@ -152,12 +153,14 @@ TEST(Compare, TheShadingInThreeBandsIsFlatGouraudAndPhong) {
     ASSERT_EQ(band_count(s), 3);
     const Shading expected[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
     const char* const captions[] = {"flat shading", "Gouraud shading", "Phong shading"};
+    const char* const short_captions[] = {"flat", "Gouraud", "Phong"};
     for (int band = 0; band < 3; ++band) {
         LabState own = s;
         own.compare.what = Compare::Off;
         own.shading = expected[band];
         EXPECT_EQ(band_state(s, band), own) << band;
         EXPECT_EQ(band_caption(s, band), captions[band]);
+        EXPECT_EQ(short_band_caption(s, band), short_captions[band]);
     }
     EXPECT_EQ(band_edges(s), (std::vector<float>{1.0f / 3.0f, 2.0f / 3.0f}));
     EXPECT_EQ(half_state(s, Half::Left), band_state(s, 0));
