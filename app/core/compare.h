@@ -15,8 +15,6 @@ namespace shadelab {
 
 enum class Half { Left, Right };
 
-inline Half other_half(Half half) { return half == Half::Left ? Half::Right : Half::Left; }
-
 constexpr int kComparisons = int(Compare::Ks) + 1;  // the values of Compare, Off included
 
 // The number of bands: 1 with the compare view off, 3 for the shading with compare.three, else 2.
@@ -41,10 +39,9 @@ std::vector<float> band_edges(const LabState& state);
 int band_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
 
 // The half a point of the model (object coordinates) is drawn in, in a view of view_size: which
-// side of the divider it is on in the picture of the state's own camera (viewing_camera). A lens
-// (drawn_divider) moves the point and the divider alike, so the window, headless runs and
-// check-lesson find the same half with any lens.
-// The half of band_at's band (half_of_band).
+// side of the divider it is on in the picture of the state's own camera (viewing_camera), the half
+// of band_at's band. A lens (drawn_divider) moves the point and the divider alike, so the window,
+// headless runs and check-lesson find the same half with any lens.
 Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
 
 // Where the divider is drawn, as a fraction of the view's width from its left edge, when the view
