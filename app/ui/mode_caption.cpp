@@ -10,8 +10,10 @@
 
 namespace shadelab {
 
+namespace {
+
 // "Compare view: α = 8 on the left, α = 64 on the right", or the three bands' captions left to right.
-static std::string compare_caption(const LabState& s) {
+std::string compare_caption(const LabState& s) {
     if (s.compare.what == Compare::Off) return "Compare view off";
     if (band_count(s) == 3)
         return "Compare view: " + band_caption(s, 0) + ", " + band_caption(s, 1) + " and " + band_caption(s, 2) +
@@ -19,8 +21,6 @@ static std::string compare_caption(const LabState& s) {
     return "Compare view: " + half_caption(s, Half::Left) + " on the left, " + half_caption(s, Half::Right) +
            " on the right";
 }
-
-namespace {
 
 constexpr float kFadeSeconds = 0.5f;
 

@@ -20,6 +20,20 @@ TEST(ModeCaption, NamesTheNewModeOfWhatChanged) {
     EXPECT_NE(both.find("Clip space"), std::string::npos) << both;
 }
 
+// The compare view names what each part shows: both halves, or the three shading bands left to right,
+// also when only compare.three changes.
+TEST(ModeCaption, NamesTheHalvesOrTheThreeShadingBands) {
+    LabState before;
+    LabState after = before;
+    after.compare.what = Compare::Shading;
+    EXPECT_EQ(mode_caption(before, after), "Compare view: Gouraud shading on the left, Phong shading on the right");
+    LabState three = after;
+    three.compare.three = true;
+    EXPECT_EQ(mode_caption(after, three),
+              "Compare view: flat shading, Gouraud shading and Phong shading, left to right");
+    EXPECT_EQ(mode_caption(three, after), "Compare view: Gouraud shading on the left, Phong shading on the right");
+}
+
 TEST(ModeCaption, AKeyShowsItForAMomentAndItIsDrawnInThePicture) {
     std::string error;
     auto lab = HeadlessLab::create({640, 480}, find_shader_directory(), error, Look{1.0f, Theme::Dark, false});
