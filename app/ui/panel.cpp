@@ -74,6 +74,8 @@ bool only_directional_lights(const LabState& s) {
 
 void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
     param_widget(s, panel, "shading", "Shading");
+    if (band_count(s) == 3)
+        note_text("The compare view shows all three side by side; this choice shows once it is off (D).");
     param_widget(s, panel, "lighting", "Lighting");
     param_widget(s, panel, "exponent", "α (Phong)");
     param_widget(s, panel, "blinn_match", "match Phong: α′ = 4α");
