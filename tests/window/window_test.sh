@@ -4,7 +4,8 @@
 # server and GLFW: a drag on empty space orbits the camera, a click on the sphere picks it, a key
 # switches the shading, Ctrl+Q quits and the state is saved; (3) a lesson: arrow and page keys
 # change steps, progress is saved, and the next session resumes where the student left off; (4) F12
-# saves a picture of the window's size into the XDG pictures folder; (5) the compare view: parity,
+# saves a picture of the window's size into the XDG pictures folder; (5) the compare view: parity
+# (two halves, and the shading in three bands),
 # the D key and a drag of its divider. Every
 # step waits on a condition (the window's pixels on the X server's screen, the progress file), for
 # a bounded time; none sleeps.
@@ -139,6 +140,7 @@ echo "export: F12 saved $(basename "$picture") (1000x700) into the XDG pictures 
 
 # --- 5. the compare view: the window equals `render --ui`; D turns it on, its divider drags ------
 parity compare-lighting "${state[@]}" --set compare.what=lighting --set compare.left.blinn_exponent=128
+parity compare-three-shadings "${state[@]}" --set compare.what=shading --set compare.three=on
 timeout 60 "$shadelab" --size 1000x700 --set background=1,0,1 --set normal_transform=model \
     --save-state "$work/compare.state" &
 app=$!
@@ -165,4 +167,4 @@ wait $app || fail "shadelab exited with status $? after the compare view"
 grep -qx 'compare.what=normal_transform' "$work/compare.state" || fail "D did not turn on the normal transforms' comparison"
 divider=$(sed -n 's/^compare.divider=//p' "$work/compare.state")
 awk -v d="$divider" 'BEGIN { exit !(d > 0.62 && d < 0.67) }' || fail "the divider went to $divider, not 400/620"
-echo "compare: window and headless agree, D turned the compare view on, the divider was dragged to $divider"
+echo "compare: window and headless agree (the lighting in two halves, the shading in three bands), D turned the compare view on, the divider was dragged to $divider"
