@@ -74,6 +74,8 @@ bool only_directional_lights(const LabState& s) {
 
 void shading_group(LabState& s, PanelState& panel, const FrameInfo& info) {
     param_widget(s, panel, "shading", "Shading");
+    if (band_count(s) == 3)
+        note_text("The compare view shows all three side by side; this choice shows once it is off (D).");
     param_widget(s, panel, "lighting", "Lighting");
     param_widget(s, panel, "exponent", "α (Phong)");
     param_widget(s, panel, "blinn_match", "match Phong: α′ = 4α");
@@ -399,10 +401,20 @@ const char* compared_label(const std::string& key) {
 }
 
 void compare_group(LabState& s, PanelState& panel) {
-    param_widget(s, panel, "compare.what", "Halves differ in");
+    // Only the shading has three bands: another comparison chosen here drops them (validate's rule).
+    if (param_widget(s, panel, "compare.what", "Halves differ in") && s.compare.what != Compare::Shading &&
+        s.compare.what != Compare::Off)
+        s.compare.three = false;
     if (s.compare.what == Compare::Off) {
         note_text("Pick a parameter: the left half gets its own value of it, the right half keeps the lab's. D "
                   "turns the last comparison on and off.");
+        return;
+    }
+    if (s.compare.what == Compare::Shading)
+        param_widget(s, panel, "compare.three", "flat | Gouraud | Phong: all three");
+    if (band_count(s) == 3) {
+        note_text("Three bands at fixed thirds: flat, Gouraud and Phong shading, left to right (the lab's own "
+                  "shading is not used). The readout and the arrows are the pick's band's.");
         return;
     }
     note_text(("left: " + half_caption(s, Half::Left) + " | right: " + half_caption(s, Half::Right) +
