@@ -207,7 +207,9 @@ const std::vector<ReadoutKey>& readout_keys() {
 std::string check_keys_accepted() {
     return "a parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, "
            "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
-           "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...";
+           "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ..., and with the three shading "
+           "bands "
+           "each band's: readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...";
 }
 
 std::vector<std::string> check_key_names() {
@@ -221,9 +223,15 @@ std::vector<std::string> check_key_names() {
 std::string check_key_suggestion(std::string_view name) {
     std::string suggestion = key_suggestion(name, check_key_names());
     const auto split = split_band_word(name);
-    if (suggestion.empty() && split && find_readout_key(split->second))
-        suggestion = "there is no half '" + std::string(split->first) + "': " + band_key_name("left", split->second) +
-                     " or " + band_key_name("right", split->second) + "? ";
+    if (suggestion.empty() && split && find_readout_key(split->second)) {
+        suggestion = "there is no half or band '" + std::string(split->first) + "': ";
+        for (int word = 0; word < int(std::size(kBandWords)); ++word)
+            suggestion += std::string(word == 0                                ? ""
+                                      : word + 1 == int(std::size(kBandWords)) ? " or "
+                                                                               : ", ") +
+                          band_key_name(kBandWords[word], split->second);
+        suggestion += "? ";
+    }
     return suggestion;
 }
 

@@ -63,8 +63,8 @@ std::string check_keys_accepted();
 // of the three shading bands'.
 std::vector<std::string> check_key_names();
 // For a key find() does not know, what to write instead, to open the parenthesis of a message:
-// "did you mean 'readout.left.n_dot_l'? ", "there is no half 'middle': readout.left.n_dot_l or
-// readout.right.n_dot_l? ", or "".
+// "did you mean 'readout.left.n_dot_l'? ", "there is no half or band 'middle': readout.left.n_dot_l, ...
+// or readout.phong.n_dot_l? ", or "".
 std::string check_key_suggestion(std::string_view name);
 
 // A requirement's key, resolved to its parameter or readout value.

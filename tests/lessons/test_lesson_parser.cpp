@@ -42,7 +42,8 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
       "light1.attach now, and light2 .. light4 are the others; accepted: a parameter name (see `shadelab params`) "
       "or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, readout.angle_r_v, readout.n_x, "
       "readout.light_clip_w, readout.pixel_r, ..., and in the compare view each half's: readout.left.n_dot_l, "
-      "readout.right.n_dot_l, ...)"}},
+      "readout.right.n_dot_l, ..., and with the three shading bands each band's: "
+      "readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...)"}},
     {"bad_state_value.toml", {"7:12: step 1 state: exponent: '0' is not accepted: expected a number in [1, 2048]"}},
     {"state_set_twice.toml", {"8:1: step 1 state: 'camera.eye' is set twice (first on line 7)"}},
     {"bad_state_combination.toml", {"6:1: step 1 state: camera.near (5) must be less than camera.far (2)"}},
@@ -80,22 +81,29 @@ const std::map<std::string, std::vector<std::string>> kBadLessons{
      {"10:7: requirement 1 of step 1: unknown key 'blin_exponent' (did you mean 'blinn_exponent'? accepted: a "
       "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
       "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the compare view each "
-      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
+      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ..., and with the three shading bands each band's: "
+      "readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...)"}},
     {"claim_unknown_key.toml",
      {"9:7: claim 1 of step 1: unknown key 'readout.n_dot_k' (did you mean 'readout.n_dot_l'? accepted: a "
       "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, readout.n_dot_l, "
       "readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the compare view each "
-      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
+      "half's: readout.left.n_dot_l, readout.right.n_dot_l, ..., and with the three shading bands each band's: "
+      "readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...)"}},
     {"claim_unknown_half.toml",
-     {"9:7: claim 1 of step 1: unknown key 'readout.middle.n_dot_l' (there is no half 'middle': "
-      "readout.left.n_dot_l or readout.right.n_dot_l? accepted: a parameter name (see `shadelab params`) or a "
+     {"9:7: claim 1 of step 1: unknown key 'readout.middle.n_dot_l' (there is no half or band 'middle': "
+      "readout.left.n_dot_l, readout.right.n_dot_l, readout.flat.n_dot_l, readout.gouraud.n_dot_l or "
+      "readout.phong.n_dot_l? accepted: a parameter name (see `shadelab params`) or a "
       "readout key (lessons/FORMAT.md): readout.hit, "
       "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
-      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)",
+      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ..., and with the three shading bands "
+      "each band's: "
+      "readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...)",
       "14:7: claim 2 of step 1: unknown key 'readout.lefy.n_dot_l' (did you mean 'readout.left.n_dot_l'? accepted: a "
       "parameter name (see `shadelab params`) or a readout key (lessons/FORMAT.md): readout.hit, "
       "readout.n_dot_l, readout.angle_r_v, readout.n_x, readout.light_clip_w, readout.pixel_r, ..., and in the "
-      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ...)"}},
+      "compare view each half's: readout.left.n_dot_l, readout.right.n_dot_l, ..., and with the three shading bands "
+      "each band's: "
+      "readout.flat.n_dot_l, readout.gouraud.n_dot_l, readout.phong.n_dot_l, ...)"}},
     {"claims_not_tables.toml", {"6:9: field 'claim' in step 1 must be a list of [[step.claim]] tables (got a string)"}},
     {"min_greater_than_max.toml", {"11:7: requirement 1 of step 1: min (160) is greater than max (100)"}},
     {"equals_with_min.toml",
