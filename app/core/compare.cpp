@@ -65,10 +65,6 @@ LabState band_state(const LabState& state, int band) {
 
 int band_of_half(const LabState& state, Half half) { return half == Half::Left ? 0 : band_count(state) - 1; }
 
-Half half_of_band(const LabState& state, int band) {
-    return band == 0 && band_count(state) > 1 ? Half::Left : Half::Right;
-}
-
 LabState half_state(const LabState& state, Half half) { return band_state(state, band_of_half(state, half)); }
 
 std::vector<float> band_edges(const LabState& state) {
@@ -92,10 +88,6 @@ int band_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size)
     for (int band = 0; band < last; ++band)
         if (x < edges[std::size_t(band)] * float(view_size.x)) return band;
     return last;
-}
-
-Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size) {
-    return half_of_band(state, band_at(state, object_point, view_size));
 }
 
 float drawn_divider(const LabState& state, const Camera& viewer, float aspect) {

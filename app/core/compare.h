@@ -23,9 +23,6 @@ int band_count(const LabState& state);
 LabState band_state(const LabState& state, int band);
 // The band of a half: the first for the left, the last for the right.
 int band_of_half(const LabState& state, Half half);
-// The half a band belongs to: the first band of several is the left half, every other the right.
-Half half_of_band(const LabState& state, int band);
-
 // The state one half shows (compare.what = Off in it). With the compare view off, both are the state.
 LabState half_state(const LabState& state, Half half);
 
@@ -37,12 +34,6 @@ std::vector<float> band_edges(const LabState& state);
 // projection falls among band_edges in the picture of the state's own camera (the last band behind
 // the eye, where no band draws it). A lens moves the point and the edges alike (drawn_band_edges).
 int band_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
-
-// The half a point of the model (object coordinates) is drawn in, in a view of view_size: which
-// side of the divider it is on in the picture of the state's own camera (viewing_camera), the half
-// of band_at's band. A lens (drawn_divider) moves the point and the divider alike, so the window,
-// headless runs and check-lesson find the same half with any lens.
-Half half_at(const LabState& state, glm::vec3 object_point, glm::ivec2 view_size);
 
 // Where the divider is drawn, as a fraction of the view's width from its left edge, when the view
 // is drawn from viewer. compare.divider is a place in the picture of the state's own camera; a

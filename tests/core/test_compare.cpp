@@ -88,19 +88,19 @@ TEST(Compare, APointIsInTheHalfItIsDrawnIn) {
     LabState s;
     const glm::ivec2 view{400, 300};
     const glm::vec3 left_point{-0.5f, 0.0f, 0.8f}, right_point{0.5f, 0.0f, 0.8f};
-    EXPECT_EQ(half_at(s, left_point, view), Half::Right) << "without the compare view all is the right half";
+    EXPECT_EQ(band_at(s, left_point, view), 0) << "without the compare view all is the one band";
     s.compare.what = Compare::Lighting;
-    EXPECT_EQ(half_at(s, left_point, view), Half::Left);
-    EXPECT_EQ(half_at(s, right_point, view), Half::Right);
+    EXPECT_EQ(band_at(s, left_point, view), 0);
+    EXPECT_EQ(band_at(s, right_point, view), 1);
     s.compare.divider = 0.9f;  // x = 0.5 is drawn left of 0.9 of the width
-    EXPECT_EQ(half_at(s, right_point, view), Half::Left);
+    EXPECT_EQ(band_at(s, right_point, view), 0);
     s.rotate = {0, 180, 0};  // turned about y: the point at x = -0.5 comes to the right
     s.compare.divider = 0.5f;
-    EXPECT_EQ(half_at(s, left_point, view), Half::Right);
+    EXPECT_EQ(band_at(s, left_point, view), 1);
 }
 
 // A lens widens the view about its centre: a point beside an off-centre divider moves towards the
-// middle, and the divider drawn with it, so the point stays on the side half_at names.
+// middle, and the divider drawn with it, so the point stays on the side band_at names.
 TEST(Compare, TheLensMovesTheDividerWithThePoints) {
     LabState s;
     s.compare.what = Compare::Lighting;
@@ -116,8 +116,8 @@ TEST(Compare, TheLensMovesTheDividerWithThePoints) {
         const glm::vec3 point{x, 0.0f, 0.78f};
         const glm::vec4 clip = view_projection * glm::vec4(point, 1.0f);
         const float drawn = clip.x / clip.w * 0.5f + 0.5f;  // where the lens draws it, a fraction of the width
-        const Half side = drawn < drawn_divider(s, viewer, aspect) ? Half::Left : Half::Right;
-        EXPECT_EQ(half_at(s, point, {400, 300}), side) << "x = " << x << " drawn at " << drawn;
+        const int side = drawn < drawn_divider(s, viewer, aspect) ? 0 : 1;
+        EXPECT_EQ(band_at(s, point, {400, 300}), side) << "x = " << x << " drawn at " << drawn;
     }
 }
 
@@ -135,8 +135,6 @@ TEST(Compare, TheHalvesAreTheFirstAndLastOfTheBands) {
     EXPECT_EQ(band_state(s, 0), half_state(s, Half::Left));
     EXPECT_EQ(band_state(s, 1), half_state(s, Half::Right));
     EXPECT_EQ(band_edges(s), std::vector<float>{0.3f});
-    EXPECT_EQ(half_of_band(s, 0), Half::Left);
-    EXPECT_EQ(half_of_band(s, 1), Half::Right);
     s.compare.three = true;  // only the shading has three bands (and validate refuses this state)
     EXPECT_EQ(band_count(s), 2);
     EXPECT_EQ(band_caption(s, 0), "kd = 0.35");
@@ -165,7 +163,6 @@ TEST(Compare, TheShadingInThreeBandsIsFlatGouraudAndPhong) {
     EXPECT_EQ(band_edges(s), (std::vector<float>{1.0f / 3.0f, 2.0f / 3.0f}));
     EXPECT_EQ(half_state(s, Half::Left), band_state(s, 0));
     EXPECT_EQ(half_state(s, Half::Right), band_state(s, 2));
-    EXPECT_EQ(half_of_band(s, 1), Half::Right) << "the middle band is not the left half";
 }
 
 // A point is in the band its projection falls in: the default camera looks at the origin, so the
@@ -178,8 +175,6 @@ TEST(Compare, APointIsInTheBandItIsDrawnIn) {
     EXPECT_EQ(band_at(s, {0.0f, 0.0f, 1.0f}, view), 1);
     EXPECT_EQ(band_at(s, {-0.9f, 0.0f, 0.44f}, view), 0);
     EXPECT_EQ(band_at(s, {0.9f, 0.0f, 0.44f}, view), 2);
-    EXPECT_EQ(half_at(s, {-0.9f, 0.0f, 0.44f}, view), Half::Left);
-    EXPECT_EQ(half_at(s, {0.9f, 0.0f, 0.44f}, view), Half::Right);
 }
 
 // The thirds are places in the camera's picture, as the divider is: a lens draws them nearer the
