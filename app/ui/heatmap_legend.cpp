@@ -117,19 +117,28 @@ std::vector<BandCaption> band_captions(const LabState& state, const FrameInfo& i
     if (last == 0) return {};  // the compare view is off
     ImFont* font = fonts.text;
     const float gap = 12.0f * ui, y = view.top + 10.0f * ui;
+    const auto width_of = [&](const std::string& text) {
+        return font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
+    };
+    std::vector<float> begins, ends;
+    std::vector<std::string> texts;
+    bool all_fit = true;
+    for (std::size_t band = 0; band <= last; ++band) {
+        begins.push_back(band == 0 ? view.left + 4.0f * ui : edges[band - 1] + gap);
+        ends.push_back(band == last ? view.right - 4.0f * ui : edges[band] - gap);
+        texts.push_back(band_caption(state, int(band)));
+        all_fit = all_fit && width_of(texts.back()) <= ends.back() - begins.back();
+    }
+    // Where one caption does not fit, every band takes its short form, so the bands read alike; one
+    // that does not fit even so is left out.
     std::vector<BandCaption> captions;
     for (std::size_t band = 0; band <= last; ++band) {
-        const float begin = band == 0 ? view.left + 4.0f * ui : edges[band - 1] + gap;
-        const float end = band == last ? view.right - 4.0f * ui : edges[band] - gap;
-        // The caption, or its short form where it does not fit.
-        for (const std::string& text : {band_caption(state, int(band)), short_band_caption(state, int(band))}) {
-            const float width = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, text.c_str()).x;
-            if (width > end - begin) continue;
-            // The first band's caption ends at its edge, the last one's begins at its edge, a middle one is centred.
-            const float x = band == 0 ? end - width : band == last ? begin : (begin + end - width) * 0.5f;
-            captions.push_back({text, ImVec2(x, y)});
-            break;
-        }
+        const std::string text = all_fit ? texts[band] : short_band_caption(state, int(band));
+        const float width = width_of(text), begin = begins[band], end = ends[band];
+        if (width > end - begin) continue;
+        // The first band's caption ends at its edge, the last one's begins at its edge, a middle one is centred.
+        const float x = band == 0 ? end - width : band == last ? begin : (begin + end - width) * 0.5f;
+        captions.push_back({text, ImVec2(x, y)});
     }
     return captions;
 }
