@@ -55,10 +55,11 @@ text_lines() {
 field=$(runs column 985 "$files_y" 999 $frame 8 | awk 'NR == 1 {print int(($1 + $2) / 2)}')
 [[ -n $field ]] || fail "no file name field in the Files group"
 # A text field shows no hover, so the click goes with the move (ImGui takes them in separate frames);
-# the name typed shows in white where the hint was grey.
+# the name typed shows in white where the hint was grey: many light pixels, more than the text
+# cursor's alone.
 xdotool mousemove 985 "$field" click 1
 xdotool type "$saved"
-wait_for 30 eval '(($(regions count $text 628 $((field - 8)) 990 $((field + 8))) > 20))'
+wait_for 30 eval '(($(regions bright 176 628 $((field - 8)) 990 $((field + 8))) > 80))'
 xdotool mousemove 1599 999
 wait_for 30 eval '(($(buttons | wc -l) == 3))'   # Save and Open are enabled now that there is a name
 save_y=$(buttons | head -1)

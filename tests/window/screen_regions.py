@@ -9,6 +9,8 @@ test needs to find widgets and compare parts of the picture, faster than a pixel
   save SCREEN FILE X0 Y0 X1 Y1        keeps the rectangle's pixels (and where it was) in FILE
   differs SCREEN FILE                 the largest difference of a channel (0-255) from FILE's pixels
   count SCREEN RRGGBB X0 Y0 X1 Y1     how many pixels of the rectangle have exactly that colour
+  bright SCREEN LEVEL X0 Y0 X1 Y1     how many have every channel at LEVEL (0-255) or above: light
+                                      text, whose antialiased glyphs have few pixels of exact white
   like SCREEN RRGGBB X0 Y0 X1 Y1      how many pixels of the rectangle have that colour's hue and
                                       saturation at any brightness: a lit arrow of that colour
 """
@@ -86,6 +88,9 @@ def main(command, screen, *args):
     elif command == "count":
         wanted = colour(args[0])
         print(sum(p == wanted for p in map(tuple, rectangle(pixel, *map(int, args[1:])))))
+    elif command == "bright":
+        level = int(args[0])
+        print(sum(min(p) >= level for p in rectangle(pixel, *map(int, args[1:]))))
     elif command == "like":
         print(like(pixel, colour(args[0]), *map(int, args[1:])))
     else:
