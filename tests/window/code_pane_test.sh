@@ -23,11 +23,7 @@ column() {
 }
 column_is_not() { [[ $(column "$1") != "$2" ]]; }
 
-timeout 90 "$shadelab" --size 1000x700 --set background=1,0,1 --set pick.active=off --save-state "$work/after.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 90 --size 1000x700 --set background=1,0,1 --set pick.active=off --save-state "$work/after.state"
 wait_for 60 pixel_is 100 60 $magenta   # the first frame: the view starts at the left edge
 xdotool key c
 wait_for 30 pixel_is_not 100 60 $magenta   # the pane is docked there now

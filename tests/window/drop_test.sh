@@ -20,10 +20,7 @@ drop() { python3 "$(dirname "$0")/xdnd_drop.py" "$window" 310 500 "$1" || fail "
 # at its top.
 sphere=(70 250 570 750) caption=(0 0 620 80)
 
-timeout 90 "$shadelab" --size 1000x1000 --set background=1,0,1 --set pick.active=off &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
+start_window 90 --size 1000x1000 --set background=1,0,1 --set pick.active=off
 wait_for 60 pixel_is 5 5 ff00ff
 # The groups open at first (0 to 4) close; Mesh (6) opens.
 wait_for 30 eval '(($(headers | wc -l) == 5))'

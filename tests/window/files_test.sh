@@ -27,11 +27,7 @@ mkdir -p "$work/lesson"
 "$shadelab" new-lesson "$lesson" >/dev/null
 cp "$lesson" "$work/lesson/copied.toml"   # the clipboard's step goes at the end of this one
 
-timeout 90 "$shadelab" --size 1000x1000 --set background=1,0,1 --lesson "$lesson" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 90 --size 1000x1000 --set background=1,0,1 --lesson "$lesson"
 xdotool key l   # the lesson pane hidden: the view takes the window's left part
 wait_for 60 pixel_is 5 5 ff00ff
 # The groups open at first (0 to 4, the five headers in sight) close; Files, the last (13), opens.

@@ -27,12 +27,8 @@ l_arrow_towards() {  # right|left: yellow (l's arrow, its label) there and not o
     (($(regions like $l_colour "${towards[@]}") > 30 && $(regions like $l_colour "${away[@]}") < 5))
 }
 
-timeout 90 "$shadelab" --size 1000x1000 --set background=1,0,1 --set pick.active=off \
-    --save-state "$work/after.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 90 --size 1000x1000 --set background=1,0,1 --set pick.active=off \
+    --save-state "$work/after.state"
 wait_for 60 pixel_is 5 5 ff00ff
 # The groups open at first: the readout (0), shading and lighting (1), viewer and space (2), model
 # (3), normal transform (4). The readout stays; the others close, and Light and material (5) opens.

@@ -21,11 +21,7 @@ write_lesson() {   # BACKGROUND [EXTRA STATE LINE]: a one-step lesson with that 
     mv "$lesson.tmp" "$lesson"   # as an editor saves: the whole file at once
 }
 write_lesson 1,0,1
-XDG_DATA_HOME=$work/data timeout 90 "$shadelab" --size 1000x700 --lesson "$lesson" --save-state "$work/reloaded.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+XDG_DATA_HOME=$work/data start_window 90 --size 1000x700 --lesson "$lesson" --save-state "$work/reloaded.state"
 xdotool key Tab   # the panels away: the view fills the window
 wait_for 60 pixel_is 5 5 $magenta
 write_lesson 0,1,0

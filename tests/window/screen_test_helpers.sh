@@ -35,6 +35,16 @@ open_screen() {
     read_screen
 }
 
+# start_window SECONDS ARGS...: $shadelab with ARGS in the background for at most SECONDS ($app its
+# pid), its window ($window) moved to the screen's top left corner and given the keyboard.
+start_window() {
+    timeout "$1" "$shadelab" "${@:2}" &
+    app=$!
+    window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
+    xdotool windowmove --sync "$window" 0 0
+    xdotool windowfocus --sync "$window"
+}
+
 # pixel X Y: the colour on the screen there, as rrggbb. The XWD header gives where the pixels start
 # (after itself and the colour map) and the bytes a row; each pixel is 4 bytes, blue first.
 read_screen() {

@@ -22,12 +22,8 @@ tangent=d55e00 bitangent=598cff
 # The view is the left 620 pixels of the 1000x1000 window, the sphere in its middle (310, 500).
 sphere=(250 440 370 560) background=(10 10 60 60)
 
-timeout 90 "$shadelab" --size 1000x1000 --set background=1,0,1 --set pick.active=off --set show.tangent_frame=on \
-    --save-state "$work/after.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 90 --size 1000x1000 --set background=1,0,1 --set pick.active=off --set show.tangent_frame=on \
+    --save-state "$work/after.state"
 wait_for 60 pixel_is 5 5 ff00ff
 # The groups open at first: the readout (0), shading and lighting (1), viewer and space (2), model
 # (3), normal transform (4). All but the viewer and space close, so the panel has room for it, and

@@ -18,11 +18,7 @@ looks() { [[ $(look) == "$1" ]]; }
 looks_not() { [[ $(look) != "$1" ]]; }
 
 magenta=ff00ff
-timeout 90 "$shadelab" --size 1000x700 --set background=1,0,1 --save-state "$work/after.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 90 --size 1000x700 --set background=1,0,1 --save-state "$work/after.state"
 wait_for 60 pixel_is 5 5 $magenta
 start=$(look)
 

@@ -47,11 +47,7 @@ echo "parity: window and headless frames match, with one light, with three, and 
 # press, moves and a release sent faster than a frame would read as one click. The 3D view is the
 # left 620 pixels, its background magenta here; the unit sphere sits in its middle (x 310, y 350).
 magenta=ff00ff
-timeout 60 "$shadelab" --size 1000x700 --set pick.active=off --set background=1,0,1 --save-state "$work/after.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 60 --size 1000x700 --set pick.active=off --set background=1,0,1 --save-state "$work/after.state"
 wait_for 60 pixel_is 5 5 $magenta   # the first frame is drawn (its shaders compiled)
 centre() { pixel 310 350; }
 # Tab hides both panels and shows them again: a frame that shows each has read every event before it.
@@ -93,11 +89,7 @@ echo "input: orbit moved the eye to $eye, the click picked $position, the key 1 
 # --- 3. a lesson: steps on the keys, progress saved, and the next session resumes there ----------
 lesson="$(cd "$(dirname "$0")/../.." && pwd)/lessons/04-flat-gouraud-phong.toml"
 export XDG_DATA_HOME="$work/data"
-timeout 60 "$shadelab" --size 1000x700 --lesson "$lesson" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 60 --size 1000x700 --lesson "$lesson"
 # Each step is saved as it is shown: wait for it before the next key (steps count from 0 there).
 progress=$work/data/shadelab/progress.toml
 at_step() { grep -qx "step_reached = $1" "$progress" 2>/dev/null; }
@@ -141,12 +133,8 @@ echo "export: F12 saved $(basename "$picture") (1000x700) into the XDG pictures 
 # --- 5. the compare view: the window equals `render --ui`; D turns it on, its divider drags ------
 parity compare-lighting "${state[@]}" --set compare.what=lighting --set compare.left.blinn_exponent=128
 parity compare-three-shadings "${state[@]}" --set compare.what=shading --set compare.three=on
-timeout 60 "$shadelab" --size 1000x700 --set background=1,0,1 --set normal_transform=model \
-    --save-state "$work/compare.state" &
-app=$!
-window=$(xdotool search --sync --onlyvisible --name '^ShadeLab$' | head -1)
-xdotool windowmove --sync "$window" 0 0
-xdotool windowfocus --sync "$window"
+start_window 60 --size 1000x700 --set background=1,0,1 --set normal_transform=model \
+    --save-state "$work/compare.state"
 wait_for 60 pixel_is 5 5 $magenta
 # The divider halves the 620-pixel view: x 310, drawn from the top of the view to its bottom.
 pixel_is 310 650 $magenta || fail "a divider is drawn before D"
