@@ -136,46 +136,28 @@ add_executable(compare_images window/compare_images_main.cpp golden/image_compar
 target_link_libraries(compare_images PRIVATE shadelab_core)
 target_include_directories(compare_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(compare_images PRIVATE ${SHADELAB_WARNINGS})
-add_test(NAME window_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh $<TARGET_FILE:shadelab>
-          $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
-set_tests_properties(window_under_xvfb PROPERTIES LABELS window TIMEOUT 300 RUN_SERIAL TRUE)
-add_test(NAME presenter_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/presenter_test.sh $<TARGET_FILE:shadelab>
-          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml
-          ${CMAKE_CURRENT_SOURCE_DIR}/data/lessons/good/long-teacher-notes.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
-set_tests_properties(presenter_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
 
-add_test(NAME undo_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/undo_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/undo-output)
-set_tests_properties(undo_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
-add_test(NAME reload_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/reload_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/reload-output)
-set_tests_properties(reload_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+# window_test(NAME SCRIPT ARGS...): tests/window/SCRIPT run on the shadelab executable and ARGS,
+# alone (each opens its own Xvfb and watches the screen), within 180 s.
+function(window_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/${script} $<TARGET_FILE:shadelab> ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+endfunction()
 
-add_test(NAME code_pane_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/code_pane_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/code-pane-output)
-set_tests_properties(code_pane_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
-add_test(NAME tangent_space_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/tangent_space_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/tangent-space-output)
-set_tests_properties(tangent_space_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
-add_test(NAME lights_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/lights_test.sh $<TARGET_FILE:shadelab>
-          ${CMAKE_CURRENT_BINARY_DIR}/lights-output)
-set_tests_properties(lights_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
-add_test(NAME files_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/files_test.sh $<TARGET_FILE:shadelab>
-          $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/files-output)
-set_tests_properties(files_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
-add_test(NAME drop_under_xvfb
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/drop_test.sh $<TARGET_FILE:shadelab>
-          ${PROJECT_SOURCE_DIR}/lessons/models/cube-shared-normals.obj
-          ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/drop-output)
-set_tests_properties(drop_under_xvfb PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL TRUE)
+window_test(window_under_xvfb window_test.sh $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/window-output)
+set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 300)
+window_test(presenter_under_xvfb presenter_test.sh
+  ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/lessons/good/long-teacher-notes.toml ${CMAKE_CURRENT_BINARY_DIR}/presenter-output)
+window_test(undo_under_xvfb undo_test.sh ${CMAKE_CURRENT_BINARY_DIR}/undo-output)
+window_test(reload_under_xvfb reload_test.sh ${CMAKE_CURRENT_BINARY_DIR}/reload-output)
+window_test(code_pane_under_xvfb code_pane_test.sh ${CMAKE_CURRENT_BINARY_DIR}/code-pane-output)
+window_test(tangent_space_under_xvfb tangent_space_test.sh ${CMAKE_CURRENT_BINARY_DIR}/tangent-space-output)
+window_test(lights_under_xvfb lights_test.sh ${CMAKE_CURRENT_BINARY_DIR}/lights-output)
+window_test(files_under_xvfb files_test.sh $<TARGET_FILE:compare_images> ${CMAKE_CURRENT_BINARY_DIR}/files-output)
+window_test(drop_under_xvfb drop_test.sh
+  ${PROJECT_SOURCE_DIR}/lessons/models/cube-shared-normals.obj
+  ${PROJECT_SOURCE_DIR}/lessons/03-blinn-phong-halfway.toml ${CMAKE_CURRENT_BINARY_DIR}/drop-output)
 
 # A handout printed to PDF by a real browser (headless chromium), its pages checked with poppler.
 
