@@ -187,12 +187,6 @@ std::optional<std::pair<std::string_view, std::string>> split_band_word(std::str
 
 }  // namespace
 
-PickReadouts::PickReadouts(Readout at_pick, Half pick_half, Readout other)
-    : pick(std::move(at_pick)), pick_band(pick_half == Half::Left ? 0 : 1) {
-    bands = pick_half == Half::Left ? std::vector<Readout>{pick, std::move(other)}
-                                    : std::vector<Readout>{std::move(other), pick};
-}
-
 const Readout& PickReadouts::of(int band) const {
     static const Readout nothing;
     if (band == pick_band) return pick;

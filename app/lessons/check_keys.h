@@ -46,8 +46,6 @@ struct PickReadouts {
     PickReadouts() = default;
     PickReadouts(Readout at_pick, int band, std::vector<Readout> by_band)
         : pick(std::move(at_pick)), pick_band(band), bands(std::move(by_band)) {}
-    // Two halves: the pick's, and the other half's at the same point.
-    PickReadouts(Readout at_pick, Half pick_half, Readout other);
     // pick for the pick's band (with its GPU pixel), the band's own readout for another.
     const Readout& of(int band) const;
 };

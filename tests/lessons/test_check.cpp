@@ -30,7 +30,7 @@ std::vector<std::string> messages(const CheckResult& result) {
 }
 
 // What a view without the compare view reads: the readout at the pick alone.
-PickReadouts alone(const Readout& readout) { return {readout, Half::Right, Readout{}}; }
+PickReadouts alone(const Readout& readout) { return {readout, 0, {}}; }
 
 Readout hit_readout(float n_dot_l) {
     Readout readout;
@@ -223,7 +223,7 @@ TEST(CheckKeys, EachHalfsKeysReadThatHalfsReadout) {
     const Readout left = readout_at_pick(half_state(state, Half::Left), mesh, {800, 600});
     const Readout right = readout_at_pick(half_state(state, Half::Right), mesh, {800, 600});
     std::size_t differing = 0;
-    for (const PickReadouts& readouts : {PickReadouts{left, Half::Left, right}, PickReadouts{right, Half::Right, left}})
+    for (const PickReadouts& readouts : {PickReadouts{left, 0, {left, right}}, PickReadouts{right, 1, {left, right}}})
         for (const ReadoutKey& k : readout_keys()) {
             const auto own = [&](Half half, const Readout& readout) {
                 return CheckKey::find(k.name)->current_text(half_state(state, half), alone(readout));
@@ -238,9 +238,8 @@ TEST(CheckKeys, EachHalfsKeysReadThatHalfsReadout) {
             differing += own(Half::Left, left) != own(Half::Right, right) ? 1 : 0;
         }
     EXPECT_GT(differing, 20u);
-    EXPECT_EQ(CheckKey::find("readout.left.products_per_vertex")->current_text(state, {right, Half::Right, left}), "1");
-    EXPECT_EQ(CheckKey::find("readout.right.products_per_vertex")->current_text(state, {right, Half::Right, left}),
-              "3");
+    EXPECT_EQ(CheckKey::find("readout.left.products_per_vertex")->current_text(state, {right, 1, {left, right}}), "1");
+    EXPECT_EQ(CheckKey::find("readout.right.products_per_vertex")->current_text(state, {right, 1, {left, right}}), "3");
 }
 
 TEST(CheckKeys, AHalfsKeysAreUndefinedWithoutTheCompareView) {
@@ -249,7 +248,7 @@ TEST(CheckKeys, AHalfsKeysAreUndefinedWithoutTheCompareView) {
     const Readout readout = readout_at_pick(state, make_sphere(32), {800, 600});
     const auto key = CheckKey::find("readout.right.n_dot_l");
     EXPECT_TRUE(CheckKey::find("readout.n_dot_l")->current_number(state, alone(readout)));
-    EXPECT_FALSE(key->current_number(state, {readout, Half::Right, readout}));
+    EXPECT_FALSE(key->current_number(state, {readout, 1, {readout, readout}}));
     EXPECT_EQ(key->undefined_reason(state, alone(readout)), "the compare view is off, so there is no right half");
     EXPECT_EQ(messages(evaluate_task(Task{"", "", "", {{"readout.left.hit", std::nullopt, std::nullopt, "on"}}}, state,
                                      alone(readout))),
@@ -270,7 +269,7 @@ TEST(CheckKeys, OnlyThePicksHalfHasAGpuPixel) {
     drawn.gpu_pixel = glm::vec3(0.5f);
     Readout other;
     other.hit = true;
-    const PickReadouts readouts{drawn, Half::Left, other};
+    const PickReadouts readouts{drawn, 0, {drawn, other}};
     EXPECT_EQ(CheckKey::find("readout.left.pixel_r")->current_text(state, readouts), "0.5");
     EXPECT_TRUE(CheckKey::find("readout.right.pixel_r")->needs_gpu());
     EXPECT_FALSE(CheckKey::find("readout.right.pixel_r")->current_text(state, readouts));
@@ -310,8 +309,8 @@ TEST(CheckKeys, EachShadingBandsKeysReadThatBandsReadout) {
     EXPECT_EQ(CheckKey::find("readout.gouraud.pixel_r")->undefined_reason(state, {bands[0], 0, bands}),
               "the pick is in another band, so no GPU pixel was drawn there in this one");
     state.compare.three = false;
-    EXPECT_FALSE(CheckKey::find("readout.gouraud.n_dot_l")->current_text(state, {bands[0], Half::Left, bands[2]}));
-    EXPECT_EQ(CheckKey::find("readout.gouraud.n_dot_l")->undefined_reason(state, {bands[0], Half::Left, bands[2]}),
+    EXPECT_FALSE(CheckKey::find("readout.gouraud.n_dot_l")->current_text(state, {bands[0], 0, {bands[0], bands[2]}}));
+    EXPECT_EQ(CheckKey::find("readout.gouraud.n_dot_l")->undefined_reason(state, {bands[0], 0, {bands[0], bands[2]}}),
               "the compare view does not show the shading in three bands (compare.three), so there is no gouraud "
               "band");
 }
